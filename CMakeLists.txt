@@ -1,0 +1,49 @@
+cmake_minimum_required(VERSION 3.18)
+project(vitrail VERSION 0.1.0 LANGUAGES CXX)
+
+# Release unless the caller asks otherwise: vitrail is a tool people run on large photos.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(VITRAIL_NATIVE "Optimise for this machine's CPU (-march=native)" ON)
+option(VITRAIL_BUILD_TESTS "Build the test suite" ON)
+option(VITRAIL_BUILD_BENCH "Build the benchmarks" ON)
+
+# Warnings on for our code only (targets add them through this interface library).
+add_library(vitrail_warnings INTERFACE)
+target_compile_options(vitrail_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+  -Wno-sign-conversion)
+
+# Flags for the per-pixel kernels: vectorisable math without errno, OpenMP SIMD pragmas
+# only (no OpenMP runtime: threads are ours).  No -ffast-math: NaN checks and IEEE
+# semantics stay intact, results stay reproducible.
+add_library(vitrail_simd INTERFACE)
+target_compile_options(vitrail_simd INTERFACE -fno-math-errno -fopenmp-simd -fno-trapping-math)
+if(VITRAIL_NATIVE)
+  include(CheckCXXCompilerFlag)
+  check_cxx_compiler_flag(-march=native VITRAIL_HAS_MARCH_NATIVE)
+  if(VITRAIL_HAS_MARCH_NATIVE)
+    target_compile_options(vitrail_simd INTERFACE -march=native)
+  endif()
+endif()
+
+find_package(Threads REQUIRED)
+find_package(OpenCV 4.6 REQUIRED COMPONENTS core imgproc ximgproc)
+find_package(OpenImageIO 2.4 CONFIG REQUIRED)
+find_package(CLI11 2.1 CONFIG REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMesa REQUIRED IMPORTED_TARGET osmesa)
+
+add_subdirectory(lib)
+add_subdirectory(apps)
+
+if(VITRAIL_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,36 @@
+configure_file(core/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/core/version.hpp @ONLY)
+
+add_library(vitrail_lib STATIC
+  core/result.cpp
+  core/json.cpp
+  core/parallel.cpp
+  core/atomic_file.cpp
+  params/param_table.cpp
+  params/segment_params.cpp
+  mapsource/read_map.cpp
+  mapsource/write_map.cpp
+  relight/prepare.cpp
+  relight/frame.cpp
+  relight/relight.cpp
+  backend/cpu/paper_kernel.cpp
+  backend/cpu/cpu_backend.cpp
+  backend/select_backend.cpp
+  output/output_format.cpp
+  output/encode.cpp
+  output/write_output.cpp
+)
+target_include_directories(vitrail_lib PUBLIC
+  ${CMAKE_CURRENT_SOURCE_DIR}
+  ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_link_libraries(vitrail_lib
+  PUBLIC OpenImageIO::OpenImageIO Threads::Threads
+  PRIVATE vitrail_warnings vitrail_simd)
+# The model's .glsl files are part of the interface (the GL pass embeds them).
+set_property(TARGET vitrail_lib PROPERTY VITRAIL_MODEL_DIR ${CMAKE_CURRENT_SOURCE_DIR}/model)
+
+# Areas that add their own sources to the library (segmentation, the GL pass, the sun).
+foreach(area segment backend/gl sun)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/sources.cmake)
+    include(${CMAKE_CURRENT_SOURCE_DIR}/${area}/sources.cmake)
+  endif()
+endforeach()

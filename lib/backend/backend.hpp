@@ -1,0 +1,38 @@
+// A back end runs the model over a prepared map: once load() per map (an upload, for GL),
+// then render() per frame (light and eye).  Both back ends evaluate the same shared source
+// of the formulas (lib/model/*.glsl); the choice between them is made in one place,
+// select_backend().
+#pragma once
+
+#include "core/planes.hpp"
+#include "core/result.hpp"
+#include "model/paper_model.hpp"
+#include "relight/prepared_map.hpp"
+
+#include <memory>
+#include <string>
+
+namespace vitrail {
+
+class Backend {
+public:
+  virtual ~Backend() = default;
+  virtual std::string name() const = 0;        // "cpu" or "gl": recorded in outputs
+  virtual std::string description() const = 0; // for humans: "CPU, 2 threads"
+  // Takes the map for every following render(); the map must outlive those calls.
+  virtual Status load(const PreparedMap& map) = 0;
+  // Renders linear radiance (3 planes, the map's size) for one frame.
+  virtual Status render(const FrameConstants& frame, LinearRGB& out) = 0;
+};
+
+std::unique_ptr<Backend> make_cpu_backend(int threads);
+
+struct BackendChoice {
+  std::unique_ptr<Backend> backend;
+  std::string note; // why this back end ran, when it is not the one asked for ("" otherwise)
+};
+
+// choice is the --backend value: "auto", "cpu" or "gl".
+Result<BackendChoice> select_backend(const std::string& choice, int threads);
+
+} // namespace vitrail

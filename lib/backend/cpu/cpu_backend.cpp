@@ -1,0 +1,49 @@
+#include "backend/backend.hpp"
+#include "backend/cpu/paper_kernel.hpp"
+#include "core/parallel.hpp"
+
+namespace vitrail {
+namespace {
+
+class CpuBackend final : public Backend {
+public:
+  explicit CpuBackend(int threads) : threads_(resolve_threads(threads)) {}
+
+  std::string name() const override { return "cpu"; }
+  std::string description() const override {
+    return "CPU, " + std::to_string(threads_) + (threads_ == 1 ? " thread" : " threads");
+  }
+
+  Status load(const PreparedMap& map) override {
+    map_ = &map;
+    return {};
+  }
+
+  Status render(const FrameConstants& frame, LinearRGB& out) override {
+    if (!map_) return Error::runtime("cpu back end", "render() before load()");
+    const int W = map_->width(), H = map_->height();
+    if (out.width() != W || out.height() != H || out.channels() != 3) out = LinearRGB(W, H, 3);
+    const Planes& in = map_->planes;
+    parallel_rows(H, threads_, [&](int y0, int y1) {
+      for (int y = y0; y < y1; ++y) {
+        RowIn rin{};
+        for (int c = 0; c < prepared_channel_count; ++c) rin.p[c] = in.row(c, y);
+        const RowOut rout{out.row(0, y), out.row(1, y), out.row(2, y)};
+        paper_kernel_row(rin, rout, 0, W, y, frame);
+      }
+    });
+    return {};
+  }
+
+private:
+  int threads_;
+  const PreparedMap* map_ = nullptr;
+};
+
+} // namespace
+
+std::unique_ptr<Backend> make_cpu_backend(int threads) {
+  return std::make_unique<CpuBackend>(threads);
+}
+
+} // namespace vitrail

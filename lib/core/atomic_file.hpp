@@ -1,0 +1,37 @@
+// Outputs are written atomically: to a temporary file in the destination's folder, then
+// renamed over the destination.  An interrupted or failed run never leaves a truncated
+// output and never touches an existing file until the new one is complete.
+#pragma once
+
+#include "core/result.hpp"
+
+#include <string>
+
+namespace vitrail {
+
+class AtomicFile {
+public:
+  explicit AtomicFile(std::string final_path);
+  ~AtomicFile(); // removes the temporary file unless commit() succeeded
+  AtomicFile(const AtomicFile&) = delete;
+  AtomicFile& operator=(const AtomicFile&) = delete;
+
+  const std::string& temp_path() const { return temp_; }
+  const std::string& final_path() const { return final_; }
+  // fsyncs the temporary file and renames it over the destination.
+  Status commit();
+
+private:
+  std::string final_, temp_;
+  bool committed_ = false;
+};
+
+// Checks, before any work is done, that `path` can be created: its folder exists and is
+// writable, and it is not a folder itself.  Errors name the path.
+Status check_destination(const std::string& path);
+
+// Installs SIGINT/SIGTERM/SIGHUP handlers that delete every live AtomicFile's temporary
+// file and then end the process with the signal's usual status.
+void install_interrupt_cleanup();
+
+} // namespace vitrail

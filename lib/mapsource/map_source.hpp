@@ -1,0 +1,56 @@
+// The map source (design.md section 1): per pixel the glass colour, the coverage (glass or
+// lead), the glass thickness, the surface normal and the tile id.  It is everything that
+// relighting needs, whether it came from `vitrail segment` (a multi-channel EXR) or from a
+// painted texture with black lead lines.
+#pragma once
+
+#include "core/planes.hpp"
+#include "core/result.hpp"
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace vitrail {
+
+// Channel order of MapSource::planes, and the EXR channel names of the contract.
+enum MapChannel : int { ch_r, ch_g, ch_b, ch_a, ch_thickness, ch_nx, ch_ny, ch_nz, ch_tile };
+constexpr int map_channel_count = 9;
+extern const char* const map_channel_names[map_channel_count]; // "R", ..., "N.x", ..., "tile"
+
+using Attributes = std::vector<std::pair<std::string, std::string>>;
+
+struct MapSource {
+  Planes planes; // map_channel_count planes; absent channels hold their contract defaults
+  bool has_thickness = false, has_normals = false, has_tiles = false;
+  std::optional<double> ref_thickness_mm; // header vitrail:ref_thickness_mm
+  std::optional<double> window_width_m;   // header vitrail:window_width_m
+  Attributes attributes;                  // the other vitrail:* header attributes
+  std::vector<std::string> warnings;      // things fixed up while reading (clamped colours)
+
+  int width() const { return planes.width(); }
+  int height() const { return planes.height(); }
+};
+
+// A map of the given size with every channel at its default: clear glass, flat, no tiles.
+MapSource make_blank_map(int width, int height, float thickness_mm = 3.0f);
+
+struct MapReadOptions {
+  std::optional<double> lead_threshold; // --lead-threshold (encoded values)
+  std::int64_t max_pixels = 100000000;  // --max-pixels, checked before decoding
+  int threads = 0;
+};
+
+// Reads a map source: the contract's EXR channels by name, or any image OIIO reads as a
+// painted map (8/16-bit decoded from sRGB, float linear, alpha as coverage).  Rejects NaN/Inf,
+// negative thickness and zero normals with the file, channel and pixel in the message.
+Result<MapSource> read_map_source(const std::string& path, const MapReadOptions& options);
+
+// Writes the canonical EXR map source atomically: R G B A N.* as half, thickness and tile
+// as float, with vitrail:ref_thickness_mm, vitrail:window_width_m and `extra` attributes.
+Status write_map_source(const MapSource& map, const std::string& path, double ref_thickness_mm,
+                        double window_width_m, const Attributes& extra);
+
+} // namespace vitrail

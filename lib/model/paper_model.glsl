@@ -1,0 +1,91 @@
+// The paper's illumination model: Kim, Ming & Kim, "An Illumination Model for Stained Glass
+// Rendering", eq. 1-9, exactly as ../shared/design.md section 3 defines it.
+//
+// This file is the one source of the formulas.  It is valid GLSL 4.50 and valid C++17 (after
+// lib/model/glsl_compat.hpp): the CPU back end includes it, the GL back end pastes it into its
+// fragment shader at build time.  Keep to the shared subset (see glsl_compat.hpp): no
+// references, float literals with an 'f' suffix (valid GLSL since 1.30, and it keeps C++
+// from computing in double), no branches on data (step/mix/max instead), VT_FN on functions.
+#ifndef VITRAIL_PAPER_MODEL_GLSL
+#define VITRAIL_PAPER_MODEL_GLSL
+
+// Everything a frame needs that does not vary per pixel.  Filled by lib/relight/frame.cpp.
+struct FrameConstants {
+  vec3 light;            // directional: unit vector from the window towards the light
+                         // point: the light's position in metres
+  float light_is_point;  // 0 directional, 1 point light (selects without branching)
+  vec3 eye;              // perspective: the eye's position in metres
+                         // distant viewer: unit vector from the window towards the viewer
+  float eye_is_point;    // 0 distant viewer, 1 perspective eye
+  vec3 radiance;         // E * light colour (linear)
+  float eta;             // index of refraction of the glass, >= 1
+  float highlight_n;     // highlight exponent n, >= 0
+  vec2 window_size_m;    // (w, h) in metres
+  vec2 image_size_px;    // (W, H) in pixels
+};
+
+// Centre of the pixel at column i, row j (counted from the top) on the window plane z = 0,
+// given pixel_centre = (i + 0.5, j + 0.5).  x right, y up, origin at the window's centre.
+VT_FN vec3 window_point(vec2 pixel_centre, FrameConstants f) {
+  return vec3((pixel_centre.x / f.image_size_px.x - 0.5f) * f.window_size_m.x,
+              (0.5f - pixel_centre.y / f.image_size_px.y) * f.window_size_m.y, 0.0f);
+}
+
+// Cosine of the refraction angle inside the glass (Snell: sin t2 = sin t1 / eta).
+VT_FN float refracted_cos(float cos1, float eta) {
+  float sin2sq = (1.0f - cos1 * cos1) / (eta * eta);
+  return sqrt(max(0.0f, 1.0f - sin2sq));
+}
+
+// Unpolarised Fresnel reflectance F = (F_p + F_s) / 2 (eq. 3-5), in the cosine form, which
+// is exact at normal incidence (((eta-1)/(eta+1))^2) where the tangent form is 0/0.  F = 1
+// at grazing incidence (cos1 = 0) for every eta, as the contract states.
+VT_FN float fresnel_reflectance(float cos1, float eta) {
+  float cos2 = refracted_cos(cos1, eta);
+  float rs = (cos1 - eta * cos2) / max(cos1 + eta * cos2, 1e-30f);
+  float rp = (eta * cos1 - cos2) / max(eta * cos1 + cos2, 1e-30f);
+  float F = 0.5f * (rs * rs + rp * rp);
+  return mix(1.0f, F, step(1e-7f, cos1));
+}
+
+// Optical depth of the glass at normal incidence, in base 2: T = 2^(-depth / cos t2) equals
+// the contract's 10^(-a_c l) with a_c = -log10(max(C_g, 1e-4)) / d_ref and l = d / cos t2.
+// Depends on the map only, so both back ends compute it once per map (lib/relight/prepare).
+VT_FN float optical_depth(float glass_colour, float thickness_mm, float ref_thickness_mm) {
+  return -log2(max(glass_colour, 1e-4f)) * (thickness_mm / ref_thickness_mm);
+}
+
+// The highlight term max(0, -V.L)^n of eq. 2, with 0^n = 0 for every n (GLSL leaves pow(0, n)
+// undefined, so the zero case is selected explicitly).
+VT_FN float highlight(vec3 V, vec3 L, float n) {
+  float c = -dot(V, L);
+  return step(1e-30f, c) * pow(max(c, 1e-30f), n);
+}
+
+// Eq. 1-9 for one glass pixel, per unit light radiance: A * (1 - F) * (C_d + C_h) * T.
+//   coverage_colour = A * C_g (coverage times glass colour), depth = optical_depth(...) per
+//   channel, N the unit normal, L and V unit vectors pointing away from the surface point.
+VT_FN vec3 paper_transmitted(vec3 coverage_colour, vec3 depth, vec3 N, vec3 L, vec3 V,
+                             float eta, float n) {
+  float cos1 = max(0.0f, -dot(L, N));          // incidence on the outer face
+  float F = fresnel_reflectance(cos1, eta);   // eq. 3-5
+  float cos2 = refracted_cos(cos1, eta);
+  vec3 T = exp2(depth * (-1.0f / max(cos2, 1e-6f)));            // eq. 7, Bouguer-Lambert
+  return coverage_colour * ((1.0f - F) * (cos1 + highlight(V, L, n))) * T;  // eq. 1, 2, 6, 8
+}
+
+// The whole model at one pixel: light and view vectors from the frame, the point light's
+// inverse-square falloff, the light's radiance (eq. 9).
+VT_FN vec3 paper_pixel(vec2 pixel_centre, vec3 coverage_colour, vec3 depth, vec3 N,
+                       FrameConstants f) {
+  vec3 p = window_point(pixel_centre, f);
+  vec3 to_light = f.light - p * f.light_is_point;
+  float r2 = dot(to_light, to_light);
+  vec3 L = to_light * inversesqrt(r2);
+  vec3 V = normalize(f.eye - p * f.eye_is_point);
+  float falloff = 1.0f / mix(1.0f, r2, f.light_is_point);
+  return f.radiance * falloff *
+         paper_transmitted(coverage_colour, depth, N, L, V, f.eta, f.highlight_n);
+}
+
+#endif

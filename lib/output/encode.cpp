@@ -1,0 +1,124 @@
+#include "output/encode.hpp"
+
+#include "core/parallel.hpp"
+#include "model/glsl_compat.hpp"
+
+#include <OpenImageIO/half.h>
+
+#include <cmath>
+#include <cstring>
+#include <vector>
+
+namespace vitrail {
+
+Tonemap tonemap_from_name(const std::string& name) {
+  if (name == "reinhard") return Tonemap::reinhard;
+  if (name == "aces") return Tonemap::aces;
+  return Tonemap::none;
+}
+
+float apply_tonemap(Tonemap t, float x) {
+  x = x > 0.0f ? x : 0.0f; // NaN-safe: NaN compares false and becomes 0
+  switch (t) {
+  case Tonemap::none: break;
+  case Tonemap::reinhard: x = x / (1.0f + x); break;
+  case Tonemap::aces: // Narkowicz 2015, fit of the ACES RRT+ODT
+    x = (x * (2.51f * x + 0.03f)) / (x * (2.43f * x + 0.59f) + 0.14f);
+    break;
+  }
+  return x < 1.0f ? x : 1.0f;
+}
+
+// sRGB encoding with the vectorisable exp2/log2 of the model's math layer; accurate to
+// about 1e-6, far below half a step of 16-bit output.
+float encode_srgb(float v) {
+  const float lin = 12.92f * v;
+  const float curve = 1.055f * glsl::exp2(glsl::log2(v > 1e-30f ? v : 1e-30f) * (1.0f / 2.4f)) - 0.055f;
+  return v <= 0.0031308f ? lin : curve;
+}
+
+namespace {
+
+template <Tonemap T> inline float tonemapped(float x) { return apply_tonemap(T, x); }
+
+template <Tonemap T, class Out>
+void encode_rows(const LinearRGB& in, float gain, float scale, Out* out, int y0, int y1) {
+  const int W = in.width();
+  std::vector<float> encoded(static_cast<std::size_t>(W) * 3);
+  for (int y = y0; y < y1; ++y) {
+    // Encode each plane with unit stride (vectorised), then interleave.
+    for (int c = 0; c < 3; ++c) {
+      const float* s = in.row(c, y);
+      float* e = encoded.data() + static_cast<std::size_t>(c) * W;
+#pragma omp simd
+      for (int x = 0; x < W; ++x) e[x] = encode_srgb(tonemapped<T>(s[x] * gain)) * scale + 0.5f;
+    }
+    Out* dst = out + static_cast<std::size_t>(y) * W * 3;
+    const float* e0 = encoded.data();
+    const float* e1 = e0 + W;
+    const float* e2 = e1 + W;
+    for (int x = 0; x < W; ++x) {
+      dst[x * 3 + 0] = static_cast<Out>(e0[x]);
+      dst[x * 3 + 1] = static_cast<Out>(e1[x]);
+      dst[x * 3 + 2] = static_cast<Out>(e2[x]);
+    }
+  }
+}
+
+template <class Out>
+void encode_int(const LinearRGB& in, const EncodeOptions& o, float gain, Out* out) {
+  const float scale = sizeof(Out) == 1 ? 255.0f : 65535.0f;
+  parallel_rows(in.height(), o.threads, [&](int y0, int y1) {
+    switch (o.tonemap) {
+    case Tonemap::none: encode_rows<Tonemap::none>(in, gain, scale, out, y0, y1); break;
+    case Tonemap::reinhard: encode_rows<Tonemap::reinhard>(in, gain, scale, out, y0, y1); break;
+    case Tonemap::aces: encode_rows<Tonemap::aces>(in, gain, scale, out, y0, y1); break;
+    }
+  });
+}
+
+} // namespace
+
+EncodedImage encode_image(const LinearRGB& in, const EncodeOptions& o) {
+  EncodedImage img;
+  img.width = in.width();
+  img.height = in.height();
+  img.sample = o.sample;
+  const std::size_t n = in.pixels() * 3;
+  const float gain = static_cast<float>(std::exp2(o.exposure_ev));
+  switch (o.sample) {
+  case SampleType::u8:
+    img.bytes.resize(n);
+    encode_int(in, o, gain, img.bytes.data());
+    break;
+  case SampleType::u16:
+    img.bytes.resize(n * 2);
+    encode_int(in, o, gain, reinterpret_cast<std::uint16_t*>(img.bytes.data()));
+    break;
+  case SampleType::f16:
+  case SampleType::f32: {
+    // Float outputs hold linear radiance times 2^EV, no tone map (design.md section 4).
+    const bool half_out = o.sample == SampleType::f16;
+    img.bytes.resize(n * (half_out ? 2 : 4));
+    parallel_rows(in.height(), o.threads, [&](int y0, int y1) {
+      const int W = in.width();
+      for (int y = y0; y < y1; ++y)
+        for (int c = 0; c < 3; ++c) {
+          const float* s = in.row(c, y);
+          const std::size_t base = static_cast<std::size_t>(y) * W * 3 + c;
+          if (half_out) {
+            auto* d = reinterpret_cast<half*>(img.bytes.data());
+            for (int x = 0; x < W; ++x) d[base + x * 3] = half(s[x] * gain);
+          } else {
+            auto* d = reinterpret_cast<float*>(img.bytes.data());
+            for (int x = 0; x < W; ++x) d[base + x * 3] = s[x] * gain;
+          }
+        }
+    });
+    break;
+  }
+  }
+  return img;
+}
+
+} // namespace vitrail

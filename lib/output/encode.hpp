@@ -1,0 +1,39 @@
+// From linear radiance to stored samples (design.md section 4): exposure, then for integer
+// outputs the tone map and the sRGB transfer function.  Kernels are per row; threads come
+// from parallel_rows.
+#pragma once
+
+#include "core/planes.hpp"
+#include "output/output_format.hpp"
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace vitrail {
+
+enum class Tonemap { none, reinhard, aces };
+Tonemap tonemap_from_name(const std::string& name); // "none" | "reinhard" | "aces"
+
+struct EncodeOptions {
+  double exposure_ev = 0;
+  Tonemap tonemap = Tonemap::none;
+  SampleType sample = SampleType::u8;
+  int threads = 0;
+};
+
+// Interleaved RGB samples of the requested type, rows top to bottom.
+struct EncodedImage {
+  int width = 0, height = 0;
+  SampleType sample = SampleType::u8;
+  std::vector<std::uint8_t> bytes;
+};
+
+EncodedImage encode_image(const LinearRGB& linear, const EncodeOptions& options);
+
+// The scalar definitions the encoder vectorises, exposed for tests: tone map of one value
+// and the sRGB encoding of one value in [0,1].
+float apply_tonemap(Tonemap t, float x);
+float encode_srgb(float linear01);
+
+} // namespace vitrail

@@ -1,0 +1,392 @@
+#include "params/param_table.hpp"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <sstream>
+
+namespace vitrail {
+namespace {
+
+const char* nonzero(const Vec3& v) {
+  return (v.x == 0 && v.y == 0 && v.z == 0) ? "the vector must not be zero" : nullptr;
+}
+const char* in_room(const Vec3& v) {
+  if (!(v.z > 0)) return "must lie in the room, in front of the window (z > 0)";
+  return nullptr;
+}
+const char* towards_room(const Vec3& v) {
+  if (nonzero(v)) return nonzero(v);
+  if (!(v.z > 0)) return "must point into the room (z > 0): the viewer is in front of the window";
+  return nullptr;
+}
+const char* off_window_plane(const Vec3& v) {
+  if (v.z == 0) return "must not lie in the window's plane (z = 0)";
+  return nullptr;
+}
+const char* colour(const Vec3& v) {
+  if (v.x < 0 || v.y < 0 || v.z < 0) return "colour components must be >= 0";
+  return nullptr;
+}
+
+// The lighting, output and run sections of the table.  Order is the order of --help and of
+// --json's "params" object.
+void add_relight_params(std::vector<ParamDef>& t) {
+  auto add = [&](ParamDef d) { t.push_back(d); };
+
+  // ---- light ---------------------------------------------------------------------------
+  add({"light-dir", ParamType::vec3, cmd_relight | cmd_render, "Light", "0.3,0.45,-1",
+       "direction from the window towards a distant light, x,y,z (normalised; the sun is "
+       "outside, so z < 0 lights the window); used unless --light-pos is given",
+       unbounded_lo, unbounded_hi, nullptr, nonzero,
+       +[](Params& p) -> std::optional<Vec3>& { return p.light.dir; }});
+  add({"light-pos", ParamType::vec3, cmd_relight | cmd_render, "Light", nullptr,
+       "position of a point light in metres, x,y,z (window centre at the origin); irradiance "
+       "falls off as 1/r^2",
+       unbounded_lo, unbounded_hi, nullptr, off_window_plane,
+       +[](Params& p) -> std::optional<Vec3>& { return p.light.pos; }});
+  add({"light-color", ParamType::vec3, cmd_lighting, "Light", "1,1,1",
+       "linear RGB colour of the light", unbounded_lo, unbounded_hi, nullptr, colour,
+       +[](Params& p) -> Vec3& { return p.light.color; }});
+  add({"light-intensity", ParamType::real, cmd_lighting, "Light", "1",
+       "light intensity E (a multiplier on the light colour)", 0, 1e6, nullptr, nullptr,
+       +[](Params& p) -> double& { return p.light.intensity; }});
+
+  // ---- view ----------------------------------------------------------------------------
+  add({"eye", ParamType::vec3, cmd_lighting, "View", nullptr,
+       "eye position in metres, x,y,z with z > 0 (perspective); default 0,0,1.5*max(w,h)",
+       unbounded_lo, unbounded_hi, nullptr, in_room,
+       +[](Params& p) -> std::optional<Vec3>& { return p.view.eye; }});
+  add({"view-dir", ParamType::vec3, cmd_lighting, "View", nullptr,
+       "one direction towards a distant viewer for all pixels, x,y,z with z > 0 (instead of "
+       "--eye)",
+       unbounded_lo, unbounded_hi, nullptr, towards_room,
+       +[](Params& p) -> std::optional<Vec3>& { return p.view.view_dir; }});
+
+  // ---- glass and model -----------------------------------------------------------------
+  add({"model", ParamType::choice, cmd_lighting, "Model", "paper",
+       "illumination model: paper (Kim, Ming & Kim, eq. 1-9)", unbounded_lo, unbounded_hi,
+       "paper", nullptr, +[](Params& p) -> std::string& { return p.model.model; }});
+  add({"ior", ParamType::real, cmd_lighting, "Model", "1.5",
+       "index of refraction of the glass (eta)", 1, 4, nullptr, nullptr,
+       +[](Params& p) -> double& { return p.model.ior; }});
+  add({"highlight-exponent", ParamType::real, cmd_lighting, "Model", "20",
+       "exponent n of the highlight term max(0,-V.L)^n", 0, 1e4, nullptr, nullptr,
+       +[](Params& p) -> double& { return p.model.highlight_exponent; }});
+  add({"ref-thickness", ParamType::real, cmd_lighting, "Model", nullptr,
+       "reference thickness d_ref in mm at which glass transmits its map colour; default "
+       "the map's vitrail:ref_thickness_mm, else 3",
+       1e-3, 1e3, nullptr, nullptr,
+       +[](Params& p) -> std::optional<double>& { return p.model.ref_thickness_mm; }});
+
+  // ---- map source ----------------------------------------------------------------------
+  add({"window-width", ParamType::real, cmd_lighting, "Map", nullptr,
+       "window width w in metres (height follows the image's aspect); default the map's "
+       "vitrail:window_width_m, else 1",
+       1e-4, 1e4, nullptr, nullptr,
+       +[](Params& p) -> std::optional<double>& { return p.map.window_width_m; }});
+  add({"lead-threshold", ParamType::real, cmd_relight | cmd_sequence, "Map", nullptr,
+       "for a painted map without alpha: pixels with max(R,G,B) <= t (encoded 0..1) are lead",
+       0, 1, nullptr, nullptr,
+       +[](Params& p) -> std::optional<double>& { return p.map.lead_threshold; }});
+  add({"max-pixels", ParamType::integer, cmd_all & ~cmd_sun, "Map", "100000000",
+       "refuse inputs with more pixels than this, before decoding them", 1, 4e9, nullptr,
+       nullptr, +[](Params& p) -> std::int64_t& { return p.map.max_pixels; }});
+
+  // ---- output --------------------------------------------------------------------------
+  add({"exposure", ParamType::real, cmd_lighting, "Output", "0",
+       "exposure in EV: output = radiance * 2^EV", -30, 30, nullptr, nullptr,
+       +[](Params& p) -> double& { return p.output.exposure; }});
+  add({"tonemap", ParamType::choice, cmd_lighting, "Output", "none",
+       "tone map for 8- and 16-bit outputs: none clamps to [0,1]; reinhard x/(1+x); aces "
+       "(Narkowicz's ACES filmic fit)",
+       unbounded_lo, unbounded_hi, "none|reinhard|aces", nullptr,
+       +[](Params& p) -> std::string& { return p.output.tonemap; }});
+  add({"format", ParamType::choice, cmd_lighting, "Output", nullptr,
+       "output format; default from the output's extension (required with -o -)",
+       unbounded_lo, unbounded_hi, "png|jpg|tif|exr|webp|hdr", nullptr,
+       +[](Params& p) -> std::string& { return p.output.format; }});
+  add({"bit-depth", ParamType::choice, cmd_lighting, "Output", "auto",
+       "sample type: auto (8 for PNG/JPEG/WebP, 16 for TIFF, float for EXR/HDR), 8, 16, "
+       "half or float",
+       unbounded_lo, unbounded_hi, "auto|8|16|half|float", nullptr,
+       +[](Params& p) -> std::string& { return p.output.bit_depth; }});
+  add({"quality", ParamType::integer, cmd_lighting, "Output", "92",
+       "JPEG and WebP quality", 1, 100, nullptr, nullptr,
+       +[](Params& p) -> std::int64_t& { return p.output.quality; }});
+
+}
+
+void add_run_params(std::vector<ParamDef>& t) {
+  auto add = [&](ParamDef d) { t.push_back(d); };
+  // ---- run -----------------------------------------------------------------------------
+  add({"backend", ParamType::choice, cmd_lighting, "Run", "auto",
+       "where the model runs: auto (GL when a context can be made, else CPU), cpu, gl",
+       unbounded_lo, unbounded_hi, "auto|cpu|gl", nullptr,
+       +[](Params& p) -> std::string& { return p.run.backend; }});
+  add({"threads", ParamType::integer, cmd_all & ~cmd_sun, "Run", "0",
+       "worker threads; 0 uses every hardware thread", 0, 1024, nullptr, nullptr,
+       +[](Params& p) -> std::int64_t& { return p.run.threads; }});
+  add({"json", ParamType::flag, cmd_all, "Run", "false",
+       "print one JSON object per result on stdout (messages stay on stderr)", unbounded_lo,
+       unbounded_hi, nullptr, nullptr, +[](Params& p) -> bool& { return p.run.json; }});
+  add({"quiet", ParamType::flag, cmd_all, "Run", "false",
+       "print nothing on stderr but errors", unbounded_lo, unbounded_hi, nullptr, nullptr,
+       +[](Params& p) -> bool& { return p.run.quiet; }});
+}
+
+// The table, assembled from its sections (each section declares its entries once).
+std::vector<ParamDef> make_table() {
+  std::vector<ParamDef> t;
+  add_segment_params(t);
+  add_relight_params(t);
+  add_run_params(t);
+  return t;
+}
+
+template <class... F> struct overloaded : F... { using F::operator()...; };
+template <class... F> overloaded(F...) -> overloaded<F...>;
+
+std::optional<double> parse_real(std::string_view text) {
+  std::string s(text);
+  if (s.empty()) return std::nullopt;
+  char* end = nullptr;
+  errno = 0;
+  const double v = std::strtod(s.c_str(), &end);
+  if (end != s.c_str() + s.size() || errno == ERANGE || !std::isfinite(v)) return std::nullopt;
+  return v;
+}
+
+std::optional<std::int64_t> parse_integer(std::string_view text) {
+  std::string s(text);
+  if (s.empty()) return std::nullopt;
+  char* end = nullptr;
+  errno = 0;
+  const long long v = std::strtoll(s.c_str(), &end, 10);
+  if (end == s.c_str() + s.size() && errno != ERANGE) return v;
+  // Accept integral values written in exponent form (1e8): convenient for pixel counts.
+  const auto d = parse_real(text);
+  if (d && std::floor(*d) == *d && std::fabs(*d) < 9e18) return static_cast<std::int64_t>(*d);
+  return std::nullopt;
+}
+
+std::string range_text(const ParamDef& def) {
+  return "[" + format_number(def.lo) + ", " + format_number(def.hi) + "]";
+}
+
+} // namespace
+
+std::vector<std::string> ParamDef::choice_list() const {
+  std::vector<std::string> out;
+  if (!choices) return out;
+  std::string item;
+  for (const char* c = choices;; ++c) {
+    if (*c == '|' || *c == 0) {
+      out.push_back(item);
+      item.clear();
+      if (*c == 0) break;
+    } else {
+      item.push_back(*c);
+    }
+  }
+  return out;
+}
+
+const std::vector<ParamDef>& param_table() {
+  static const std::vector<ParamDef> table = make_table();
+  return table;
+}
+
+const ParamDef* find_param(std::string_view name) {
+  for (const auto& d : param_table())
+    if (name == d.name) return &d;
+  return nullptr;
+}
+
+std::string format_number(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.9g", v);
+  return buf;
+}
+
+std::optional<Vec3> parse_vec3(std::string_view text) {
+  Vec3 v;
+  double* out[3] = {&v.x, &v.y, &v.z};
+  std::size_t start = 0;
+  for (int k = 0; k < 3; ++k) {
+    const std::size_t comma = text.find(',', start);
+    const bool last = k == 2;
+    if (last != (comma == std::string_view::npos)) return std::nullopt;
+    const auto part = text.substr(start, last ? std::string_view::npos : comma - start);
+    const auto d = parse_real(part);
+    if (!d) return std::nullopt;
+    *out[k] = *d;
+    start = comma + 1;
+  }
+  return v;
+}
+
+Params default_params() {
+  Params p;
+  for (const auto& def : param_table()) {
+    const bool optional = std::holds_alternative<std::optional<double>& (*)(Params&)>(def.at) ||
+                          std::holds_alternative<std::optional<Vec3>& (*)(Params&)>(def.at);
+    if (def.default_text && !optional) {
+      const Status s = set_param(p, def, def.default_text);
+      (void)s; // the table's own defaults are checked by the tests (ParamTable.DefaultsValid)
+    }
+  }
+  return p;
+}
+
+Status set_param(Params& params, const ParamDef& def, std::string_view text) {
+  const std::string opt = std::string("--") + def.name;
+  auto bad = [&](const std::string& why) {
+    return Error::usage(opt, why + " (got '" + std::string(text) + "')");
+  };
+  auto check_range = [&](double v) -> std::optional<Error> {
+    if (def.bounded() && (v < def.lo || v > def.hi))
+      return bad("must be in " + range_text(def));
+    return std::nullopt;
+  };
+
+  std::optional<Error> err;
+  std::visit(
+      overloaded{
+          [&](double& (*f)(Params&)) {
+            const auto v = parse_real(text);
+            if (!v) return void(err = bad("expects a number"));
+            if ((err = check_range(*v))) return;
+            f(params) = *v;
+          },
+          [&](std::optional<double>& (*f)(Params&)) {
+            const auto v = parse_real(text);
+            if (!v) return void(err = bad("expects a number"));
+            if ((err = check_range(*v))) return;
+            f(params) = *v;
+          },
+          [&](std::int64_t& (*f)(Params&)) {
+            const auto v = parse_integer(text);
+            if (!v) return void(err = bad("expects an integer"));
+            if ((err = check_range(static_cast<double>(*v)))) return;
+            f(params) = *v;
+          },
+          [&](Vec3& (*f)(Params&)) {
+            const auto v = parse_vec3(text);
+            if (!v) return void(err = bad("expects three numbers x,y,z"));
+            if (def.check)
+              if (const char* why = def.check(*v)) return void(err = bad(why));
+            f(params) = *v;
+          },
+          [&](std::optional<Vec3>& (*f)(Params&)) {
+            const auto v = parse_vec3(text);
+            if (!v) return void(err = bad("expects three numbers x,y,z"));
+            if (def.check)
+              if (const char* why = def.check(*v)) return void(err = bad(why));
+            f(params) = *v;
+          },
+          [&](std::string& (*f)(Params&)) {
+            if (def.type == ParamType::text) {
+              if (text.empty()) return void(err = bad("expects a value"));
+              return void(f(params) = std::string(text));
+            }
+            const auto list = def.choice_list();
+            for (const auto& c : list)
+              if (text == c) return void(f(params) = c);
+            std::string all;
+            for (const auto& c : list) all += (all.empty() ? "" : ", ") + c;
+            err = bad("must be one of " + all);
+          },
+          [&](bool& (*f)(Params&)) {
+            if (text == "true" || text == "1" || text.empty()) f(params) = true;
+            else if (text == "false" || text == "0") f(params) = false;
+            else err = bad("expects true or false");
+          },
+      },
+      def.at);
+  if (err) return *err;
+  return {};
+}
+
+std::optional<std::string> param_text(const Params& params, const ParamDef& def) {
+  Params& p = const_cast<Params&>(params); // accessors only read here
+  auto vec = [](const Vec3& v) {
+    return format_number(v.x) + "," + format_number(v.y) + "," + format_number(v.z);
+  };
+  return std::visit(
+      overloaded{
+          [&](double& (*f)(Params&)) -> std::optional<std::string> { return format_number(f(p)); },
+          [&](std::optional<double>& (*f)(Params&)) -> std::optional<std::string> {
+            if (!f(p)) return std::nullopt;
+            return format_number(*f(p));
+          },
+          [&](std::int64_t& (*f)(Params&)) -> std::optional<std::string> {
+            return std::to_string(f(p));
+          },
+          [&](Vec3& (*f)(Params&)) -> std::optional<std::string> { return vec(f(p)); },
+          [&](std::optional<Vec3>& (*f)(Params&)) -> std::optional<std::string> {
+            if (!f(p)) return std::nullopt;
+            return vec(*f(p));
+          },
+          [&](std::string& (*f)(Params&)) -> std::optional<std::string> {
+            if (f(p).empty()) return std::nullopt;
+            return f(p);
+          },
+          [&](bool& (*f)(Params&)) -> std::optional<std::string> {
+            return std::string(f(p) ? "true" : "false");
+          },
+      },
+      def.at);
+}
+
+Json param_json(const Params& params, const ParamDef& def) {
+  Params& p = const_cast<Params&>(params); // accessors only read here
+  return std::visit(
+      overloaded{
+          [&](double& (*f)(Params&)) -> Json { return f(p); },
+          [&](std::optional<double>& (*f)(Params&)) -> Json {
+            return f(p) ? Json(*f(p)) : Json();
+          },
+          [&](std::int64_t& (*f)(Params&)) -> Json { return static_cast<long long>(f(p)); },
+          [&](Vec3& (*f)(Params&)) -> Json {
+            const Vec3 v = f(p);
+            return Json::vec3(v.x, v.y, v.z);
+          },
+          [&](std::optional<Vec3>& (*f)(Params&)) -> Json {
+            if (!f(p)) return Json();
+            return Json::vec3(f(p)->x, f(p)->y, f(p)->z);
+          },
+          [&](std::string& (*f)(Params&)) -> Json {
+            return f(p).empty() ? Json() : Json(f(p));
+          },
+          [&](bool& (*f)(Params&)) -> Json { return f(p); },
+      },
+      def.at);
+}
+
+std::string help_text(const ParamDef& def) {
+  std::string h = def.help;
+  if (def.type == ParamType::choice) {
+    std::string all;
+    for (const auto& c : def.choice_list()) all += (all.empty() ? "" : "|") + c;
+    h += " {" + all + "}";
+  } else if (def.bounded() && def.type != ParamType::flag) {
+    h += " " + range_text(def);
+  }
+  if (def.default_text && def.type != ParamType::flag) h += std::string(" (default ") + def.default_text + ")";
+  return h;
+}
+
+Json params_json(const Params& params, unsigned command) {
+  Json obj = Json::object();
+  for (const auto& def : param_table()) {
+    if (!(def.commands & command) || def.type == ParamType::flag) continue;
+    Json v = param_json(params, def);
+    if (v.type() == Json::Type::null) continue;
+    obj.set(def.name, std::move(v));
+  }
+  return obj;
+}
+
+} // namespace vitrail

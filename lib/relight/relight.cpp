@@ -1,0 +1,157 @@
+#include "relight/relight.hpp"
+
+#include "backend/backend.hpp"
+#include "core/atomic_file.hpp"
+#include "core/parallel.hpp"
+#include "core/version.hpp"
+#include "params/param_table.hpp"
+
+#include <algorithm>
+#include <chrono>
+
+namespace vitrail {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double ms_since(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+// Mean and peak of the linear radiance: cheap statistics for --json.
+Json radiance_stats(const LinearRGB& img) {
+  double sum[3] = {0, 0, 0};
+  float peak = 0;
+  for (int c = 0; c < 3; ++c) {
+    const float* p = img.plane(c);
+    double s = 0;
+    for (std::size_t i = 0; i < img.pixels(); ++i) {
+      s += p[i];
+      peak = std::max(peak, p[i]);
+    }
+    sum[c] = s / static_cast<double>(std::max<std::size_t>(1, img.pixels()));
+  }
+  Json j = Json::object();
+  j.set("mean_radiance", Json::vec3(sum[0], sum[1], sum[2]));
+  j.set("max_radiance", static_cast<double>(peak));
+  return j;
+}
+
+} // namespace
+
+MapSettings resolve_map_settings(const Params& params, const MapSource& map) {
+  MapSettings s;
+  s.ref_thickness_mm = params.model.ref_thickness_mm.value_or(map.ref_thickness_mm.value_or(3.0));
+  s.window_width_m = params.map.window_width_m.value_or(map.window_width_m.value_or(1.0));
+  return s;
+}
+
+MapReadOptions map_read_options(const Params& params) {
+  MapReadOptions o;
+  o.lead_threshold = params.map.lead_threshold;
+  o.max_pixels = params.map.max_pixels;
+  o.threads = static_cast<int>(params.run.threads);
+  return o;
+}
+
+Result<WriteOptions> output_options(const Params& params, const std::string& out_path) {
+  auto format = resolve_output_format(out_path, params.output.format, params.output.bit_depth);
+  if (!format) return format.error();
+  if (out_path != "-") VT_TRY(check_destination(out_path));
+  WriteOptions w;
+  w.format = *format;
+  w.encode.exposure_ev = params.output.exposure;
+  w.encode.tonemap = tonemap_from_name(params.output.tonemap);
+  w.encode.threads = static_cast<int>(params.run.threads);
+  w.quality = static_cast<int>(params.output.quality);
+  return w;
+}
+
+Attributes output_metadata(const std::string& command, const std::string& backend,
+                           const Params& params, unsigned command_bit, const Json& frame,
+                           const std::string& input) {
+  const std::string p = params_json(params, command_bit).dump();
+  Attributes a;
+  a.emplace_back("Software", std::string("vitrail ") + version);
+  a.emplace_back("ImageDescription", "vitrail " + command + " " + p);
+  a.emplace_back("vitrail:version", version);
+  a.emplace_back("vitrail:command", command);
+  a.emplace_back("vitrail:backend", backend);
+  a.emplace_back("vitrail:params", p);
+  a.emplace_back("vitrail:frame", frame.dump());
+  a.emplace_back("vitrail:input", input);
+  return a;
+}
+
+Result<Json> relight_map(const MapSource& map, const std::string& input_name,
+                         const std::string& out_path, const Params& params, const Log& log,
+                         const std::string& command, unsigned command_bit, Json timings) {
+  auto wopt = output_options(params, out_path);
+  if (!wopt) return wopt.error();
+  const int threads = static_cast<int>(params.run.threads);
+
+  const MapSettings settings = resolve_map_settings(params, map);
+  FrameGeometry geom{map.width(), map.height(), settings.window_width_m,
+                     settings.window_width_m * map.height() / map.width()};
+  auto frame = make_frame(params, geom);
+  if (!frame) return frame.error();
+
+  auto t0 = Clock::now();
+  const PreparedMap prepared = prepare_map(map, settings.ref_thickness_mm, settings.window_width_m, threads);
+  timings.set("prepare_ms", ms_since(t0));
+
+  auto choice = select_backend(params.run.backend, threads);
+  if (!choice) return choice.error();
+  Backend& backend = *choice->backend;
+  if (!choice->note.empty()) log.note(choice->note);
+  log.note("relighting " + std::to_string(map.width()) + "x" + std::to_string(map.height()) +
+           " on " + backend.description());
+
+  t0 = Clock::now();
+  VT_TRY(backend.load(prepared));
+  timings.set("load_ms", ms_since(t0));
+  t0 = Clock::now();
+  LinearRGB image;
+  VT_TRY(backend.render(*frame, image));
+  timings.set("render_ms", ms_since(t0));
+
+  Json frame_info = frame_json(*frame);
+  frame_info.set("ref_thickness_mm", settings.ref_thickness_mm);
+  WriteOptions w = *wopt;
+  w.metadata = output_metadata(command, backend.name(), params, command_bit, frame_info, input_name);
+  t0 = Clock::now();
+  VT_TRY(write_output(image, out_path, w));
+  timings.set("write_ms", ms_since(t0));
+
+  Json j = Json::object();
+  j.set("command", command);
+  j.set("input", input_name);
+  j.set("output", out_path);
+  j.set("width", map.width());
+  j.set("height", map.height());
+  j.set("backend", backend.name());
+  if (!choice->note.empty()) j.set("backend_note", choice->note);
+  j.set("format", w.format.name);
+  j.set("bit_depth", sample_type_name(w.format.sample));
+  j.set("frame", frame_info);
+  j.set("params", params_json(params, command_bit));
+  j.set("timings", timings);
+  j.set("stats", radiance_stats(image));
+  return j;
+}
+
+Result<Json> relight_file(const std::string& map_path, const std::string& out_path,
+                          const Params& params, const Log& log) {
+  // Fail on the output before spending time on the input.
+  auto wopt = output_options(params, out_path);
+  if (!wopt) return wopt.error();
+  const auto t0 = Clock::now();
+  auto map = read_map_source(map_path, map_read_options(params));
+  if (!map) return map.error();
+  for (const auto& w : map->warnings) log.warn(map_path + ": " + w);
+  Json timings = Json::object();
+  timings.set("read_ms", ms_since(t0));
+  return relight_map(*map, map_path, out_path, params, log, "relight", cmd_relight,
+                     std::move(timings));
+}
+
+} // namespace vitrail

@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# Installs what vitrail needs from Debian's packages (only what is missing; quiet when all is
+# there) and builds it in ./build (Release).  Idempotent: run it as often as you like.
+#   scripts/setup.sh            install + configure + build
+#   BUILD_DIR=out scripts/setup.sh
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+packages=(cmake g++ make pkg-config
+  libopencv-dev libopencv-contrib-dev libopenimageio-dev openimageio-tools
+  libcli11-dev libosmesa6-dev libgtest-dev libbenchmark-dev)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  echo "setup: installing ${missing[*]}" >&2
+  sudo_cmd=()
+  [ "$(id -u)" -eq 0 ] || sudo_cmd=(sudo)
+  export DEBIAN_FRONTEND=noninteractive
+  "${sudo_cmd[@]}" apt-get update -qq >/dev/null
+  "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+fi
+
+build_dir=${BUILD_DIR:-build}
+if [ ! -f "$build_dir/CMakeCache.txt" ]; then
+  cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release >/dev/null
+fi
+# Quiet on success; the whole log on failure.
+if ! cmake --build "$build_dir" -j"$(nproc)" >"$build_dir/build.log" 2>&1; then
+  cat "$build_dir/build.log" >&2
+  echo "setup: build failed (log: $build_dir/build.log)" >&2
+  exit 1
+fi
+grep -E 'warning:' "$build_dir/build.log" >&2 || true

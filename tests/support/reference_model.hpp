@@ -1,0 +1,28 @@
+// An independent evaluation of design.md sections 2-3, written from the contract's text in
+// double precision with the tangent/sine form of Fresnel: the tests' yardstick for the
+// shared model (which is float, in cosine form, with polynomial exp2/log2).
+#pragma once
+
+#include "mapsource/map_source.hpp"
+
+#include <array>
+
+namespace vitrail::test {
+
+struct RefScene {
+  bool point_light = false;
+  std::array<double, 3> light{0.3, 0.45, -1}; // direction (any length) or position (m)
+  bool perspective = true;
+  std::array<double, 3> eye{0, 0, 1.5};       // position (m) or direction (any length)
+  double intensity = 1;
+  std::array<double, 3> light_color{1, 1, 1};
+  double eta = 1.5, n = 20, ref_thickness = 3, window_width = 1;
+};
+
+// F(theta1) from eq. 3-5 in the tangent/sine form, with its limits at 0 and 90 degrees.
+double reference_fresnel(double theta1_rad, double eta);
+
+// C_final at pixel (i, j) of the map, linear.
+std::array<double, 3> reference_pixel(const MapSource& map, int i, int j, const RefScene& s);
+
+} // namespace vitrail::test

@@ -1,0 +1,66 @@
+// Helpers shared by the tests: temporary folders, running the vitrail executable, reading
+// images back, and OIIO idiff-style image comparison.
+#pragma once
+
+#include "core/planes.hpp"
+#include "mapsource/map_source.hpp"
+
+#include <string>
+#include <vector>
+
+namespace vitrail::test {
+
+// A fresh folder under the system temp dir, removed with its contents on destruction.
+class TempDir {
+public:
+  TempDir();
+  ~TempDir();
+  const std::string& path() const { return path_; }
+  std::string file(const std::string& name) const { return path_ + "/" + name; }
+  // Names of the entries in the folder (to check nothing, not even a temp file, was left).
+  std::vector<std::string> entries() const;
+
+private:
+  std::string path_;
+};
+
+struct RunResult {
+  int exit_code = -1; // -1: killed by a signal
+  int signal = 0;
+  std::string out, err;
+  std::vector<std::string> err_lines() const;
+};
+
+// Runs the vitrail executable with `args` (no shell), capturing stdout and stderr.
+RunResult run_vitrail(const std::vector<std::string>& args, const std::string& stdin_data = "");
+
+bool file_exists(const std::string& path);
+std::string read_file(const std::string& path);
+void write_file(const std::string& path, const std::string& bytes);
+std::string data_path(const std::string& name); // <source>/data/<name>
+
+// An image read back as float, interleaved, with its channel count.
+struct Image {
+  int width = 0, height = 0, channels = 0;
+  std::vector<float> px;
+  float at(int x, int y, int c) const { return px[(static_cast<std::size_t>(y) * width + x) * channels + c]; }
+};
+Image read_image(const std::string& path);
+std::string read_attribute(const std::string& path, const std::string& name);
+
+// idiff-style comparison: fails when any value differs by more than hard_fail, or when more
+// than fail_percent % of the values differ by more than fail_threshold.
+struct CompareResult {
+  bool pass = false;
+  double max_error = 0;
+  double percent_over = 0;
+  std::string summary;
+};
+CompareResult compare(const std::vector<float>& a, const std::vector<float>& b, double fail_threshold,
+                      double fail_percent, double hard_fail, bool relative = false);
+
+// A random but valid map source: every channel set, partial coverage on some pixels,
+// tilted normals, varied thickness.
+MapSource random_map(int width, int height, unsigned seed);
+
+} // namespace vitrail::test
