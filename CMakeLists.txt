@@ -24,7 +24,7 @@ target_compile_options(vitrail_warnings INTERFACE -Wall -Wextra -Wpedantic -Wsha
 # only (no OpenMP runtime: threads are ours).  No -ffast-math: NaN checks and IEEE
 # semantics stay intact, results stay reproducible.
 add_library(vitrail_simd INTERFACE)
-target_compile_options(vitrail_simd INTERFACE -fno-math-errno -fopenmp-simd -fno-trapping-math)
+target_compile_options(vitrail_simd INTERFACE -fno-math-errno -fopenmp-simd -fno-trapping-math -ffp-contract=fast -mprefer-vector-width=512)
 if(VITRAIL_NATIVE)
   include(CheckCXXCompilerFlag)
   check_cxx_compiler_flag(-march=native VITRAIL_HAS_MARCH_NATIVE)

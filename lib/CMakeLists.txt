@@ -5,6 +5,7 @@ add_library(vitrail_lib STATIC
   core/json.cpp
   core/parallel.cpp
   core/atomic_file.cpp
+  core/quiet_stderr.cpp
   params/param_table.cpp
   params/segment_params.cpp
   mapsource/read_map.cpp

@@ -7,14 +7,14 @@ include(GoogleTest)
 add_executable(vitrail_unit_tests
   unit/fresnel_test.cpp
   unit/model_test.cpp
-#  unit/param_table_test.cpp
-#  unit/encode_test.cpp
-#  unit/map_source_test.cpp
+  unit/param_table_test.cpp
+  unit/encode_test.cpp
+  unit/map_source_test.cpp
   support/reference_model.cpp
   support/test_support.cpp
 )
-add_executable(vitrail_cli_tests EXCLUDE_FROM_ALL
-#  cli/relight_cli_test.cpp
+add_executable(vitrail_cli_tests
+  cli/relight_cli_test.cpp
   support/reference_model.cpp
   support/test_support.cpp
 )

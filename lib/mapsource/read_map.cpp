@@ -1,6 +1,7 @@
 #include "mapsource/map_source.hpp"
 
 #include "core/parallel.hpp"
+#include "core/quiet_stderr.hpp"
 #include "core/srgb.hpp"
 
 #include <OpenImageIO/imageio.h>
@@ -58,9 +59,13 @@ std::string pixel_text(std::size_t i, int width) {
          std::to_string(i / static_cast<std::size_t>(width)) + ")";
 }
 
-} // namespace
+// The file's header and its samples as float, interleaved.
+struct DecodedFile {
+  OIIO::ImageSpec spec;
+  std::vector<float> samples;
+};
 
-Result<MapSource> read_map_source(const std::string& path, const MapReadOptions& options) {
+Result<DecodedFile> decode_file(const std::string& path, const MapReadOptions& options) {
   struct stat st {};
   if (::stat(path.c_str(), &st) != 0) return Error::input(path, "no such file");
   if (S_ISDIR(st.st_mode)) return Error::input(path, "is a folder, not an image");
@@ -69,13 +74,16 @@ Result<MapSource> read_map_source(const std::string& path, const MapReadOptions&
   // Keep alpha as stored: coverage is not premultiplied colour (see shared/notes.md).
   OIIO::ImageSpec config;
   config.attribute("oiio:UnassociatedAlpha", 1);
+  QuietStderr quiet; // libpng and friends report through OIIO's geterror() instead
   auto in = OIIO::ImageInput::open(path, &config);
   if (!in) {
     std::string why = OIIO::geterror();
     if (why.empty()) why = "not an image that can be read";
     return Error::input(path, "cannot read: " + why);
   }
-  const OIIO::ImageSpec spec = in->spec();
+  DecodedFile decoded;
+  decoded.spec = in->spec();
+  const OIIO::ImageSpec& spec = decoded.spec;
   const std::int64_t pixels = static_cast<std::int64_t>(spec.width) * spec.height;
   if (spec.width <= 0 || spec.height <= 0 || spec.depth > 1)
     return Error::input(path, "has no 2-D image in it");
@@ -87,8 +95,8 @@ Result<MapSource> read_map_source(const std::string& path, const MapReadOptions&
   if (spec.nchannels < 1 || spec.nchannels > 64)
     return Error::input(path, "has " + std::to_string(spec.nchannels) + " channels");
 
-  const int W = spec.width, H = spec.height, nch = spec.nchannels;
-  std::vector<float> raw;
+  const int nch = spec.nchannels;
+  std::vector<float>& raw = decoded.samples;
   try {
     raw.resize(static_cast<std::size_t>(pixels) * nch);
   } catch (const std::bad_alloc&) {
@@ -102,6 +110,18 @@ Result<MapSource> read_map_source(const std::string& path, const MapReadOptions&
     return Error::input(path, "cannot decode: " + why);
   }
   in->close();
+  return decoded;
+}
+
+} // namespace
+
+Result<MapSource> read_map_source(const std::string& path, const MapReadOptions& options) {
+  auto file = decode_file(path, options);
+  if (!file) return file.error();
+  const OIIO::ImageSpec& spec = file->spec;
+  const std::vector<float>& raw = file->samples;
+  const int W = spec.width, H = spec.height, nch = spec.nchannels;
+  const std::int64_t pixels = static_cast<std::int64_t>(W) * H;
 
   // Which stored channel feeds which map channel.
   int src[map_channel_count];
@@ -152,7 +172,6 @@ Result<MapSource> read_map_source(const std::string& path, const MapReadOptions&
   }
 
   // De-interleave, decode, check.  The first problem found (lowest pixel) is reported.
-  const std::size_t n = static_cast<std::size_t>(pixels);
   struct Problem {
     std::size_t pixel = SIZE_MAX;
     std::string what;
@@ -225,7 +244,6 @@ Result<MapSource> read_map_source(const std::string& path, const MapReadOptions&
   if (total_clamped)
     map.warnings.push_back(std::to_string(total_clamped) +
                            " colour values outside [0,1] were clamped (glass cannot amplify light)");
-  (void)n;
   return map;
 }
 

@@ -29,6 +29,7 @@ Status write_map_source(const MapSource& map, const std::string& path, double re
   spec.attribute("vitrail:window_width_m", static_cast<float>(window_width_m));
   for (const auto& [k, v] : map.attributes) spec.attribute(k, v);
   for (const auto& [k, v] : extra) spec.attribute(k, v);
+  spec.attribute("DateTime", ""); // no time stamp: same map, same bytes
 
   // Interleave once; the EXR writer converts each channel to its stored type.
   std::vector<float> buf(map.planes.pixels() * map_channel_count);

@@ -35,6 +35,9 @@ OIIO::ImageSpec make_spec(const EncodedImage& img, const WriteOptions& o) {
   if (!o.format.is_float()) spec.attribute("oiio:ColorSpace", "sRGB");
   else spec.attribute("oiio:ColorSpace", "Linear");
   for (const auto& [k, v] : o.metadata) spec.attribute(k, v);
+  // The EXR writer stamps the current time unless DateTime is set; an empty value leaves it
+  // out, so the same inputs give byte-identical files.
+  spec.attribute("DateTime", "");
   return spec;
 }
 

@@ -128,6 +128,7 @@ void add_run_params(std::vector<ParamDef>& t) {
   add({"threads", ParamType::integer, cmd_all & ~cmd_sun, "Run", "0",
        "worker threads; 0 uses every hardware thread", 0, 1024, nullptr, nullptr,
        +[](Params& p) -> std::int64_t& { return p.run.threads; }});
+  t.back().recorded = false;
   add({"json", ParamType::flag, cmd_all, "Run", "false",
        "print one JSON object per result on stdout (messages stay on stderr)", unbounded_lo,
        unbounded_hi, nullptr, nullptr, +[](Params& p) -> bool& { return p.run.json; }});
@@ -381,7 +382,7 @@ std::string help_text(const ParamDef& def) {
 Json params_json(const Params& params, unsigned command) {
   Json obj = Json::object();
   for (const auto& def : param_table()) {
-    if (!(def.commands & command) || def.type == ParamType::flag) continue;
+    if (!(def.commands & command) || def.type == ParamType::flag || !def.recorded) continue;
     Json v = param_json(params, def);
     if (v.type() == Json::Type::null) continue;
     obj.set(def.name, std::move(v));

@@ -52,6 +52,9 @@ struct ParamDef {
   const char* choices = nullptr; // choice: '|'-separated
   VecCheck check = nullptr;  // vec3: extra check (non-zero, in the room, ...)
   Accessor at = static_cast<bool& (*)(Params&)>(nullptr);
+  // false for parameters that cannot change an output (--threads): left out of metadata,
+  // so that outputs are byte-identical whatever their value.
+  bool recorded = true;
 
   bool bounded() const { return lo <= hi; }
   std::vector<std::string> choice_list() const;
@@ -80,7 +83,8 @@ Json param_json(const Params& params, const ParamDef& def);
 std::string help_text(const ParamDef& def);
 
 // The parameters of a command as a JSON object (for --json and metadata), unset optionals
-// omitted, flags that only steer the program (--json, --quiet) left out.
+// omitted, flags that only steer the program (--json, --quiet) and parameters that cannot
+// change the output (--threads) left out.
 Json params_json(const Params& params, unsigned command);
 
 // Parses 'x,y,z'.

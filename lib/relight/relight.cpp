@@ -70,9 +70,19 @@ Attributes output_metadata(const std::string& command, const std::string& backen
                            const Params& params, unsigned command_bit, const Json& frame,
                            const std::string& input) {
   const std::string p = params_json(params, command_bit).dump();
+  // The description holds everything in one JSON string, for formats (TIFF, JPEG) that keep
+  // a description but no custom attributes.
+  Json description = Json::object();
+  description.set("software", "vitrail");
+  description.set("version", version);
+  description.set("command", command);
+  description.set("backend", backend);
+  description.set("input", input);
+  description.set("params", params_json(params, command_bit));
+  description.set("frame", frame);
   Attributes a;
   a.emplace_back("Software", std::string("vitrail ") + version);
-  a.emplace_back("ImageDescription", "vitrail " + command + " " + p);
+  a.emplace_back("ImageDescription", description.dump());
   a.emplace_back("vitrail:version", version);
   a.emplace_back("vitrail:command", command);
   a.emplace_back("vitrail:backend", backend);
@@ -99,7 +109,7 @@ Result<Json> relight_map(const MapSource& map, const std::string& input_name,
   const PreparedMap prepared = prepare_map(map, settings.ref_thickness_mm, settings.window_width_m, threads);
   timings.set("prepare_ms", ms_since(t0));
 
-  auto choice = select_backend(params.run.backend, threads);
+  auto choice = select_backend(params.run.backend, threads, log);
   if (!choice) return choice.error();
   Backend& backend = *choice->backend;
   if (!choice->note.empty()) log.note(choice->note);

@@ -1,0 +1,120 @@
+// Relight throughput of the paper model on the CPU back end at 1920x1080 and 3840x2160, and
+// in the same run the memory-bandwidth floor: a pass over the same 9 prepared planes that
+// reads every byte the kernel reads and writes every byte it writes, with no arithmetic.
+//   build/tests/bench/relight_bench [--benchmark_repetitions=5]
+#include "bench_ratio_reporter.hpp"
+
+#include "backend/backend.hpp"
+#include "core/parallel.hpp"
+#include "params/param_table.hpp"
+#include "relight/frame.hpp"
+#include "relight/prepared_map.hpp"
+
+#include <benchmark/benchmark.h>
+
+#include <cstdio>
+#include <memory>
+#include <cmath>
+#include <map>
+#include <random>
+
+namespace {
+
+using namespace vitrail;
+
+// A window-like map: tiles of constant glass with lead between, rippled normals.
+const PreparedMap& prepared(int W, int H) {
+  static std::map<std::pair<int, int>, std::unique_ptr<PreparedMap>> cache;
+  auto& slot = cache[{W, H}];
+  if (!slot) {
+    MapSource m = make_blank_map(W, H);
+    std::mt19937 rng(1);
+    std::uniform_real_distribution<float> u(0.05f, 0.95f);
+    std::vector<float> tile_colour(3 * 4096);
+    for (auto& c : tile_colour) c = u(rng);
+    for (int y = 0; y < H; ++y)
+      for (int x = 0; x < W; ++x) {
+        const int t = (x / 64) + (y / 64) * 64;
+        const bool lead = x % 64 < 3 || y % 64 < 3;
+        for (int c = 0; c < 3; ++c) m.planes.at(ch_r + c, x, y) = tile_colour[(t % 4096) * 3 + c];
+        m.planes.at(ch_a, x, y) = lead ? 0.0f : 1.0f;
+        m.planes.at(ch_thickness, x, y) = 2.5f + 0.5f * static_cast<float>((t * 7) % 5) / 5.0f;
+        const float nx = 0.05f * std::sin(static_cast<float>(x) * 0.1f), ny = 0.05f * std::cos(static_cast<float>(y) * 0.13f);
+        const float n = std::sqrt(nx * nx + ny * ny + 1);
+        m.planes.at(ch_nx, x, y) = nx / n;
+        m.planes.at(ch_ny, x, y) = ny / n;
+        m.planes.at(ch_nz, x, y) = 1 / n;
+      }
+    slot = std::make_unique<PreparedMap>(prepare_map(m, 3.0, 1.0, 0));
+  }
+  return *slot;
+}
+
+FrameConstants frame_for(const PreparedMap& pm) {
+  Params p = default_params();
+  FrameGeometry g{pm.width(), pm.height(), pm.window_width_m, pm.window_height_m};
+  return *make_frame(p, g);
+}
+
+void BM_RelightPaperCpu(benchmark::State& state) {
+  const int W = static_cast<int>(state.range(0)), H = static_cast<int>(state.range(1));
+  const PreparedMap& pm = prepared(W, H);
+  auto backend = make_cpu_backend(0);
+  (void)backend->load(pm);
+  const FrameConstants f = frame_for(pm);
+  LinearRGB out(W, H, 3);
+  for (auto _ : state) {
+    (void)backend->render(f, out);
+    benchmark::DoNotOptimize(out.plane(0));
+    benchmark::ClobberMemory();
+  }
+  state.counters["Mpix/s"] = benchmark::Counter(static_cast<double>(W) * H * static_cast<double>(state.iterations()) / 1e6,
+                                                benchmark::Counter::kIsRate);
+}
+
+// The floor: same bytes in (9 planes) and out (3 planes), same threads and row blocks.
+void BM_BandwidthFloor(benchmark::State& state) {
+  const int W = static_cast<int>(state.range(0)), H = static_cast<int>(state.range(1));
+  const PreparedMap& pm = prepared(W, H);
+  LinearRGB out(W, H, 3);
+  for (auto _ : state) {
+    parallel_rows(H, 0, [&](int y0, int y1) {
+      for (int y = y0; y < y1; ++y) {
+        const float* in[prepared_channel_count];
+        for (int c = 0; c < prepared_channel_count; ++c) in[c] = pm.planes.row(c, y);
+        float* o0 = out.row(0, y);
+        float* o1 = out.row(1, y);
+        float* o2 = out.row(2, y);
+        for (int x = 0; x < W; ++x) {
+          o0[x] = in[0][x] + in[3][x] + in[6][x];
+          o1[x] = in[1][x] + in[4][x] + in[7][x];
+          o2[x] = in[2][x] + in[5][x] + in[8][x];
+        }
+      }
+    });
+    benchmark::DoNotOptimize(out.plane(0));
+    benchmark::ClobberMemory();
+  }
+  state.counters["Mpix/s"] = benchmark::Counter(static_cast<double>(W) * H * static_cast<double>(state.iterations()) / 1e6,
+                                                benchmark::Counter::kIsRate);
+}
+
+BENCHMARK(BM_RelightPaperCpu)->Args({1920, 1080})->Args({3840, 2160})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_BandwidthFloor)->Args({1920, 1080})->Args({3840, 2160})->Unit(benchmark::kMillisecond)->UseRealTime();
+
+} // namespace
+
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  vitrail::bench::RatioReporter reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  std::printf("\nrelight vs bandwidth floor (target <= 3x):\n");
+  for (const char* size : {"1920/1080", "3840/2160"})
+    reporter.print_ratio(std::string("  ") + size, std::string("BM_RelightPaperCpu/") + size,
+                         std::string("BM_BandwidthFloor/") + size);
+  const double t4k = reporter.seconds("BM_RelightPaperCpu/3840/2160");
+  if (t4k > 0) std::printf("paper model at 3840x2160: %.0f Mpixel/s (target >= 300)\n", 3840.0 * 2160.0 / t4k / 1e6);
+  benchmark::Shutdown();
+  return 0;
+}

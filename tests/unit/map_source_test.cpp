@@ -1,0 +1,205 @@
+// Reading map sources exactly as design.md section 1 says: the canonical EXR by channel
+// name, painted maps (sRGB 8/16-bit, linear float, alpha as coverage, not premultiplied),
+// header attributes, --lead-threshold, and every malformed input refused with its reason.
+#include "core/srgb.hpp"
+#include "mapsource/map_source.hpp"
+#include "support/test_support.hpp"
+
+#include <OpenImageIO/imageio.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace vitrail {
+namespace {
+
+namespace OIIO = OIIO_NAMESPACE;
+
+// Writes an image with OIIO, raw values (alpha unassociated).
+void write_raw(const std::string& path, int W, int H, const std::vector<std::string>& channels,
+               OIIO::TypeDesc type, const std::vector<float>& px,
+               const std::vector<std::pair<std::string, float>>& attrs = {}) {
+  OIIO::ImageSpec spec(W, H, static_cast<int>(channels.size()), type);
+  spec.channelnames.assign(channels.begin(), channels.end());
+  for (int c = 0; c < spec.nchannels; ++c)
+    if (channels[c] == "A") spec.alpha_channel = c;
+  spec.attribute("oiio:UnassociatedAlpha", 1);
+  for (const auto& [k, v] : attrs) spec.attribute(k, v);
+  auto out = OIIO::ImageOutput::create(path);
+  ASSERT_TRUE(out);
+  ASSERT_TRUE(out->open(path, spec));
+  ASSERT_TRUE(out->write_image(OIIO::TypeFloat, px.data()));
+  ASSERT_TRUE(out->close());
+}
+
+Result<MapSource> read(const std::string& path, std::optional<double> lead = std::nullopt) {
+  MapReadOptions o;
+  o.lead_threshold = lead;
+  o.threads = 2;
+  return read_map_source(path, o);
+}
+
+TEST(MapSource, CanonicalExrRoundTrips) {
+  test::TempDir dir;
+  MapSource m = test::random_map(37, 23, 11);
+  const std::string path = dir.file("map.exr");
+  ASSERT_TRUE(write_map_source(m, path, 4.5, 2.0, {{"vitrail:seed", "42"}}).ok());
+  auto back = read(path);
+  ASSERT_TRUE(back.ok()) << back.error().what();
+  EXPECT_TRUE(back->has_thickness && back->has_normals && back->has_tiles);
+  EXPECT_DOUBLE_EQ(*back->ref_thickness_mm, 4.5);
+  EXPECT_DOUBLE_EQ(*back->window_width_m, 2.0);
+  bool seed_kept = false;
+  for (const auto& [k, v] : back->attributes) seed_kept |= (k == "vitrail:seed" && v == "42");
+  EXPECT_TRUE(seed_kept);
+  for (int c = 0; c < map_channel_count; ++c)
+    for (std::size_t i = 0; i < m.planes.pixels(); ++i) {
+      const float want = m.planes.plane(c)[i], got = back->planes.plane(c)[i];
+      // half for colour, coverage and normals (normals renormalised on reading)
+      const float tol = (c == ch_thickness || c == ch_tile) ? 0.0f : 2e-3f;
+      ASSERT_NEAR(got, want, tol) << map_channel_names[c] << " pixel " << i;
+    }
+}
+
+TEST(MapSource, AbsentChannelsTakeTheirDefaults) {
+  test::TempDir dir;
+  const std::string path = dir.file("rgb.exr");
+  write_raw(path, 2, 1, {"R", "G", "B"}, OIIO::TypeFloat, {0.5f, 0.25f, 0.125f, 1, 1, 1},
+            {{"vitrail:ref_thickness_mm", 2.0f}});
+  auto m = read(path);
+  ASSERT_TRUE(m.ok()) << m.error().what();
+  EXPECT_FLOAT_EQ(m->planes.at(ch_r, 0, 0), 0.5f) << "float files are linear";
+  EXPECT_FLOAT_EQ(m->planes.at(ch_a, 0, 0), 1.0f);
+  EXPECT_FLOAT_EQ(m->planes.at(ch_thickness, 0, 0), 2.0f) << "thickness defaults to d_ref";
+  EXPECT_FLOAT_EQ(m->planes.at(ch_nz, 1, 0), 1.0f);
+  EXPECT_FALSE(m->has_tiles);
+}
+
+TEST(MapSource, PaintedPngIsSrgbDecodedWithUnassociatedAlpha) {
+  test::TempDir dir;
+  const std::string path = dir.file("painted.png");
+  const float v = 200.0f / 255.0f, a = 128.0f / 255.0f;
+  write_raw(path, 1, 1, {"R", "G", "B", "A"}, OIIO::TypeUInt8, {v, v, v, a});
+  auto m = read(path);
+  ASSERT_TRUE(m.ok()) << m.error().what();
+  EXPECT_NEAR(m->planes.at(ch_r, 0, 0), srgb_to_linear(v), 1e-6) << "colour is not premultiplied";
+  EXPECT_NEAR(m->planes.at(ch_a, 0, 0), a, 1e-6);
+}
+
+TEST(MapSource, SixteenBitAndGreyMaps) {
+  test::TempDir dir;
+  const std::string p16 = dir.file("sixteen.png");
+  const float v = 40000.0f / 65535.0f;
+  write_raw(p16, 1, 1, {"R", "G", "B"}, OIIO::TypeUInt16, {v, v, v});
+  auto m16 = read(p16);
+  ASSERT_TRUE(m16.ok());
+  EXPECT_NEAR(m16->planes.at(ch_g, 0, 0), srgb_to_linear(v), 1e-6);
+
+  const std::string grey = dir.file("grey.png");
+  write_raw(grey, 2, 1, {"Y"}, OIIO::TypeUInt8, {0.0f, 1.0f});
+  auto mg = read(grey);
+  ASSERT_TRUE(mg.ok()) << mg.error().what();
+  EXPECT_FLOAT_EQ(mg->planes.at(ch_b, 1, 0), 1.0f);
+  EXPECT_FLOAT_EQ(mg->planes.at(ch_r, 1, 0), mg->planes.at(ch_g, 1, 0));
+
+  const std::string grey_alpha = dir.file("grey_alpha.png");
+  write_raw(grey_alpha, 1, 1, {"Y", "A"}, OIIO::TypeUInt8, {1.0f, 0.0f});
+  auto mga = read(grey_alpha);
+  ASSERT_TRUE(mga.ok()) << mga.error().what();
+  EXPECT_FLOAT_EQ(mga->planes.at(ch_a, 0, 0), 0.0f) << "second channel of a grey map is coverage";
+}
+
+TEST(MapSource, LeadThresholdMakesDarkPixelsLead) {
+  test::TempDir dir;
+  const std::string path = dir.file("lines.png");
+  write_raw(path, 3, 1, {"R", "G", "B"}, OIIO::TypeUInt8,
+            {0.02f, 0.01f, 0.0f, 0.2f, 0.05f, 0.05f, 0.9f, 0.8f, 0.1f});
+  auto m = read(path, 0.1);
+  ASSERT_TRUE(m.ok());
+  EXPECT_EQ(m->planes.at(ch_a, 0, 0), 0.0f);
+  EXPECT_EQ(m->planes.at(ch_a, 1, 0), 1.0f) << "max(R,G,B) = 0.2 > 0.1";
+  EXPECT_EQ(m->planes.at(ch_a, 2, 0), 1.0f);
+}
+
+TEST(MapSource, OutOfRangeFloatColoursAreClampedWithAWarning) {
+  test::TempDir dir;
+  const std::string path = dir.file("hot.exr");
+  write_raw(path, 1, 1, {"R", "G", "B"}, OIIO::TypeFloat, {3.0f, -0.5f, 0.5f});
+  auto m = read(path);
+  ASSERT_TRUE(m.ok());
+  EXPECT_EQ(m->planes.at(ch_r, 0, 0), 1.0f);
+  EXPECT_EQ(m->planes.at(ch_g, 0, 0), 0.0f);
+  ASSERT_EQ(m->warnings.size(), 1u);
+}
+
+TEST(MapSource, NonUnitNormalsAreNormalised) {
+  test::TempDir dir;
+  const std::string path = dir.file("n.exr");
+  write_raw(path, 1, 1, {"R", "G", "B", "N.x", "N.y", "N.z"}, OIIO::TypeFloat, {1, 1, 1, 0.0f, 3.0f, 4.0f});
+  auto m = read(path);
+  ASSERT_TRUE(m.ok()) << m.error().what();
+  EXPECT_FLOAT_EQ(m->planes.at(ch_ny, 0, 0), 0.6f);
+  EXPECT_FLOAT_EQ(m->planes.at(ch_nz, 0, 0), 0.8f);
+}
+
+struct BadCase {
+  const char* name;
+  std::vector<std::string> channels;
+  std::vector<float> px;
+  const char* expect; // in the message
+};
+
+TEST(MapSource, MalformedContentIsRefusedWithChannelAndPixel) {
+  const BadCase cases[] = {
+      {"nan.exr", {"R", "G", "B"}, {1, 1, 1, 1, NAN, 1}, "NaN in channel 'G' at pixel (1, 0)"},
+      {"inf.exr", {"R", "G", "B", "A"}, {1, 1, 1, INFINITY, 1, 1, 1, 1}, "Inf in channel 'A' at pixel (0, 0)"},
+      {"thick.exr", {"R", "G", "B", "thickness"}, {1, 1, 1, 3, 1, 1, 1, -1}, "thickness"},
+      {"absurd.exr", {"R", "G", "B", "thickness"}, {1, 1, 1, 1e6f, 1, 1, 1, 1}, "outside [0, 1000]"},
+      {"zero_n.exr", {"R", "G", "B", "N.x", "N.y", "N.z"}, {1, 1, 1, 0, 0, 0, 1, 1, 1, 0, 0, 1}, "zero normal at pixel (0, 0)"},
+      {"back_n.exr", {"R", "G", "B", "N.x", "N.y", "N.z"}, {1, 1, 1, 0, 0, -1, 1, 1, 1, 0, 0, 1}, "out of the room"},
+      {"some_n.exr", {"R", "G", "B", "N.x"}, {1, 1, 1, 0, 1, 1, 1, 0}, "only some of the channels"},
+  };
+  test::TempDir dir;
+  for (const auto& c : cases) {
+    const std::string path = dir.file(c.name);
+    const int W = static_cast<int>(c.px.size() / c.channels.size());
+    write_raw(path, W, 1, c.channels, OIIO::TypeFloat, c.px);
+    auto m = read(path);
+    ASSERT_FALSE(m.ok()) << c.name;
+    EXPECT_EQ(m.error().kind, ErrorKind::input);
+    EXPECT_EQ(m.error().subject, path);
+    EXPECT_NE(m.error().message.find(c.expect), std::string::npos) << m.error().what();
+  }
+}
+
+TEST(MapSource, BrokenFilesAreRefused) {
+  test::TempDir dir;
+  test::write_file(dir.file("empty.png"), "");
+  test::write_file(dir.file("garbage.png"), std::string(4000, 'x'));
+  test::write_file(dir.file("garbage.exr"), "not an exr file at all, just text\n");
+  // Truncated copies of real files of three formats.
+  const std::string png = test::read_file(test::data_path("photos/astronaut.png"));
+  test::write_file(dir.file("truncated.png"), png.substr(0, png.size() / 2));
+  const std::string jpg = test::read_file(test::data_path("photos/rocket.jpg"));
+  test::write_file(dir.file("truncated.jpg"), jpg.substr(0, jpg.size() / 2));
+  const std::string exr = test::read_file(test::data_path("rose_window.exr"));
+  test::write_file(dir.file("truncated.exr"), exr.substr(0, exr.size() / 2));
+  for (const char* name : {"empty.png", "garbage.png", "garbage.exr", "truncated.png", "truncated.jpg",
+                           "truncated.exr", "missing.png"}) {
+    auto m = read(dir.file(name));
+    ASSERT_FALSE(m.ok()) << name << " was accepted";
+    EXPECT_EQ(m.error().subject, dir.file(name));
+    EXPECT_EQ(m.error().what().find('\n'), std::string::npos) << "one line";
+  }
+}
+
+TEST(MapSource, MaxPixelsIsCheckedBeforeDecoding) {
+  MapReadOptions o;
+  o.max_pixels = 512 * 512 - 1;
+  auto m = read_map_source(test::data_path("rose_window.exr"), o);
+  ASSERT_FALSE(m.ok());
+  EXPECT_NE(m.error().message.find("more than --max-pixels"), std::string::npos) << m.error().what();
+}
+
+} // namespace
+} // namespace vitrail
