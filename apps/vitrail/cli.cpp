@@ -4,6 +4,7 @@
 #include "core/version.hpp"
 #include "params/param_table.hpp"
 #include "relight/relight.hpp"
+#include "segment/segment.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -128,6 +129,27 @@ int run(int argc, char** argv) {
   TableOptions relight_opts{cmd_relight, {}, {}, {}};
   relight_opts.add_to(*relight);
 
+  // ---- segment ---------------------------------------------------------------------------
+  CLI::App* segment = app.add_subcommand(
+      "segment", "cut a photo into pieces of glass with lead came and write the map source (EXR)");
+  std::string segment_in, segment_out;
+  segment->add_option("PHOTO", segment_in, "photo (any image: 8/16-bit, float, grey, alpha, CMYK)")
+      ->required();
+  segment->add_option("-o,--output", segment_out, "map source to write (.exr)")->required();
+  TableOptions segment_opts{cmd_segment, {}, {}, {}};
+  segment_opts.add_to(*segment);
+
+  // ---- render ----------------------------------------------------------------------------
+  CLI::App* render = app.add_subcommand(
+      "render", "segment a photo and light the window, in one go");
+  std::string render_in, render_out;
+  render->add_option("PHOTO", render_in, "photo (any image: 8/16-bit, float, grey, alpha, CMYK)")
+      ->required();
+  render->add_option("-o,--output", render_out, "output image (.png .jpg .tif .exr .webp .hdr), '-' for stdout")
+      ->required();
+  TableOptions render_opts{cmd_render, {}, {}, {}};
+  render_opts.add_to(*render);
+
   const std::vector<std::string> args = normalise_args(argc, argv);
   std::vector<std::string> reversed(args.rbegin(), args.rend() - 1); // CLI11 parses a reversed vector
   try {
@@ -170,6 +192,32 @@ int run(int argc, char** argv) {
     }
     emit_json(*params, *result);
     log.note("wrote " + relight_out);
+    return exit_ok;
+  }
+  // segment and render: photo in; the same error and JSON handling as relight.
+  struct PhotoCommand {
+    CLI::App* app;
+    const TableOptions* opts;
+    const std::string* in;
+    const std::string* out;
+    Result<Json> (*run)(const std::string&, const std::string&, const Params&, const Log&);
+  };
+  for (const PhotoCommand& c : {PhotoCommand{segment, &segment_opts, &segment_in, &segment_out, &segment_file},
+                                PhotoCommand{render, &render_opts, &render_in, &render_out, &render_file}}) {
+    if (!c.app->parsed()) continue;
+    auto params = c.opts->params();
+    if (!params) {
+      print_error(params.error().what());
+      return exit_code_for(params.error());
+    }
+    const Log log = make_log(*params);
+    auto result = c.run(*c.in, *c.out, *params, log);
+    if (!result) {
+      print_error(result.error().what());
+      return exit_code_for(result.error());
+    }
+    emit_json(*params, *result);
+    if (*c.out != "-") log.note("wrote " + *c.out);
     return exit_ok;
   }
   return exit_usage;

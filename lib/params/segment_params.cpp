@@ -3,6 +3,55 @@
 
 namespace vitrail {
 
-void add_segment_params(std::vector<ParamDef>& table) { (void)table; }
+void add_segment_params(std::vector<ParamDef>& t) {
+  auto add = [&](ParamDef d) { t.push_back(d); };
+  constexpr unsigned cmd_from_photo = cmd_segment | cmd_render | cmd_sequence;
+
+  add({"tiles", ParamType::integer, cmd_from_photo, "Segmentation", "0",
+       "target number of glass pieces (the result is within a few tens of percent of it); 0: "
+       "automatic, 150 or fewer where the lead would otherwise cover too much of a small photo", 0,
+       100000, nullptr, nullptr, +[](Params& p) -> std::int64_t& { return p.segment.tiles; }});
+  add({"tile-size", ParamType::real, cmd_from_photo, "Segmentation", nullptr,
+       "mean side of a piece in pixels of the photo; instead of --tiles", 4, 100000, nullptr,
+       nullptr, +[](Params& p) -> std::optional<double>& { return p.segment.tile_size_px; }});
+  add({"lead-width", ParamType::real, cmd_from_photo, "Segmentation", nullptr,
+       "width of the lead came in pixels of the photo; default 0.45% of sqrt(width*height), at "
+       "least 1.5",
+       1, 1000, nullptr, nullptr,
+       +[](Params& p) -> std::optional<double>& { return p.segment.lead_width_px; }});
+  add({"palette", ParamType::text, cmd_from_photo, "Segmentation", "cathedral",
+       "glass colours: cathedral (real cathedral glass), heraldic (Mould's tinctures), photo "
+       "(each piece's mean colour), or a palette file (lines 'R G B [name]' in 0-255 sRGB or "
+       "'#RRGGBB [name]'; '#' and ';' start comments)",
+       unbounded_lo, unbounded_hi, nullptr, nullptr,
+       +[](Params& p) -> std::string& { return p.segment.palette; }});
+  add({"smooth", ParamType::real, cmd_from_photo, "Segmentation", "1",
+       "radius of Mould's smoothing disc in lead widths: pieces are eroded by it, what vanishes "
+       "is dropped, the rest regrown; nothing thinner than twice the radius survives",
+       0.5, 4, nullptr, nullptr, +[](Params& p) -> double& { return p.segment.smooth; }});
+  add({"min-tile-area", ParamType::real, cmd_from_photo, "Segmentation", nullptr,
+       "smallest piece of glass in square pixels of the photo; default a sixth of the mean "
+       "piece, at least (3*lead width)^2",
+       1, 1e9, nullptr, nullptr,
+       +[](Params& p) -> std::optional<double>& { return p.segment.min_tile_area; }});
+  add({"seed", ParamType::integer, cmd_from_photo, "Segmentation", "1",
+       "seed of the glass texture (thickness, tilt, ream): same photo and seed give the same map",
+       0, 4294967295.0, nullptr, nullptr,
+       +[](Params& p) -> std::int64_t& { return p.segment.seed; }});
+  add({"glass-variation", ParamType::real, cmd_from_photo, "Segmentation", "1",
+       "scale of the per-piece thickness and surface-normal variation (0: flat, even glass)", 0,
+       4, nullptr, nullptr, +[](Params& p) -> double& { return p.segment.glass_variation; }});
+  add({"work-pixels", ParamType::integer, cmd_from_photo, "Segmentation", "480000",
+       "the tiling is computed on a copy of at most this many pixels and drawn at full size",
+       10000, 50000000, nullptr, nullptr,
+       +[](Params& p) -> std::int64_t& { return p.segment.work_pixels; }});
+  add({"preview", ParamType::text, cmd_segment | cmd_render, "Segmentation", nullptr,
+       "also write the flat, unlit window (glass colours and lead) as an sRGB image",
+       unbounded_lo, unbounded_hi, nullptr, nullptr,
+       +[](Params& p) -> std::string& { return p.segment.preview; }});
+  add({"save-map", ParamType::text, cmd_render | cmd_sequence, "Segmentation", nullptr,
+       "also keep the map source made from the photo (EXR)", unbounded_lo, unbounded_hi,
+       nullptr, nullptr, +[](Params& p) -> std::string& { return p.segment.save_map; }});
+}
 
 } // namespace vitrail

@@ -1,0 +1,138 @@
+#include "segment/window_plan.hpp"
+
+#include "core/parallel.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+namespace vitrail::seg {
+namespace {
+
+// Bilinear sample of a working-size field at working coordinates (u, v) (pixel centres at
+// integers), clamped at the edges.
+struct Bilinear {
+  int x0, y0, x1, y1;
+  float fx, fy;
+  Bilinear(double u, double v, int W, int H) {
+    u = std::clamp(u, 0.0, W - 1.0);
+    v = std::clamp(v, 0.0, H - 1.0);
+    x0 = static_cast<int>(u), y0 = static_cast<int>(v);
+    x1 = std::min(x0 + 1, W - 1), y1 = std::min(y0 + 1, H - 1);
+    fx = static_cast<float>(u - x0), fy = static_cast<float>(v - y0);
+  }
+  float operator()(const cv::Mat1f& f) const {
+    const float a = f(y0, x0) + fx * (f(y0, x1) - f(y0, x0));
+    const float b = f(y1, x0) + fx * (f(y1, x1) - f(y1, x0));
+    return a + fy * (b - a);
+  }
+};
+
+// Union-find over pixel indices for the connectivity check.
+int find_root(std::vector<int>& parent, int i) {
+  while (parent[i] != i) i = parent[i] = parent[parent[i]];
+  return i;
+}
+
+// Every piece must be one connected piece of glass: pixels of a tile cut off from its
+// largest part (a corner pinched by two lead lines) are filled with lead.
+void fill_stray_glass(MapSource& map) {
+  const int W = map.width(), H = map.height();
+  const std::size_t N = map.planes.pixels();
+  float* tile = map.planes.plane(ch_tile);
+  std::vector<int> parent(N);
+  std::iota(parent.begin(), parent.end(), 0);
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x) {
+      const std::size_t i = static_cast<std::size_t>(y) * W + x;
+      if (tile[i] == 0) continue;
+      if (x + 1 < W && tile[i + 1] == tile[i]) {
+        const int a = find_root(parent, static_cast<int>(i)), b = find_root(parent, static_cast<int>(i + 1));
+        if (a != b) parent[std::max(a, b)] = std::min(a, b);
+      }
+      if (y + 1 < H && tile[i + W] == tile[i]) {
+        const int a = find_root(parent, static_cast<int>(i)), b = find_root(parent, static_cast<int>(i + W));
+        if (a != b) parent[std::max(a, b)] = std::min(a, b);
+      }
+    }
+  std::vector<int> size(N, 0);
+  for (std::size_t i = 0; i < N; ++i)
+    if (tile[i] != 0) ++size[find_root(parent, static_cast<int>(i))];
+  const int n_tiles = static_cast<int>(*std::max_element(tile, tile + N)) + 1;
+  std::vector<int> best_root(n_tiles, -1);
+  for (std::size_t i = 0; i < N; ++i) {
+    if (tile[i] == 0) continue;
+    const int r = find_root(parent, static_cast<int>(i));
+    int& b = best_root[static_cast<int>(tile[i])];
+    if (b < 0 || size[r] > size[b]) b = r;
+  }
+  for (std::size_t i = 0; i < N; ++i) {
+    if (tile[i] == 0 || find_root(parent, static_cast<int>(i)) == best_root[static_cast<int>(tile[i])]) continue;
+    tile[i] = 0;
+    map.planes.plane(ch_a)[i] = 0;
+    for (int c : {ch_r, ch_g, ch_b}) map.planes.plane(c)[i] = 0;
+  }
+}
+
+} // namespace
+
+MapSource draw_map(const WindowPlan& plan, double variation, int threads) {
+  const int W = plan.width, H = plan.height;
+  const int w = plan.labels.cols, h = plan.labels.rows;
+  const double s = plan.scale, half = plan.lead_width / 2.0;
+  MapSource map = make_blank_map(W, H, static_cast<float>(plan.ref_thickness_mm));
+  map.has_thickness = map.has_normals = map.has_tiles = true;
+  map.ref_thickness_mm = plan.ref_thickness_mm;
+  const float ream_depth = static_cast<float>(0.06 * variation * plan.ref_thickness_mm);
+
+  parallel_rows(H, threads, [&](int y0, int y1) {
+    for (int y = y0; y < y1; ++y) {
+      const std::size_t row = static_cast<std::size_t>(y) * W;
+      const double v = (y + 0.5) / s - 0.5;
+      const int ny = std::min(h - 1, static_cast<int>((y + 0.5) / s));
+      const double fy = std::min(y + 0.5, H - y - 0.5);
+      for (int x = 0; x < W; ++x) {
+        const std::size_t i = row + x;
+        const double u = (x + 0.5) / s - 0.5;
+        const int nx = std::min(w - 1, static_cast<int>((x + 0.5) / s));
+        const int label = plan.labels(ny, nx);
+        const Bilinear b(u, v, w, h);
+        // Signed distance to the boundary of this pixel's piece: positive inside, negative
+        // across, so the zero crossing is the midline between pieces at any scale.
+        auto sd = [&](int yy, int xx) {
+          const float d = plan.boundary(yy, xx);
+          return plan.labels(yy, xx) == label ? d : -d;
+        };
+        const float a0 = sd(b.y0, b.x0) + b.fx * (sd(b.y0, b.x1) - sd(b.y0, b.x0));
+        const float a1 = sd(b.y1, b.x0) + b.fx * (sd(b.y1, b.x1) - sd(b.y1, b.x0));
+        const double inside = (a0 + b.fy * (a1 - a0)) * s;
+        const double frame = std::min(fy, std::min(x + 0.5, W - x - 0.5));
+        // Coverage: a one-pixel ramp at the came's edge (the fraction of the pixel that is
+        // glass), for a came of width w centred on each boundary and round the frame.
+        const double cov = std::clamp(std::min(inside - half, frame - plan.lead_width) + 0.5, 0.0, 1.0);
+        if (cov <= 0.0) {
+          map.planes.plane(ch_a)[i] = 0;
+          map.planes.plane(ch_r)[i] = map.planes.plane(ch_g)[i] = map.planes.plane(ch_b)[i] = 0;
+          continue; // lead: tile 0, flat, reference thickness
+        }
+        const PieceGlass& g = plan.pieces[label];
+        map.planes.plane(ch_a)[i] = static_cast<float>(cov);
+        map.planes.plane(ch_r)[i] = g.rgb[0];
+        map.planes.plane(ch_g)[i] = g.rgb[1];
+        map.planes.plane(ch_b)[i] = g.rgb[2];
+        map.planes.plane(ch_tile)[i] = static_cast<float>(label);
+        map.planes.plane(ch_thickness)[i] = std::max(0.2f, g.thickness_mm + ream_depth * b(plan.ream));
+        // Image y runs down, window y up: a slope down the image tilts the normal up.
+        const float sx = g.tilt_x + b(plan.ream_dx), sy = g.tilt_y - b(plan.ream_dy);
+        const float len = std::sqrt(sx * sx + sy * sy + 1.0f);
+        map.planes.plane(ch_nx)[i] = -sx / len;
+        map.planes.plane(ch_ny)[i] = -sy / len;
+        map.planes.plane(ch_nz)[i] = 1.0f / len;
+      }
+    }
+  });
+  fill_stray_glass(map);
+  return map;
+}
+
+} // namespace vitrail::seg

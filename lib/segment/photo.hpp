@@ -1,0 +1,31 @@
+// A photo as segmentation reads it: 8-bit sRGB, three channels, interleaved RGB.  Grey,
+// 16-bit, float, alpha and CMYK inputs are all brought to this one form.
+#pragma once
+
+#include "core/result.hpp"
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace vitrail {
+
+struct Photo {
+  int width = 0, height = 0;
+  std::vector<std::uint8_t> rgb; // width*height*3, sRGB-encoded, rows top to bottom
+};
+
+struct PhotoLimits {
+  std::int64_t max_pixels = 100000000; // checked from the header, before decoding
+  int min_width = 1, min_height = 1;   // smaller photos are refused with this reason
+  std::string too_small_reason;
+};
+
+// Reads any image OIIO reads ('-' for standard input is resolved by the caller).  Alpha is
+// composited over white (clear glass), CMYK converted, float data taken as linear.
+Result<Photo> read_photo(const std::string& path, const PhotoLimits& limits);
+
+// Only the size, from the header: lets the caller derive size-dependent limits first.
+Result<std::pair<int, int>> photo_size(const std::string& path);
+
+} // namespace vitrail

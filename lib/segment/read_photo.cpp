@@ -1,0 +1,126 @@
+#include "segment/photo.hpp"
+
+#include "core/srgb.hpp"
+
+#include <OpenImageIO/imageio.h>
+
+#include <algorithm>
+#include <cmath>
+#include <sys/stat.h>
+
+namespace vitrail {
+
+namespace OIIO = OIIO_NAMESPACE;
+
+namespace {
+
+Result<std::unique_ptr<OIIO::ImageInput>> open_photo(const std::string& path) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0) return Error::input(path, "no such file");
+  if (S_ISDIR(st.st_mode)) return Error::input(path, "is a folder, not an image");
+  if (st.st_size == 0) return Error::input(path, "is empty (0 bytes)");
+  OIIO::ImageSpec config;
+  config.attribute("oiio:UnassociatedAlpha", 1); // composite ourselves, from raw values
+  auto in = OIIO::ImageInput::open(path, &config);
+  if (!in) {
+    std::string why = OIIO::geterror();
+    if (why.empty()) why = "not an image that can be read";
+    return Error::input(path, "cannot read: " + one_line(why));
+  }
+  const auto& spec = in->spec();
+  if (spec.width <= 0 || spec.height <= 0 || spec.depth > 1)
+    return Error::input(path, "has no 2-D image in it");
+  if (spec.nchannels < 1 || spec.nchannels > 64)
+    return Error::input(path, "has " + std::to_string(spec.nchannels) + " channels");
+  return in;
+}
+
+int channel_named(const OIIO::ImageSpec& spec, const char* name) {
+  for (int c = 0; c < spec.nchannels; ++c)
+    if (spec.channelnames[c] == name) return c;
+  return -1;
+}
+
+} // namespace
+
+Result<std::pair<int, int>> photo_size(const std::string& path) {
+  auto in = open_photo(path);
+  if (!in) return in.error();
+  return std::make_pair((*in)->spec().width, (*in)->spec().height);
+}
+
+Result<Photo> read_photo(const std::string& path, const PhotoLimits& limits) {
+  auto opened = open_photo(path);
+  if (!opened) return opened.error();
+  OIIO::ImageInput& in = **opened;
+  const OIIO::ImageSpec spec = in.spec();
+  const int W = spec.width, H = spec.height, nch = spec.nchannels;
+  const std::int64_t pixels = static_cast<std::int64_t>(W) * H;
+  if (pixels > limits.max_pixels)
+    return Error::input(path, "is " + std::to_string(W) + "x" + std::to_string(H) + " = " +
+                                  std::to_string(pixels) + " pixels, more than --max-pixels " +
+                                  std::to_string(limits.max_pixels));
+  if (W < limits.min_width || H < limits.min_height)
+    return Error::input(path, "is " + std::to_string(W) + "x" + std::to_string(H) +
+                                  " pixels, too small: " + limits.too_small_reason);
+
+  // Which channels hold what.  OIIO already turns CMYK JPEGs into RGB; TIFF and others may
+  // hand CMYK over as it is stored.
+  const int c = channel_named(spec, "C"), m = channel_named(spec, "M"), y = channel_named(spec, "Y"),
+            k = channel_named(spec, "K");
+  const bool cmyk = c >= 0 && m >= 0 && y >= 0 && k >= 0;
+  int alpha = spec.alpha_channel;
+  if (alpha < 0 && (nch == 2 || (nch == 4 && !cmyk))) alpha = nch - 1;
+  if (cmyk && alpha == k) alpha = -1;
+  const bool grey = !cmyk && nch <= 2;
+  const bool linear = spec.format.basetype == OIIO::TypeDesc::FLOAT ||
+                      spec.format.basetype == OIIO::TypeDesc::HALF ||
+                      spec.format.basetype == OIIO::TypeDesc::DOUBLE;
+
+  std::vector<float> raw;
+  try {
+    raw.resize(static_cast<std::size_t>(pixels) * nch);
+  } catch (const std::bad_alloc&) {
+    return Error::input(path, "is too large to hold in memory");
+  }
+  // read_image() reports success on a truncated JPEG; has_error() tells the truth.
+  const bool ok = in.read_image(0, 0, 0, nch, OIIO::TypeFloat, raw.data());
+  if (!ok || in.has_error()) {
+    std::string why = in.geterror();
+    if (why.empty()) why = "the file is damaged or truncated";
+    return Error::input(path, "cannot decode: " + one_line(why));
+  }
+  in.close();
+
+  Photo photo;
+  photo.width = W;
+  photo.height = H;
+  photo.rgb.resize(static_cast<std::size_t>(pixels) * 3);
+  auto to8 = [](double v) {
+    return static_cast<std::uint8_t>(std::lround(std::clamp(v, 0.0, 1.0) * 255.0));
+  };
+  for (std::size_t i = 0; i < static_cast<std::size_t>(pixels); ++i) {
+    const float* px = raw.data() + i * nch;
+    double rgb[3];
+    if (cmyk) {
+      for (int q = 0; q < 3; ++q) rgb[q] = (1.0 - px[(q == 0 ? c : q == 1 ? m : y)]) * (1.0 - px[k]);
+    } else if (grey) {
+      rgb[0] = rgb[1] = rgb[2] = px[0];
+    } else {
+      for (int q = 0; q < 3; ++q) rgb[q] = px[q];
+    }
+    for (double& v : rgb) {
+      if (!std::isfinite(v)) v = 0;
+      if (linear) v = linear_to_srgb(std::clamp(v, 0.0, 1.0));
+    }
+    if (alpha >= 0) {
+      // Transparent parts of a photo become clear glass (white), as a glazier would leave them.
+      const double a = std::clamp(static_cast<double>(px[alpha]), 0.0, 1.0);
+      for (double& v : rgb) v = v * a + (1.0 - a);
+    }
+    for (int q = 0; q < 3; ++q) photo.rgb[i * 3 + q] = to8(rgb[q]);
+  }
+  return photo;
+}
+
+} // namespace vitrail

@@ -1,0 +1,264 @@
+#include "segment/segment.hpp"
+
+#include "core/atomic_file.hpp"
+#include "core/parallel.hpp"
+#include "core/version.hpp"
+#include "output/write_output.hpp"
+#include "params/param_table.hpp"
+#include "relight/relight.hpp"
+#include "segment/palette.hpp"
+#include "segment/tiling_metrics.hpp"
+#include "segment/window_plan.hpp"
+
+#include <opencv2/core.hpp>
+
+#include <chrono>
+#include <cmath>
+
+namespace vitrail {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double ms_since(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+constexpr double map_ref_thickness_mm = 3.0; // d_ref written into the map (design.md section 1)
+
+Attributes map_attributes(const Params& params, unsigned command, const std::string& input,
+                          const TilingTargets& t, const std::string& palette) {
+  Attributes a;
+  a.emplace_back("Software", std::string("vitrail ") + version);
+  a.emplace_back("vitrail:version", version);
+  a.emplace_back("vitrail:command", "segment");
+  a.emplace_back("vitrail:input", input);
+  a.emplace_back("vitrail:params", params_json(params, command).dump());
+  a.emplace_back("vitrail:palette", palette);
+  a.emplace_back("vitrail:lead_width_px", format_number(t.lead_width));
+  a.emplace_back("vitrail:min_tile_area_px", format_number(t.min_area));
+  return a;
+}
+
+Status check_optional_destination(const std::string& path) {
+  return path.empty() ? Status{} : check_destination(path);
+}
+
+Status write_preview(const MapSource& map, const std::string& path, const Params& params,
+                     const Attributes& meta) {
+  auto format = resolve_output_format(path, "", "auto");
+  if (!format) return Error::usage("--preview", format.error().message);
+  WriteOptions w;
+  w.format = *format;
+  w.encode.threads = static_cast<int>(params.run.threads);
+  w.metadata = meta;
+  return write_output(flat_window(map), path, w);
+}
+
+} // namespace
+
+TilingTargets tiling_targets(const SegmentParams& p, int width, int height) {
+  TilingTargets t;
+  t.lead_width = p.lead_width_px.value_or(default_lead_width(width, height));
+  const double inner_w = std::max(1.0, width - 2 * t.lead_width);
+  const double inner_h = std::max(1.0, height - 2 * t.lead_width);
+  const double interior = inner_w * inner_h;
+  // Automatic count: 150 pieces, fewer when a piece would be under ~300 lead widths squared
+  // (then the came alone would cover more than about an eighth of the window).
+  double tiles = p.tiles > 0 ? static_cast<double>(p.tiles)
+                             : std::min(150.0, interior / (300.0 * t.lead_width * t.lead_width));
+  if (p.tile_size_px) tiles = static_cast<double>(width) * height / (*p.tile_size_px * *p.tile_size_px);
+  t.tiles = static_cast<int>(std::clamp(std::lround(tiles), 1L, 100000L));
+  const double mean = interior / t.tiles;
+  t.min_area = p.min_tile_area.value_or(std::max(mean / 6.0, 9.0 * t.lead_width * t.lead_width));
+  // One piece of the minimum area, and three lead widths across, inside the frame.
+  const double side = std::max({16.0, 5.0 * t.lead_width, std::sqrt(t.min_area) + 2 * t.lead_width});
+  t.min_side = static_cast<int>(std::ceil(side));
+  return t;
+}
+
+Planes flat_window(const MapSource& map) {
+  Planes img(map.width(), map.height(), 3);
+  const float* a = map.planes.plane(ch_a);
+  for (int c = 0; c < 3; ++c) {
+    const float* src = map.planes.plane(ch_r + c);
+    float* dst = img.plane(c);
+    for (std::size_t i = 0; i < img.pixels(); ++i) dst[i] = src[i] * a[i];
+  }
+  return img;
+}
+
+Result<SegmentResult> segment_photo(const Photo& photo, const Params& params, const Log& log,
+                                    bool with_stats) {
+  const SegmentParams& sp = params.segment;
+  auto palette = seg::load_palette(sp.palette);
+  if (!palette) return palette.error();
+  const int threads = resolve_threads(static_cast<int>(params.run.threads));
+  cv::setNumThreads(threads); // OpenCV's own loops; all of them are row-partitioned
+
+  SegmentResult out;
+  out.targets = tiling_targets(sp, photo.width, photo.height);
+  const TilingTargets& t = out.targets;
+  out.timings = Json::object();
+
+  auto t0 = Clock::now();
+  const seg::WorkingCopy wc = seg::make_working_copy(photo, sp.work_pixels);
+  out.work_width = wc.rgb8.cols, out.work_height = wc.rgb8.rows;
+  out.timings.set("simplify_ms", ms_since(t0));
+  const double s = wc.scale, s2 = s * s;
+  const double lead = t.lead_width / s; // working pixels from here on
+  const double interior = (wc.rgb8.cols - 2 * lead) * (wc.rgb8.rows - 2 * lead);
+  const double mean_area = std::max(1.0, interior / t.tiles);
+  const double min_area = t.min_area / s2;
+  log.note("segmenting " + std::to_string(photo.width) + "x" + std::to_string(photo.height) +
+           " (working copy " + std::to_string(wc.rgb8.cols) + "x" + std::to_string(wc.rgb8.rows) +
+           ") into about " + std::to_string(t.tiles) + " pieces, lead " + format_number(t.lead_width) + " px");
+
+  // Over-segment finely (superpixels of ~30 px at least), then merge to the target count.
+  t0 = Clock::now();
+  const int superpixels = static_cast<int>(std::clamp(8.0 * t.tiles, t.tiles + 1.0,
+                                                      std::max(t.tiles + 1.0, static_cast<double>(wc.rgb8.total()) / 30.0)));
+  cv::Mat1i labels = seg::oversegment(wc, superpixels);
+  out.timings.set("oversegment_ms", ms_since(t0));
+  t0 = Clock::now();
+  seg::merge_regions(labels, wc, t.tiles);
+  out.timings.set("merge_ms", ms_since(t0));
+
+  // Cuttable pieces: split oversized plain areas and deep concavities, smooth the outlines
+  // with Mould's disc (which also cuts slivers and necks), then fold away what is too
+  // small once the lead has taken its share of each piece.
+  t0 = Clock::now();
+  seg::split_pieces(labels, 3.0 * mean_area, 0.78, min_area);
+  const double radius = std::max(1.0, sp.smooth * lead);
+  seg::mould_smooth(labels, wc.grad, radius, 0.3 * min_area);
+  // Regrowth along contours can hollow a piece out again: cut what is still concave.
+  seg::split_pieces(labels, 1e300, 0.68, min_area);
+  cv::Mat1f glass;
+  for (int pass = 0; pass < 4; ++pass) {
+    const cv::Mat1f bd = seg::boundary_distance(labels);
+    glass.create(labels.size());
+    const int w = labels.cols, h = labels.rows;
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) {
+        const double frame = std::min(std::min(x + 0.5, w - x - 0.5), std::min(y + 0.5, h - y - 0.5));
+        glass(y, x) = bd(y, x) >= 0.5 * lead && frame >= lead ? 1.0f : 0.0f;
+      }
+    const int before = seg::relabel(labels);
+    seg::absorb_small(labels, wc, glass, min_area);
+    if (seg::relabel(labels) == before) break;
+  }
+  out.timings.set("shape_ms", ms_since(t0));
+
+  t0 = Clock::now();
+  seg::WindowPlan plan;
+  plan.width = photo.width, plan.height = photo.height;
+  plan.scale = s;
+  plan.lead_width = t.lead_width;
+  plan.ref_thickness_mm = map_ref_thickness_mm;
+  plan.labels = labels;
+  plan.boundary = seg::boundary_distance(labels);
+  seg::choose_glass(plan, wc, *palette, static_cast<std::uint64_t>(sp.seed), sp.glass_variation);
+  out.map = seg::draw_map(plan, sp.glass_variation, threads);
+  out.timings.set("draw_ms", ms_since(t0));
+
+  if (with_stats) {
+    t0 = Clock::now();
+    TilingView view;
+    view.width = photo.width, view.height = photo.height;
+    const std::size_t n = out.map.planes.pixels();
+    view.tiles.resize(n);
+    const float* tile = out.map.planes.plane(ch_tile);
+    for (std::size_t i = 0; i < n; ++i) view.tiles[i] = static_cast<std::int32_t>(tile[i]);
+    const float* cov = out.map.planes.plane(ch_a);
+    view.coverage.assign(cov, cov + n);
+    out.stats = tiling_metrics(photo, view, t.lead_width, sp.work_pixels);
+    out.stats.set("target_tiles", t.tiles);
+    out.stats.set("min_tile_area_px", t.min_area);
+    out.timings.set("stats_ms", ms_since(t0));
+  }
+  return out;
+}
+
+Result<SegmentResult> segment_photo_file(const std::string& photo_path, const Params& params,
+                                         const Log& log, bool with_stats) {
+  // The palette and the sizes are checked before the photo is decoded.
+  auto palette = seg::load_palette(params.segment.palette);
+  if (!palette) return palette.error();
+  auto size = photo_size(photo_path);
+  if (!size) return size.error();
+  const TilingTargets t = tiling_targets(params.segment, size->first, size->second);
+  PhotoLimits limits;
+  limits.max_pixels = params.map.max_pixels;
+  limits.min_width = limits.min_height = t.min_side;
+  limits.too_small_reason = "needs at least " + std::to_string(t.min_side) + "x" +
+                            std::to_string(t.min_side) + " to hold one piece of glass of " +
+                            format_number(t.min_area) + " px inside lead of width " +
+                            format_number(t.lead_width) + " (--lead-width, --min-tile-area)";
+  const auto t0 = Clock::now();
+  auto photo = read_photo(photo_path, limits);
+  if (!photo) return photo.error();
+  const double read_ms = ms_since(t0);
+  auto r = segment_photo(*photo, params, log, with_stats);
+  if (r) r->timings.set("read_ms", read_ms);
+  return r;
+}
+
+Result<Json> segment_file(const std::string& photo_path, const std::string& map_path,
+                          const Params& params, const Log& log) {
+  // Fail on the outputs before spending time on the input.
+  VT_TRY(check_destination(map_path));
+  VT_TRY(check_optional_destination(params.segment.preview));
+  if (!params.segment.preview.empty()) {
+    auto f = resolve_output_format(params.segment.preview, "", "auto");
+    if (!f) return Error::usage("--preview", f.error().message);
+  }
+  auto r = segment_photo_file(photo_path, params, log, params.run.json);
+  if (!r) return r.error();
+  const Attributes meta = map_attributes(params, cmd_segment, photo_path, r->targets, params.segment.palette);
+  auto t0 = Clock::now();
+  VT_TRY(write_map_source(r->map, map_path, map_ref_thickness_mm, 1.0, meta));
+  r->timings.set("write_ms", ms_since(t0));
+  if (!params.segment.preview.empty()) {
+    t0 = Clock::now();
+    VT_TRY(write_preview(r->map, params.segment.preview, params, meta));
+    r->timings.set("preview_ms", ms_since(t0));
+  }
+  Json j = Json::object();
+  j.set("command", "segment");
+  j.set("input", photo_path);
+  j.set("output", map_path);
+  if (!params.segment.preview.empty()) j.set("preview", params.segment.preview);
+  j.set("width", r->map.width());
+  j.set("height", r->map.height());
+  j.set("work_width", r->work_width);
+  j.set("work_height", r->work_height);
+  j.set("params", params_json(params, cmd_segment));
+  j.set("timings", r->timings);
+  j.set("stats", r->stats);
+  return j;
+}
+
+Result<Json> render_file(const std::string& photo_path, const std::string& out_path,
+                         const Params& params, const Log& log) {
+  auto wopt = output_options(params, out_path);
+  if (!wopt) return wopt.error();
+  VT_TRY(check_optional_destination(params.segment.save_map));
+  VT_TRY(check_optional_destination(params.segment.preview));
+  auto r = segment_photo_file(photo_path, params, log, params.run.json);
+  if (!r) return r.error();
+  auto j = relight_map(r->map, photo_path, out_path, params, log, "render", cmd_render, r->timings);
+  if (!j) return j.error();
+  const Attributes meta = map_attributes(params, cmd_render, photo_path, r->targets, params.segment.palette);
+  if (!params.segment.save_map.empty()) {
+    const MapSettings ms = resolve_map_settings(params, r->map);
+    VT_TRY(write_map_source(r->map, params.segment.save_map, ms.ref_thickness_mm, ms.window_width_m, meta));
+    j->set("map", params.segment.save_map);
+  }
+  if (!params.segment.preview.empty()) {
+    VT_TRY(write_preview(r->map, params.segment.preview, params, meta));
+    j->set("preview", params.segment.preview);
+  }
+  j->set("tiling", r->stats);
+  return j;
+}
+
+} // namespace vitrail

@@ -1,0 +1,53 @@
+// `vitrail segment` and `vitrail render`: photo in, stained-glass map source out (design.md
+// sections 1 and 8), and in `render` straight on to relighting, in one process.
+//
+// The tiling runs on a working copy of at most --work-pixels pixels, so its cost does not
+// grow with the photo; the lead and glass are drawn at the photo's full size.
+#pragma once
+
+#include "core/json.hpp"
+#include "core/log.hpp"
+#include "core/result.hpp"
+#include "mapsource/map_source.hpp"
+#include "params/params.hpp"
+#include "segment/photo.hpp"
+
+#include <string>
+
+namespace vitrail {
+
+// The sizes that follow from the options and the photo's size (full-size pixels).
+struct TilingTargets {
+  int tiles = 0;           // target number of pieces
+  double lead_width = 2;   // px
+  double min_area = 0;     // px, glass only
+  int min_side = 16;       // smallest photo side that holds one piece inside the frame
+};
+TilingTargets tiling_targets(const SegmentParams& p, int width, int height);
+
+struct SegmentResult {
+  MapSource map;
+  TilingTargets targets;
+  Json stats;   // tiling_metrics(), when asked for
+  Json timings; // per stage, ms
+  int work_width = 0, work_height = 0;
+};
+
+// The whole segmentation of an in-memory photo.  Errors: --palette (usage / input).
+Result<SegmentResult> segment_photo(const Photo& photo, const Params& params, const Log& log,
+                                    bool with_stats);
+
+// Reads the photo (checks --max-pixels and the minimum size before decoding), segments it.
+Result<SegmentResult> segment_photo_file(const std::string& photo_path, const Params& params,
+                                         const Log& log, bool with_stats);
+
+Result<Json> segment_file(const std::string& photo_path, const std::string& map_path,
+                          const Params& params, const Log& log);
+
+Result<Json> render_file(const std::string& photo_path, const std::string& out_path,
+                         const Params& params, const Log& log);
+
+// The flat, unlit window: glass colour times coverage (lead black), linear RGB.
+Planes flat_window(const MapSource& map);
+
+} // namespace vitrail

@@ -1,0 +1,159 @@
+#include "segment/tiling_metrics.hpp"
+
+#include "segment/colour.hpp"
+#include "segment/tiling.hpp"
+
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+namespace vitrail {
+
+double default_lead_width(int width, int height) {
+  return std::max(1.5, 0.0045 * std::sqrt(static_cast<double>(width) * height));
+}
+
+namespace {
+
+int root(std::vector<int>& p, int i) {
+  while (p[i] != i) i = p[i] = p[p[i]];
+  return i;
+}
+
+// Number of tiles made of more than one 4-connected part.
+int count_disconnected(const TilingView& v, int n) {
+  const int W = v.width, H = v.height;
+  std::vector<int> parent(v.tiles.size());
+  std::iota(parent.begin(), parent.end(), 0);
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x) {
+      const int i = y * W + x, t = v.tiles[i];
+      if (!t) continue;
+      for (int j : {x + 1 < W ? i + 1 : -1, y + 1 < H ? i + W : -1})
+        if (j >= 0 && v.tiles[j] == t) {
+          const int a = root(parent, i), b = root(parent, j);
+          if (a != b) parent[std::max(a, b)] = std::min(a, b);
+        }
+    }
+  std::vector<int> first(static_cast<std::size_t>(n) + 1, -1);
+  std::vector<char> split(static_cast<std::size_t>(n) + 1, 0);
+  for (int i = 0; i < static_cast<int>(v.tiles.size()); ++i) {
+    const int t = v.tiles[i];
+    if (!t) continue;
+    const int r = root(parent, i);
+    if (first[t] < 0) first[t] = r;
+    else if (first[t] != r) split[t] = 1;
+  }
+  return static_cast<int>(std::count(split.begin(), split.end(), 1));
+}
+
+} // namespace
+
+Json tiling_metrics(const Photo& photo, const TilingView& v, double lead_width,
+                    std::int64_t work_pixels) {
+  const int W = v.width, H = v.height;
+  // Compare at the window's size: resample the photo to it if the sizes differ.
+  Photo same = photo;
+  if (photo.width != W || photo.height != H) {
+    const cv::Mat src(photo.height, photo.width, CV_8UC3, const_cast<std::uint8_t*>(photo.rgb.data()));
+    cv::Mat dst;
+    cv::resize(src, dst, cv::Size(W, H), 0, 0, cv::INTER_AREA);
+    same.width = W, same.height = H;
+    same.rgb.assign(dst.data, dst.data + dst.total() * 3);
+  }
+  const seg::WorkingCopy wc = seg::make_working_copy(same, work_pixels);
+  const double s = wc.scale;
+
+  // Areas.
+  const int n = v.tiles.empty() ? 0 : *std::max_element(v.tiles.begin(), v.tiles.end());
+  std::vector<double> area(static_cast<std::size_t>(n) + 1, 0);
+  for (auto t : v.tiles) area[t] += 1;
+  std::vector<double> areas;
+  for (int t = 1; t <= n; ++t)
+    if (area[t] > 0) areas.push_back(area[t]);
+  std::sort(areas.begin(), areas.end());
+
+  // Solidity.
+  const cv::Mat1i tiles(H, W, const_cast<std::int32_t*>(v.tiles.data()));
+  const auto sol_all = seg::solidities(tiles, n);
+  std::vector<double> sol;
+  for (int t = 1; t <= n; ++t)
+    if (area[t] > 0) sol.push_back(sol_all[t]);
+  std::sort(sol.begin(), sol.end());
+
+  // Lead fraction.
+  double lead = 0;
+  for (float c : v.coverage) lead += 1.0 - c;
+  lead /= static_cast<double>(std::max<std::size_t>(1, v.coverage.size()));
+
+  // Delta E between the photo and its piece means, on the working copy.
+  const int w = wc.photo_lab.cols, h = wc.photo_lab.rows;
+  std::vector<cv::Vec3d> sum(static_cast<std::size_t>(n) + 1, cv::Vec3d(0, 0, 0));
+  std::vector<double> cnt(static_cast<std::size_t>(n) + 1, 0);
+  std::vector<int> at(static_cast<std::size_t>(w) * h, 0);
+  const cv::Mat3f lab = wc.photo_lab;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const int fx = std::min(W - 1, static_cast<int>((x + 0.5) * s)), fy = std::min(H - 1, static_cast<int>((y + 0.5) * s));
+      const int t = v.tiles[static_cast<std::size_t>(fy) * W + fx];
+      at[static_cast<std::size_t>(y) * w + x] = t;
+      if (!t) continue;
+      const cv::Vec3f c = lab(y, x);
+      sum[t] += cv::Vec3d(c[0], c[1], c[2]);
+      cnt[t] += 1;
+    }
+  double de = 0, de_n = 0;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const int t = at[static_cast<std::size_t>(y) * w + x];
+      if (!t) continue;
+      const cv::Vec3d m = sum[t] / cnt[t];
+      const cv::Vec3f c = lab(y, x);
+      de += seg::delta_e({c[0], c[1], c[2]}, {m[0], m[1], m[2]});
+      de_n += 1;
+    }
+
+  // Strong edges of the simplified photo, and their distance to lead (full size).
+  cv::Mat grey, edges;
+  cv::cvtColor(wc.simplified, grey, cv::COLOR_RGB2GRAY);
+  cv::Canny(grey, edges, strong_edge_low, strong_edge_high, 3, true);
+  cv::Mat1b not_lead(H, W);
+  for (std::size_t i = 0; i < v.coverage.size(); ++i) not_lead.data[i] = v.coverage[i] < 0.5f ? 0 : 255;
+  cv::Mat1f dist;
+  cv::distanceTransform(not_lead, dist, cv::DIST_L2, cv::DIST_MASK_5, CV_32F);
+  double strong = 0, near = 0;
+  const double reach = 1.5 * lead_width;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      if (!edges.at<std::uint8_t>(y, x)) continue;
+      strong += 1;
+      const int fx = std::min(W - 1, static_cast<int>((x + 0.5) * s)), fy = std::min(H - 1, static_cast<int>((y + 0.5) * s));
+      if (dist(fy, fx) <= reach) near += 1;
+    }
+
+  auto pct = [](const std::vector<double>& a, double q) {
+    return a.empty() ? 0.0 : a[static_cast<std::size_t>(q * static_cast<double>(a.size() - 1))];
+  };
+  Json j = Json::object();
+  j.set("tile_count", static_cast<long long>(areas.size()));
+  Json a = Json::object();
+  a.set("min", pct(areas, 0.0));
+  a.set("median", pct(areas, 0.5));
+  a.set("max", pct(areas, 1.0));
+  j.set("tile_area_px", a);
+  Json so = Json::object();
+  so.set("min", pct(sol, 0.0));
+  so.set("p05", pct(sol, 0.05));
+  j.set("solidity", so);
+  j.set("mean_delta_e", de_n > 0 ? de / de_n : 0.0);
+  j.set("lead_fraction", lead);
+  j.set("lead_width_px", lead_width);
+  j.set("strong_edge_px", static_cast<long long>(strong));
+  j.set("edge_on_lead_fraction", strong > 0 ? near / strong : 1.0);
+  j.set("disconnected_tiles", count_disconnected(v, n));
+  return j;
+}
+
+} // namespace vitrail

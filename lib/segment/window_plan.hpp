@@ -1,0 +1,54 @@
+// The window as designed on the working copy, ready to be drawn at full size: the pieces
+// (labels), the distance to their boundaries, and each piece's sheet of glass.
+#pragma once
+
+#include "mapsource/map_source.hpp"
+#include "segment/palette.hpp"
+#include "segment/tiling.hpp"
+
+#include <cstdint>
+#include <vector>
+
+namespace vitrail::seg {
+
+struct PieceGlass {
+  float rgb[3] = {1, 1, 1}; // transmittance at the reference thickness, linear
+  float thickness_mm = 3;   // sheet thickness at the piece's centre
+  float tilt_x = 0, tilt_y = 0; // slope of the piece's outer face (a wedge of blown glass)
+  int glass = -1;           // palette index, -1 for 'photo'
+  Lab mean;                 // CIELAB mean of the photo over the piece
+};
+
+struct WindowPlan {
+  int width = 0, height = 0; // full size
+  double scale = 1;          // full pixels per working pixel
+  double lead_width = 2;     // full pixels
+  double ref_thickness_mm = 3;
+  cv::Mat1i labels;          // working size, 1..n
+  cv::Mat1f boundary;        // working size: distance to the nearest label boundary
+  cv::Mat1f ream_dx, ream_dy, ream; // working size: slopes and height of the ream texture
+  std::vector<PieceGlass> pieces;   // indexed by label (0 unused)
+};
+
+// Per-piece glass (colour from the palette, thickness, tilt) and the ream texture, seeded.
+void choose_glass(WindowPlan& plan, const WorkingCopy& wc, const Palette& palette,
+                  std::uint64_t seed, double variation);
+
+// Draws the map source at full size (coverage anti-aliased along every boundary and round
+// the frame), then fills with lead any bit of glass cut off from the rest of its piece, so
+// that every pixel is lead or belongs to exactly one connected piece.
+MapSource draw_map(const WindowPlan& plan, double variation, int threads);
+
+// splitmix64: the seeded, order-independent random numbers of the glass.
+inline std::uint64_t mix64(std::uint64_t x) {
+  x += 0x9e3779b97f4a7c15ull;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ull;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;
+  return x ^ (x >> 31);
+}
+inline double uniform(std::uint64_t seed, std::uint64_t a, std::uint64_t b) { // [-1, 1)
+  const std::uint64_t h = mix64(seed ^ mix64(a * 0x100000001b3ull + mix64(b)));
+  return static_cast<double>(h >> 11) * (2.0 / 9007199254740992.0) - 1.0;
+}
+
+} // namespace vitrail::seg

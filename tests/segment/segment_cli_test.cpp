@@ -1,0 +1,117 @@
+// `vitrail segment` and `vitrail render` as a user runs them: exit codes, one-line messages
+// that name the file or option, nothing written on failure, odd inputs that must work.
+#include "support/test_support.hpp"
+
+#include <OpenImageIO/imageio.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace vitrail::test;
+namespace OIIO = OIIO_NAMESPACE;
+
+namespace {
+
+// Writes a small test photo with `channels` channels in `type` (a gradient and a disc).
+void write_photo(const std::string& path, int W, int H, int channels, OIIO::TypeDesc type,
+                 const std::vector<std::string>& names = {}) {
+  OIIO::ImageSpec spec(W, H, channels, type);
+  if (!names.empty()) spec.channelnames = names;
+  std::vector<float> px(static_cast<std::size_t>(W) * H * channels);
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x)
+      for (int c = 0; c < channels; ++c) {
+        const bool disc = std::hypot(x - W / 2.0, y - H / 2.0) < W / 4.0;
+        px[(static_cast<std::size_t>(y) * W + x) * channels + c] =
+            static_cast<float>(disc ? 0.9 - 0.3 * c : 0.1 + 0.6 * x / W + 0.1 * c);
+      }
+  auto out = OIIO::ImageOutput::create(path);
+  ASSERT_TRUE(out && out->open(path, spec));
+  ASSERT_TRUE(out->write_image(OIIO::TypeFloat, px.data()));
+  out->close();
+}
+
+std::string photo(const char* name) { return data_path(std::string("photos/") + name); }
+
+} // namespace
+
+TEST(SegmentCli, WritesMapWithAllChannelsAndParameters) {
+  TempDir d;
+  auto r = run_vitrail({"segment", photo("chelsea.png"), "-o", d.file("m.exr"), "--preview",
+                        d.file("flat.png"), "--json", "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(r.err.empty()) << r.err;
+  for (const char* key : {"\"tile_count\"", "\"solidity\"", "\"mean_delta_e\"", "\"lead_fraction\"",
+                          "\"edge_on_lead_fraction\"", "\"timings\""})
+    EXPECT_NE(r.out.find(key), std::string::npos) << key;
+  const Image m = read_image(d.file("m.exr"));
+  ASSERT_EQ(m.channels, 9);
+  EXPECT_EQ(m.width, 451);
+  EXPECT_NE(read_attribute(d.file("m.exr"), "vitrail:params").find("\"palette\":\"cathedral\""), std::string::npos);
+  const Image flat = read_image(d.file("flat.png"));
+  EXPECT_EQ(flat.width, 451);
+  EXPECT_EQ(flat.at(0, 0, 0), 0.0f); // the frame is lead, black
+}
+
+TEST(SegmentCli, ByteIdenticalAtAnyThreadCount) {
+  TempDir d;
+  ASSERT_EQ(run_vitrail({"segment", photo("coffee.png"), "-o", d.file("a.exr"), "--threads", "1", "--quiet"}).exit_code, 0);
+  ASSERT_EQ(run_vitrail({"segment", photo("coffee.png"), "-o", d.file("b.exr"), "--threads", "2", "--quiet"}).exit_code, 0);
+  EXPECT_TRUE(read_file(d.file("a.exr")) == read_file(d.file("b.exr")));
+}
+
+TEST(SegmentCli, RenderRelightsAndKeepsTheMap) {
+  TempDir d;
+  auto r = run_vitrail({"render", photo("rocket.jpg"), "-o", d.file("w.png"), "--save-map", d.file("m.exr"),
+                        "--backend", "cpu", "--light-dir", "0.2,0.3,-1", "--json", "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("\"tiling\""), std::string::npos);
+  EXPECT_EQ(read_image(d.file("w.png")).width, 640);
+  EXPECT_EQ(read_image(d.file("m.exr")).channels, 9);
+}
+
+TEST(SegmentCli, OddInputsWork) {
+  TempDir d;
+  write_photo(d.file("grey.png"), 160, 120, 1, OIIO::TypeDesc::UINT8);
+  write_photo(d.file("deep.png"), 160, 120, 3, OIIO::TypeDesc::UINT16);
+  write_photo(d.file("alpha.png"), 160, 120, 4, OIIO::TypeDesc::UINT8);
+  write_photo(d.file("cmyk.tif"), 160, 120, 4, OIIO::TypeDesc::UINT8, {"C", "M", "Y", "K"});
+  write_photo(d.file("linear.exr"), 160, 120, 3, OIIO::TypeDesc::HALF);
+  for (const char* f : {"grey.png", "deep.png", "alpha.png", "cmyk.tif", "linear.exr"}) {
+    auto r = run_vitrail({"segment", d.file(f), "-o", d.file(std::string(f) + ".map.exr"), "--tiles", "20", "--quiet"});
+    EXPECT_EQ(r.exit_code, 0) << f << ": " << r.err;
+    EXPECT_EQ(read_image(d.file(std::string(f) + ".map.exr")).width, 160) << f;
+  }
+}
+
+TEST(SegmentCli, FailuresNameTheirCauseAndWriteNothing) {
+  TempDir d;
+  write_photo(d.file("tiny.png"), 9, 9, 3, OIIO::TypeDesc::UINT8);
+  write_file(d.file("bad.pal"), "255 0 0 red\n12 34\n");
+  struct Case {
+    std::vector<std::string> args;
+    int code;
+    std::string needle;
+  };
+  const std::string out = d.file("out.exr");
+  const std::vector<Case> cases = {
+      {{"segment", photo("coffee.png"), "-o", out, "--lead-width", "0"}, 2, "--lead-width"},
+      {{"segment", photo("coffee.png"), "-o", out, "--tiles", "-3"}, 2, "--tiles"},
+      {{"segment", photo("coffee.png"), "-o", out, "--smooth", "9"}, 2, "--smooth"},
+      {{"segment", photo("coffee.png"), "-o", out, "--palette", "nosuch"}, 2, "--palette"},
+      {{"segment", photo("coffee.png"), "-o", out, "--palette", d.file("bad.pal")}, 1, "bad.pal:2"},
+      {{"segment", d.file("tiny.png"), "-o", out}, 1, "too small"},
+      {{"segment", photo("coffee.png"), "-o", out, "--max-pixels", "1000"}, 1, "--max-pixels"},
+      {{"segment", d.file("missing.png"), "-o", out}, 1, "missing.png"},
+      {{"segment", photo("coffee.png"), "-o", d.file("no/such/dir/m.exr")}, 1, "no/such/dir"},
+      {{"render", photo("coffee.png"), "-o", d.file("w.png"), "--ior", "0.5"}, 2, "--ior"},
+  };
+  for (const auto& c : cases) {
+    const auto before = d.entries();
+    auto r = run_vitrail(c.args);
+    EXPECT_EQ(r.exit_code, c.code) << c.needle << ": " << r.err;
+    ASSERT_EQ(r.err_lines().size(), 1u) << r.err;
+    EXPECT_NE(r.err.find(c.needle), std::string::npos) << r.err;
+    EXPECT_EQ(d.entries(), before) << "something was written for " << c.needle;
+  }
+}

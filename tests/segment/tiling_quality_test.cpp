@@ -1,0 +1,193 @@
+// The tiling's contract on the shipped photos and on synthetic photos never seen before:
+// every pixel is lead or in exactly one connected piece, no piece under the minimum area,
+// 40-3000 pieces, 5th-percentile solidity >= 0.6, lead <= 15%, >= 60% of the strong edges
+// within 1.5 lead widths of lead; and the same map at any thread count.
+#include "params/param_table.hpp"
+#include "segment/segment.hpp"
+#include "support/test_support.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <string>
+
+using namespace vitrail;
+
+namespace {
+
+// A number from a flat JSON dump ("key":value); the stats object is one line.
+double json_number(const Json& j, const std::string& key) {
+  const std::string s = j.dump();
+  const auto at = s.find("\"" + key + "\":");
+  if (at == std::string::npos) return NAN;
+  return std::stod(s.substr(at + key.size() + 3));
+}
+
+Params quiet_defaults(int threads = 0) {
+  Params p = default_params();
+  p.run.threads = threads;
+  return p;
+}
+
+// Checks the per-pixel contract directly on the map, independently of the reported stats.
+void expect_pixel_contract(const MapSource& m, double min_area, const std::string& what) {
+  const int W = m.width(), H = m.height();
+  const float* tile = m.planes.plane(ch_tile);
+  const float* a = m.planes.plane(ch_a);
+  int max_tile = 0;
+  for (std::size_t i = 0; i < m.planes.pixels(); ++i) {
+    ASSERT_EQ(tile[i] == 0.0f, a[i] == 0.0f) << what << ": lead and tile 0 must coincide at " << i;
+    ASSERT_EQ(tile[i], std::floor(tile[i])) << what;
+    max_tile = std::max(max_tile, static_cast<int>(tile[i]));
+  }
+  // Connected components per tile (flood fill): exactly one each.
+  std::vector<int> comp(m.planes.pixels(), 0), first(static_cast<std::size_t>(max_tile) + 1, 0);
+  std::vector<double> area(static_cast<std::size_t>(max_tile) + 1, 0);
+  int next = 0;
+  std::vector<int> stack;
+  for (int start = 0; start < W * H; ++start) {
+    if (tile[start] == 0 || comp[start]) continue;
+    const int t = static_cast<int>(tile[start]);
+    ASSERT_EQ(first[t], 0) << what << ": tile " << t << " is in more than one piece";
+    first[t] = ++next;
+    stack.assign(1, start);
+    comp[start] = next;
+    while (!stack.empty()) {
+      const int i = stack.back();
+      stack.pop_back();
+      area[t] += 1;
+      const int x = i % W, y = i / W;
+      for (int j : {x + 1 < W ? i + 1 : -1, x > 0 ? i - 1 : -1, y + 1 < H ? i + W : -1, y > 0 ? i - W : -1})
+        if (j >= 0 && !comp[j] && tile[j] == tile[i]) comp[j] = next, stack.push_back(j);
+    }
+  }
+  for (int t = 1; t <= max_tile; ++t) {
+    if (area[t] > 0) {
+      EXPECT_GE(area[t], min_area) << what << ": tile " << t << " is too small";
+    }
+  }
+  // Lead round the frame.
+  for (int x = 0; x < W; ++x) EXPECT_EQ(a[x], 0.0f) << what << ": no lead on the top frame";
+}
+
+void expect_quality(const SegmentResult& r, const std::string& what) {
+  const Json& s = r.stats;
+  const double tiles = json_number(s, "tile_count");
+  EXPECT_GE(tiles, 40) << what;
+  EXPECT_LE(tiles, 3000) << what;
+  EXPECT_EQ(json_number(s, "disconnected_tiles"), 0) << what;
+  EXPECT_GE(json_number(s, "p05"), 0.6) << what << " " << s.dump();
+  EXPECT_LE(json_number(s, "lead_fraction"), 0.15) << what << " " << s.dump();
+  EXPECT_GE(json_number(s, "edge_on_lead_fraction"), 0.6) << what << " " << s.dump();
+  EXPECT_GE(json_number(s, "min"), r.targets.min_area) << what; // tile_area_px.min comes first
+  EXPECT_GT(json_number(s, "mean_delta_e"), 0) << what;
+  expect_pixel_contract(r.map, r.targets.min_area, what);
+}
+
+// An unseen "photo": overlapping shapes of random colours on a gradient sky, with noise and
+// a texture, at a size and aspect unlike the shipped photos.
+Photo synthetic_photo(unsigned seed, int W, int H) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(0, 1);
+  Photo p;
+  p.width = W, p.height = H;
+  p.rgb.resize(static_cast<std::size_t>(W) * H * 3);
+  struct Blob { double cx, cy, rx, ry; int c[3]; };
+  std::vector<Blob> blobs;
+  for (int k = 0; k < 9; ++k)
+    blobs.push_back({u(rng) * W, u(rng) * H, (0.08 + 0.2 * u(rng)) * W, (0.08 + 0.2 * u(rng)) * H,
+                     {int(255 * u(rng)), int(255 * u(rng)), int(255 * u(rng))}});
+  std::normal_distribution<double> noise(0, 6);
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x) {
+      double c[3] = {90.0 + 120.0 * y / H, 140.0 + 60.0 * y / H, 220.0 - 40.0 * y / H};
+      for (const auto& b : blobs) {
+        const double dx = (x - b.cx) / b.rx, dy = (y - b.cy) / b.ry;
+        if (dx * dx + dy * dy < 1)
+          for (int q = 0; q < 3; ++q) c[q] = b.c[q] + 12 * std::sin(x * 0.3 + q) * std::cos(y * 0.2);
+      }
+      for (int q = 0; q < 3; ++q)
+        p.rgb[(static_cast<std::size_t>(y) * W + x) * 3 + q] =
+            static_cast<std::uint8_t>(std::clamp(c[q] + noise(rng), 0.0, 255.0));
+    }
+  return p;
+}
+
+} // namespace
+
+class ShippedPhoto : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(ShippedPhoto, TilingMeetsTheQualityContract) {
+  const std::string path = test::data_path(std::string("photos/") + GetParam());
+  auto r = segment_photo_file(path, quiet_defaults(), Log{}, true);
+  ASSERT_TRUE(r.ok()) << r.error().what();
+  expect_quality(*r, GetParam());
+}
+
+INSTANTIATE_TEST_SUITE_P(Segment, ShippedPhoto,
+                         ::testing::Values("astronaut.png", "chelsea.png", "coffee.png", "rocket.jpg"));
+
+TEST(Segment, GeneralisesToUnseenPhotos) {
+  const int sizes[][2] = {{700, 380}, {333, 500}, {420, 420}};
+  for (unsigned seed = 1; seed <= 3; ++seed) {
+    const Photo photo = synthetic_photo(seed, sizes[seed - 1][0], sizes[seed - 1][1]);
+    auto r = segment_photo(photo, quiet_defaults(), Log{}, true);
+    ASSERT_TRUE(r.ok()) << r.error().what();
+    expect_quality(*r, "synthetic photo " + std::to_string(seed));
+  }
+}
+
+TEST(Segment, SameMapAtAnyThreadCountAndSeedChangesOnlyTheGlass) {
+  const Photo photo = synthetic_photo(7, 300, 200);
+  auto one = segment_photo(photo, quiet_defaults(1), Log{}, false);
+  auto two = segment_photo(photo, quiet_defaults(2), Log{}, false);
+  ASSERT_TRUE(one.ok() && two.ok());
+  for (int c = 0; c < map_channel_count; ++c)
+    for (std::size_t i = 0; i < one->map.planes.pixels(); ++i)
+      ASSERT_EQ(one->map.planes.plane(c)[i], two->map.planes.plane(c)[i]) << map_channel_names[c] << " at " << i;
+  Params other = quiet_defaults(2);
+  other.segment.seed = 99;
+  auto reseeded = segment_photo(photo, other, Log{}, false);
+  ASSERT_TRUE(reseeded.ok());
+  bool thickness_differs = false;
+  for (std::size_t i = 0; i < one->map.planes.pixels(); ++i) {
+    ASSERT_EQ(one->map.planes.plane(ch_tile)[i], reseeded->map.planes.plane(ch_tile)[i]);
+    thickness_differs |= one->map.planes.plane(ch_thickness)[i] != reseeded->map.planes.plane(ch_thickness)[i];
+  }
+  EXPECT_TRUE(thickness_differs);
+}
+
+TEST(Segment, GlassIsNotFlatButNormalsAreUnitAndFaceTheRoom) {
+  const Photo photo = synthetic_photo(3, 240, 240);
+  auto r = segment_photo(photo, quiet_defaults(), Log{}, false);
+  ASSERT_TRUE(r.ok());
+  const auto& m = r->map;
+  double tmin = 1e9, tmax = 0;
+  for (std::size_t i = 0; i < m.planes.pixels(); ++i) {
+    if (m.planes.plane(ch_a)[i] == 0) continue;
+    const double nx = m.planes.plane(ch_nx)[i], ny = m.planes.plane(ch_ny)[i], nz = m.planes.plane(ch_nz)[i];
+    ASSERT_NEAR(nx * nx + ny * ny + nz * nz, 1.0, 1e-5);
+    ASSERT_GT(nz, 0.99); // a few degrees of tilt, no more
+    tmin = std::min(tmin, double(m.planes.plane(ch_thickness)[i]));
+    tmax = std::max(tmax, double(m.planes.plane(ch_thickness)[i]));
+  }
+  EXPECT_GT(tmax - tmin, 0.2); // mm: pieces differ in thickness
+  Params flat = quiet_defaults();
+  flat.segment.glass_variation = 0;
+  auto f = segment_photo(photo, flat, Log{}, false);
+  for (std::size_t i = 0; i < f->map.planes.pixels(); ++i) ASSERT_EQ(f->map.planes.plane(ch_nz)[i], 1.0f);
+}
+
+TEST(Segment, TileCountFollowsTheRequest) {
+  const Photo photo = synthetic_photo(5, 500, 400);
+  for (int n : {60, 300}) {
+    Params p = quiet_defaults();
+    p.segment.tiles = n;
+    auto r = segment_photo(photo, p, Log{}, true);
+    ASSERT_TRUE(r.ok());
+    const double got = json_number(r->stats, "tile_count");
+    EXPECT_GT(got, 0.6 * n) << n;
+    EXPECT_LT(got, 1.6 * n) << n;
+  }
+}
