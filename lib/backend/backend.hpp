@@ -4,6 +4,7 @@
 // select_backend().
 #pragma once
 
+#include "core/log.hpp"
 #include "core/planes.hpp"
 #include "core/result.hpp"
 #include "model/paper_model.hpp"
@@ -17,7 +18,7 @@ namespace vitrail {
 class Backend {
 public:
   virtual ~Backend() = default;
-  virtual std::string name() const = 0;        // "cpu" or "gl": recorded in outputs
+  virtual std::string name() const = 0;        // "cpu", "gl" or "egl": recorded in outputs
   virtual std::string description() const = 0; // for humans: "CPU, 2 threads"
   // Takes the map for every following render(); the map must outlive those calls.
   virtual Status load(const PreparedMap& map) = 0;
@@ -32,7 +33,10 @@ struct BackendChoice {
   std::string note; // why this back end ran, when it is not the one asked for ("" otherwise)
 };
 
-// choice is the --backend value: "auto", "cpu" or "gl".
-Result<BackendChoice> select_backend(const std::string& choice, int threads);
+// choice is the --backend value: "auto", "cpu", "gl" (OSMesa) or "egl".  "gl"/"egl" without a
+// context is an error with the reason; "auto" takes GL when a context can be made, else the
+// CPU, and if the GL pass fails later it warns on `log` and finishes on the CPU.
+Result<BackendChoice> select_backend(const std::string& choice, int threads,
+                                     const Log& log = Log{});
 
 } // namespace vitrail

@@ -104,13 +104,13 @@ TEST(RelightCli, OutputsAreByteIdenticalAcrossThreadCounts) {
 TEST(RelightCli, EveryFormatIsWritten) {
   test::TempDir dir;
   for (const char* name : {"w.png", "w.jpg", "w.tif", "w.exr", "w.webp", "w.hdr"}) {
-    const auto r = run_vitrail({"relight", rose, "-o", dir.file(name), "--quiet"});
+    const auto r = run_vitrail({"relight", rose, "-o", dir.file(name), "--quiet", "--backend", "cpu"});
     ASSERT_EQ(r.exit_code, 0) << name << ": " << r.err;
     const auto img = test::read_image(dir.file(name));
     EXPECT_EQ(img.width, 512) << name;
   }
   // 16-bit PNG on request; parameters kept in the formats that keep metadata.
-  ASSERT_EQ(run_vitrail({"relight", rose, "-o", dir.file("w16.png"), "--bit-depth", "16", "--quiet"}).exit_code, 0);
+  ASSERT_EQ(run_vitrail({"relight", rose, "-o", dir.file("w16.png"), "--bit-depth", "16", "--quiet", "--backend", "cpu"}).exit_code, 0);
   auto in = OIIO::ImageInput::open(dir.file("w16.png"));
   ASSERT_TRUE(in);
   EXPECT_EQ(in->spec().format, OIIO::TypeDesc::UINT16);
@@ -211,7 +211,7 @@ TEST_F(RelightErrors, EachGetsOneLineAnExitCodeAndNoOutput) {
       {"negative thickness", {"--ref-thickness", "-1"}, 2, "--ref-thickness: must be in"},
       {"not a number", {"--exposure", "bright"}, 2, "--exposure: expects a number"},
       {"too many pixels", {"--max-pixels", "1000"}, 1, "more than --max-pixels 1000"},
-      {"gl not yet", {"--backend", "gl"}, 2, "--backend: gl is not available"},
+      {"unknown back end", {"--backend", "vulkan"}, 2, "--backend: must be one of auto, cpu, gl, egl"},
       {"two lights", {"--light-dir", "0,0,-1", "--light-pos", "0,0,-2"}, 2, "--light-pos: cannot be combined"},
       {"two viewers", {"--eye", "0,0,1", "--view-dir", "0,0,1"}, 2, "--view-dir: cannot be combined"},
       {"unknown option", {"--shiny"}, 2, "--shiny"},

@@ -1,0 +1,7 @@
+#version 450 core
+// One triangle that covers the whole viewport, from gl_VertexID alone (no vertex buffer;
+// the core profile still needs a bound VAO, which the back end provides).
+void main() {
+  vec2 p = vec2(float((gl_VertexID << 1) & 2), float(gl_VertexID & 2));
+  gl_Position = vec4(p * 2.0 - 1.0, 0.0, 1.0);
+}

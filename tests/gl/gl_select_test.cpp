@@ -1,0 +1,73 @@
+// select_backend(), the one place the back end is chosen (design.md section 5).
+#include "gl/gl_test_support.hpp"
+#include "support/test_support.hpp"
+
+namespace vitrail {
+namespace {
+
+TEST(GlSelect, ExplicitGlRunsTheGlPass) {
+  if (!gl::make_osmesa_context().ok()) GTEST_SKIP() << "no OpenGL context";
+  auto c = select_backend("gl", 2);
+  ASSERT_TRUE(c.ok()) << c.error().what();
+  EXPECT_EQ(c->backend->name(), "gl");
+  EXPECT_EQ(c->note, "");
+  EXPECT_NE(c->backend->description().find("OSMesa"), std::string::npos)
+      << c->backend->description();
+  // And it renders what the CPU renders.
+  const MapSource map = test::random_map(30, 20, 51);
+  test::RefScene s;
+  const PreparedMap pm = test::prepare(map, s);
+  auto cpu = make_cpu_backend(2);
+  EXPECT_TRUE(test::agree(test::render_with(*c->backend, pm, s),
+                          test::render_with(*cpu, pm, s), 1e-3));
+}
+
+TEST(GlSelect, AutoTakesGlWhenAContextCanBeMadeAndSaysSo) {
+  if (!gl::make_osmesa_context().ok()) GTEST_SKIP() << "no OpenGL context";
+  std::vector<std::string> warnings;
+  Log log;
+  log.warning = [&](const std::string& w) { warnings.push_back(w); };
+  auto c = select_backend("auto", 2, log);
+  ASSERT_TRUE(c.ok()) << c.error().what();
+  EXPECT_EQ(c->backend->name(), "gl");
+  EXPECT_NE(c->note.find("backend auto"), std::string::npos) << c->note;
+  auto probe = test::make_test_gl();
+  ASSERT_TRUE(probe.backend) << probe.reason;
+  EXPECT_NE(c->note.find(probe.backend->driver().renderer), std::string::npos) << c->note;
+  if (probe.backend->driver().software) { // auto must not make the user pay silently
+    EXPECT_NE(c->note.find("--backend cpu"), std::string::npos) << c->note;
+  }
+  const MapSource map = test::random_map(30, 20, 52);
+  test::RefScene s;
+  const PreparedMap pm = test::prepare(map, s);
+  auto cpu = make_cpu_backend(2);
+  EXPECT_TRUE(test::agree(test::render_with(*c->backend, pm, s),
+                          test::render_with(*cpu, pm, s), 1e-3));
+  EXPECT_EQ(c->backend->name(), "gl");
+  EXPECT_TRUE(warnings.empty());
+}
+
+TEST(GlSelect, CpuAndUnknownChoices) {
+  auto c = select_backend("cpu", 2);
+  ASSERT_TRUE(c.ok());
+  EXPECT_EQ(c->backend->name(), "cpu");
+  EXPECT_EQ(c->note, "");
+  auto bad = select_backend("vulkan", 2);
+  ASSERT_FALSE(bad.ok());
+  EXPECT_EQ(bad.error().kind, ErrorKind::usage);
+  EXPECT_EQ(bad.error().subject, "--backend");
+}
+
+TEST(GlSelect, ExplicitEglRunsTheGlPassOrSaysWhyNot) {
+  auto c = select_backend("egl", 2);
+  if (!c.ok()) {
+    // Not a skip of the check: the refusal must name the option and give the reason.
+    EXPECT_EQ(c.error().subject, "--backend egl");
+    EXPECT_NE(c.error().message.find("cannot run the OpenGL pass"), std::string::npos);
+    GTEST_SKIP() << "no EGL context here: " << c.error().what();
+  }
+  EXPECT_EQ(c->backend->name(), "egl");
+}
+
+} // namespace
+} // namespace vitrail

@@ -1,0 +1,103 @@
+#include "gl/gl_test_support.hpp"
+
+#include "params/param_table.hpp"
+#include "relight/frame.hpp"
+#include "support/test_support.hpp"
+
+#include <sstream>
+
+namespace vitrail::test {
+
+GlOrReason make_test_gl(const gl::GlOptions& options, bool egl) {
+  GlOrReason r;
+  auto context = egl ? gl::make_egl_context() : gl::make_osmesa_context();
+  if (!context) {
+    r.no_context = true;
+    r.reason = context.error().what();
+    return r;
+  }
+  auto b = gl::make_gl_backend(std::move(*context), options, 2);
+  if (!b) {
+    r.reason = "an OpenGL context was made but the GL back end failed: " + b.error().what();
+    return r;
+  }
+  r.backend = std::move(*b);
+  return r;
+}
+
+PreparedMap prepare(const MapSource& map, const RefScene& s) {
+  return prepare_map(map, s.ref_thickness, s.window_width, 2);
+}
+
+FrameConstants frame_for(const PreparedMap& pm, const RefScene& s) {
+  Params p = default_params();
+  const Vec3 l{s.light[0], s.light[1], s.light[2]};
+  if (s.point_light) p.light.pos = l;
+  else p.light.dir = l;
+  const Vec3 e{s.eye[0], s.eye[1], s.eye[2]};
+  if (s.perspective) p.view.eye = e;
+  else p.view.view_dir = e;
+  p.light.intensity = s.intensity;
+  p.light.color = {s.light_color[0], s.light_color[1], s.light_color[2]};
+  p.model.ior = s.eta;
+  p.model.highlight_exponent = s.n;
+  FrameGeometry g{pm.width(), pm.height(), pm.window_width_m, pm.window_height_m};
+  auto f = make_frame(p, g);
+  EXPECT_TRUE(f.ok()) << (f.ok() ? "" : f.error().what());
+  return f.ok() ? *f : FrameConstants{};
+}
+
+LinearRGB render_frame(Backend& backend, const PreparedMap& pm, const RefScene& s) {
+  LinearRGB out;
+  const Status r = backend.render(frame_for(pm, s), out);
+  EXPECT_TRUE(r.ok()) << backend.name() << " render: " << (r.ok() ? "" : r.error().what());
+  return out;
+}
+
+LinearRGB render_with(Backend& backend, const PreparedMap& pm, const RefScene& s) {
+  const Status l = backend.load(pm);
+  EXPECT_TRUE(l.ok()) << backend.name() << " load: " << (l.ok() ? "" : l.error().what());
+  return render_frame(backend, pm, s);
+}
+
+namespace {
+std::vector<float> flat(const LinearRGB& img) {
+  std::vector<float> v;
+  v.reserve(img.pixels() * 3);
+  for (int y = 0; y < img.height(); ++y)
+    for (int x = 0; x < img.width(); ++x)
+      for (int c = 0; c < img.channels(); ++c) v.push_back(img.at(c, x, y));
+  return v;
+}
+} // namespace
+
+::testing::AssertionResult agree(const LinearRGB& a, const LinearRGB& b, double rel) {
+  if (a.width() != b.width() || a.height() != b.height() || a.channels() != b.channels())
+    return ::testing::AssertionFailure() << "sizes differ: " << a.width() << "x" << a.height()
+                                         << " vs " << b.width() << "x" << b.height();
+  const CompareResult r = compare(flat(a), flat(b), rel, 0.0, rel, true);
+  if (r.pass) return ::testing::AssertionSuccess() << r.summary;
+  return ::testing::AssertionFailure() << r.summary;
+}
+
+::testing::AssertionResult identical(const LinearRGB& a, const LinearRGB& b) {
+  if (a.width() != b.width() || a.height() != b.height() || a.channels() != b.channels())
+    return ::testing::AssertionFailure() << "sizes differ";
+  for (int c = 0; c < a.channels(); ++c)
+    for (int y = 0; y < a.height(); ++y)
+      for (int x = 0; x < a.width(); ++x)
+        if (a.at(c, x, y) != b.at(c, x, y))
+          return ::testing::AssertionFailure() << "first difference at (" << x << "," << y
+                                               << ") channel " << c << ": " << a.at(c, x, y)
+                                               << " vs " << b.at(c, x, y);
+  return ::testing::AssertionSuccess();
+}
+
+double lit_fraction(const LinearRGB& img) {
+  std::size_t lit = 0;
+  for (int c = 0; c < img.channels(); ++c)
+    for (std::size_t i = 0; i < img.pixels(); ++i) lit += img.plane(c)[i] > 0.0f;
+  return static_cast<double>(lit) / static_cast<double>(img.pixels() * img.channels());
+}
+
+} // namespace vitrail::test
