@@ -121,7 +121,6 @@ Result<MapSource> read_map_source(const std::string& path, const MapReadOptions&
   const OIIO::ImageSpec& spec = file->spec;
   const std::vector<float>& raw = file->samples;
   const int W = spec.width, H = spec.height, nch = spec.nchannels;
-  const std::int64_t pixels = static_cast<std::int64_t>(W) * H;
 
   // Which stored channel feeds which map channel.
   int src[map_channel_count];
