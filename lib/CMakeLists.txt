@@ -8,6 +8,7 @@ add_library(vitrail_lib STATIC
   core/quiet_stderr.cpp
   params/param_table.cpp
   params/segment_params.cpp
+  params/sequence_params.cpp
   mapsource/read_map.cpp
   mapsource/write_map.cpp
   relight/prepare.cpp
@@ -30,7 +31,7 @@ target_link_libraries(vitrail_lib
 set_property(TARGET vitrail_lib PROPERTY VITRAIL_MODEL_DIR ${CMAKE_CURRENT_SOURCE_DIR}/model)
 
 # Areas that add their own sources to the library (segmentation, the GL pass, the sun).
-foreach(area segment backend/gl sun)
+foreach(area segment backend/gl sun sequence)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/sources.cmake)
     include(${CMAKE_CURRENT_SOURCE_DIR}/${area}/sources.cmake)
   endif()

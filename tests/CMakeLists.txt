@@ -15,6 +15,7 @@ add_executable(vitrail_unit_tests
 )
 add_executable(vitrail_cli_tests
   cli/relight_cli_test.cpp
+  cli/sequence_cli_test.cpp
   support/reference_model.cpp
   support/test_support.cpp
 )

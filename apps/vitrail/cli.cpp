@@ -4,11 +4,14 @@
 #include "core/version.hpp"
 #include "params/param_table.hpp"
 #include "relight/relight.hpp"
+#include "sequence/sequence.hpp"
+#include "sun/sun_report.hpp"
 
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
 #include <iostream>
+#include <unistd.h>
 #include <map>
 #include <string>
 #include <vector>
@@ -71,6 +74,8 @@ struct TableOptions {
                                                         : "NAME");
       }
       opt->group(def.group);
+      // Scripts override a value by appending the option again: the last one wins.
+      if (def.type != ParamType::flag) opt->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
       options[def.name] = opt;
     }
   }
@@ -94,6 +99,15 @@ Log make_log(const Params& p) {
   if (!p.run.quiet) {
     log.info = [](const std::string& m) { std::fprintf(stderr, "vitrail: %s\n", m.c_str()); };
     log.warning = [](const std::string& m) { std::fprintf(stderr, "vitrail: warning: %s\n", m.c_str()); };
+    // A progress bar only for a person watching: never in logs or pipes.
+    if (::isatty(STDERR_FILENO))
+      log.on_progress = [](int done, int total, bool final) {
+        const int width = 30, filled = total > 0 ? done * width / total : width;
+        std::fprintf(stderr, "\rvitrail: [%s%s] %d/%d frames", std::string(filled, '#').c_str(),
+                     std::string(width - filled, '.').c_str(), done, total);
+        if (final) std::fputc('\n', stderr);
+        std::fflush(stderr);
+      };
   }
   return log;
 }
@@ -102,6 +116,24 @@ void emit_json(const Params& p, const Json& j) {
   if (!p.run.json) return;
   std::fputs((j.dump() + "\n").c_str(), stdout);
   std::fflush(stdout);
+}
+
+// `vitrail sun` for a person: one line per quantity, from the same JSON as --json.
+void print_sun_report(const Json& j) {
+  auto num = [&](const char* key) {
+    const Json* v = j.find(key);
+    return v ? v->dump() : std::string("-");
+  };
+  std::printf("time                    %s\n", j.find("time")->dump().c_str());
+  std::printf("azimuth                 %s deg (from north, clockwise)\n", num("azimuth_deg").c_str());
+  std::printf("elevation               %s deg (geometric)\n", num("elevation_deg").c_str());
+  std::printf("zenith                  %s deg (geometric)\n", num("zenith_deg").c_str());
+  std::printf("apparent elevation      %s deg (with refraction)\n", num("apparent_elevation_deg").c_str());
+  if (j.find("sun_cct_k")) std::printf("direct sun              %s K\n", num("sun_cct_k").c_str());
+  if (j.find("light_dir")) {
+    std::printf("light_dir               %s (window facing %s deg)\n", num("light_dir").c_str(), num("facing_deg").c_str());
+    std::printf("lit from outside        %s\n", num("lit").c_str());
+  }
 }
 
 } // namespace
@@ -124,9 +156,28 @@ int run(int argc, char** argv) {
                                           "black lead lines")
       ->required();
   relight->add_option("-o,--output", relight_out, "output image (.png .jpg .tif .exr .webp .hdr), '-' for stdout")
-      ->required();
+      ->required()
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
   TableOptions relight_opts{cmd_relight, {}, {}, {}};
   relight_opts.add_to(*relight);
+
+  // ---- sequence --------------------------------------------------------------------------
+  CLI::App* sequence = app.add_subcommand(
+      "sequence", "render a day of frames: the window lit by the moving sun, a frame every --every");
+  std::string sequence_in, sequence_out;
+  sequence->add_option("MAP", sequence_in, "map source (EXR from 'segment', or a painted image)")->required();
+  sequence->add_option("-o,--output", sequence_out,
+                       "frame path template with one frame number, e.g. 'frames/day_%04d.png'")
+      ->required()
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
+  TableOptions sequence_opts{cmd_sequence, {}, {}, {}};
+  sequence_opts.add_to(*sequence);
+
+  // ---- sun -------------------------------------------------------------------------------
+  CLI::App* sun = app.add_subcommand("sun", "print where the sun is (NOAA solar equations) and, with "
+                                            "--facing, the light direction in a window's frame");
+  TableOptions sun_opts{cmd_sun, {}, {}, {}};
+  sun_opts.add_to(*sun);
 
   const std::vector<std::string> args = normalise_args(argc, argv);
   std::vector<std::string> reversed(args.rbegin(), args.rend() - 1); // CLI11 parses a reversed vector
@@ -170,6 +221,40 @@ int run(int argc, char** argv) {
     }
     emit_json(*params, *result);
     log.note("wrote " + relight_out);
+    return exit_ok;
+  }
+  if (sequence->parsed()) {
+    auto params = sequence_opts.params();
+    if (!params) {
+      print_error(params.error().what());
+      return exit_code_for(params.error());
+    }
+    const Log log = make_log(*params);
+    const Params& p = *params;
+    auto result = sequence_file(sequence_in, sequence_out, p, log, [&](const Json& frame) { emit_json(p, frame); });
+    if (!result) {
+      print_error(result.error().what());
+      return exit_code_for(result.error());
+    }
+    emit_json(p, *result);
+    return exit_ok;
+  }
+  if (sun->parsed()) {
+    auto params = sun_opts.params();
+    if (!params) {
+      print_error(params.error().what());
+      return exit_code_for(params.error());
+    }
+    auto report = sun_report(*params);
+    if (!report) {
+      print_error(report.error().what());
+      return exit_code_for(report.error());
+    }
+    if (params->run.json) {
+      emit_json(*params, *report);
+    } else {
+      print_sun_report(*report);
+    }
     return exit_ok;
   }
   return exit_usage;

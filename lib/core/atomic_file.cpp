@@ -62,10 +62,10 @@ std::atomic<unsigned> temp_counter{0};
 
 } // namespace
 
-AtomicFile::AtomicFile(std::string final_path) : final_(std::move(final_path)) {
+AtomicFile::AtomicFile(std::string final_path, const std::string& suffix) : final_(std::move(final_path)) {
   // Hidden, unique per process and per file, in the same folder (rename stays atomic).
   temp_ = folder_of(final_) + "/." + name_of(final_) + ".vitrail-" + std::to_string(::getpid()) +
-          "-" + std::to_string(temp_counter.fetch_add(1)) + ".tmp";
+          "-" + std::to_string(temp_counter.fetch_add(1)) + suffix;
   register_live(temp_);
 }
 

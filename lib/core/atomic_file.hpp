@@ -11,7 +11,8 @@ namespace vitrail {
 
 class AtomicFile {
 public:
-  explicit AtomicFile(std::string final_path);
+  // `suffix` ends the temporary name, for writers that choose the format by extension.
+  explicit AtomicFile(std::string final_path, const std::string& suffix = ".tmp");
   ~AtomicFile(); // removes the temporary file unless commit() succeeded
   AtomicFile(const AtomicFile&) = delete;
   AtomicFile& operator=(const AtomicFile&) = delete;

@@ -142,6 +142,7 @@ std::vector<ParamDef> make_table() {
   std::vector<ParamDef> t;
   add_segment_params(t);
   add_relight_params(t);
+  add_sequence_params(t);
   add_run_params(t);
   return t;
 }
@@ -290,6 +291,10 @@ Status set_param(Params& params, const ParamDef& def, std::string_view text) {
           [&](std::string& (*f)(Params&)) {
             if (def.type == ParamType::text) {
               if (text.empty()) return void(err = bad("expects a value"));
+              if (def.text_check) {
+                const std::string why = def.text_check(std::string(text));
+                if (!why.empty()) return void(err = bad(why));
+              }
               return void(f(params) = std::string(text));
             }
             const auto list = def.choice_list();

@@ -38,6 +38,8 @@ using Accessor = std::variant<double& (*)(Params&), std::optional<double>& (*)(P
 
 // Extra check on a vector value: returns an error message, or nullptr when fine.
 using VecCheck = const char* (*)(const Vec3&);
+// Extra check on a text value (a date, a duration): returns an error message, "" when fine.
+using TextCheck = std::string (*)(const std::string&);
 
 constexpr double unbounded_lo = 1, unbounded_hi = 0; // lo > hi: no range
 
@@ -55,6 +57,7 @@ struct ParamDef {
   // false for parameters that cannot change an output (--threads): left out of metadata,
   // so that outputs are byte-identical whatever their value.
   bool recorded = true;
+  TextCheck text_check = nullptr; // text: syntax check, so that errors come at parse time
 
   bool bounded() const { return lo <= hi; }
   std::vector<std::string> choice_list() const;
@@ -63,7 +66,8 @@ struct ParamDef {
 const std::vector<ParamDef>& param_table();
 
 // Sections of the table defined beside the code they configure.
-void add_segment_params(std::vector<ParamDef>& table); // lib/params/segment_params.cpp
+void add_segment_params(std::vector<ParamDef>& table);  // lib/params/segment_params.cpp
+void add_sequence_params(std::vector<ParamDef>& table); // lib/params/sequence_params.cpp
 const ParamDef* find_param(std::string_view name);
 
 // Params with every default of the table applied (optional parameters stay unset).

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "params/segment_params.hpp"
+#include "params/sequence_params.hpp"
 
 namespace vitrail {
 
@@ -57,6 +58,7 @@ struct RunParams {
 
 struct Params {
   SegmentParams segment;
+  SequenceParams sequence;
   LightParams light;
   ViewParams view;
   ModelParams model;

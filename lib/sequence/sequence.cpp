@@ -1,0 +1,279 @@
+#include "sequence/sequence.hpp"
+
+#include "backend/backend.hpp"
+#include "core/atomic_file.hpp"
+#include "core/parallel.hpp"
+#include "core/version.hpp"
+#include "params/param_table.hpp"
+#include "relight/relight.hpp"
+#include "sequence/day_summary.hpp"
+#include "sequence/frame_plan.hpp"
+#include "sequence/resume.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <condition_variable>
+#include <deque>
+#include <map>
+#include <mutex>
+#include <thread>
+
+namespace vitrail {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double ms_since(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
+
+struct WriteJob {
+  LinearRGB image;
+  const PlannedFrame* frame = nullptr;
+  Attributes metadata;
+  Clock::time_point started;
+};
+
+// A bounded queue of frames waiting to be encoded and written, drained by writer threads.
+// Results come back in completion order; the caller re-orders them for --json.
+class WriterPool {
+public:
+  WriterPool(int workers, std::size_t capacity, WriteOptions options)
+      : capacity_(capacity), options_(std::move(options)) {
+    for (int k = 0; k < workers; ++k) threads_.emplace_back([this] { loop(); });
+  }
+  ~WriterPool() { finish(); }
+
+  // Blocks while the queue is full.  Returns false once a write has failed.
+  bool push(WriteJob job) {
+    std::unique_lock<std::mutex> lock(m_);
+    space_.wait(lock, [&] { return queue_.size() < capacity_ || failed_; });
+    if (failed_) return false;
+    queue_.push_back(std::move(job));
+    work_.notify_one();
+    return true;
+  }
+
+  void finish() {
+    {
+      std::lock_guard<std::mutex> lock(m_);
+      closing_ = true;
+    }
+    work_.notify_all();
+    for (auto& t : threads_)
+      if (t.joinable()) t.join();
+  }
+
+  // Frames written since the last call (index -> milliseconds from render start to file).
+  std::vector<std::pair<int, double>> take_done() {
+    std::lock_guard<std::mutex> lock(m_);
+    std::vector<std::pair<int, double>> out;
+    out.swap(done_);
+    return out;
+  }
+  std::optional<Error> error() {
+    std::lock_guard<std::mutex> lock(m_);
+    return error_;
+  }
+  void wait_progress() {
+    std::unique_lock<std::mutex> lock(m_);
+    progress_.wait_for(lock, std::chrono::milliseconds(200), [&] { return !done_.empty() || failed_; });
+  }
+
+private:
+  void loop() {
+    for (;;) {
+      WriteJob job;
+      {
+        std::unique_lock<std::mutex> lock(m_);
+        work_.wait(lock, [&] { return !queue_.empty() || closing_; });
+        if (queue_.empty()) return;
+        job = std::move(queue_.front());
+        queue_.pop_front();
+        space_.notify_one();
+      }
+      WriteOptions o = options_;
+      o.metadata = std::move(job.metadata);
+      o.encode.threads = 1; // each writer is one thread; several frames are written at once
+      const Status s = write_output(job.image, job.frame->path, o);
+      std::lock_guard<std::mutex> lock(m_);
+      if (!s.ok()) {
+        if (!error_) error_ = s.error();
+        failed_ = true;
+        space_.notify_all();
+      } else {
+        done_.emplace_back(job.frame->index, ms_since(job.started));
+      }
+      progress_.notify_all();
+    }
+  }
+
+  std::size_t capacity_;
+  WriteOptions options_;
+  std::mutex m_;
+  std::condition_variable work_, space_, progress_;
+  std::deque<WriteJob> queue_;
+  std::vector<std::pair<int, double>> done_;
+  std::optional<Error> error_;
+  bool failed_ = false, closing_ = false;
+  std::vector<std::thread> threads_;
+};
+
+} // namespace
+
+Status check_sequence(const Params& params, const std::string& out_pattern) {
+  auto plan = plan_frames(params, out_pattern);
+  if (!plan) return plan.error();
+  auto shard = parse_shard(params.sequence.shard);
+  if (!shard) return shard.error();
+  auto w = output_options(params, plan->front().path);
+  if (!w) return w.error();
+  if (!params.sequence.contact_sheet.empty()) VT_TRY(check_contact_sheet_path(params.sequence.contact_sheet));
+  if (!params.sequence.video.empty()) VT_TRY(check_video_path(params.sequence.video));
+  return {};
+}
+
+Result<Json> run_sequence(const MapSource& map, const std::string& input_name, const std::string& out_pattern,
+                          const Params& params, const Log& log, const std::function<void(const Json&)>& emit) {
+  VT_TRY(check_sequence(params, out_pattern));
+  auto planned = plan_frames(params, out_pattern);
+  if (!planned) return planned.error();
+  const std::vector<PlannedFrame>& all = *planned;
+  const Shard shard = *parse_shard(params.sequence.shard);
+  std::vector<const PlannedFrame*> mine;
+  for (const auto& f : all)
+    if (f.index % shard.n == shard.k) mine.push_back(&f);
+
+  const int threads = static_cast<int>(params.run.threads);
+  auto wopt = output_options(params, all.front().path);
+  if (!wopt) return wopt.error();
+
+  const auto t_start = Clock::now();
+  const MapSettings settings = resolve_map_settings(params, map);
+  const FrameGeometry geom{map.width(), map.height(), settings.window_width_m,
+                           settings.window_width_m * map.height() / map.width()};
+  const PreparedMap prepared = prepare_map(map, settings.ref_thickness_mm, settings.window_width_m, threads);
+  auto choice = select_backend(params.run.backend, threads, log);
+  if (!choice) return choice.error();
+  Backend& backend = *choice->backend;
+  if (!choice->note.empty()) log.note(choice->note);
+  VT_TRY(backend.load(prepared));
+  const double setup_ms = ms_since(t_start);
+
+  // Which frames are already done (--resume): same key in their metadata.
+  const std::string base_key = sequence_base_key(params, map);
+  std::vector<bool> skip(all.size(), false);
+  int skipped = 0;
+  if (params.sequence.resume)
+    for (const PlannedFrame* f : mine)
+      if (frame_is_complete(f->path, frame_key(base_key, *f))) skip[f->index] = true, ++skipped;
+
+  const int to_render = static_cast<int>(mine.size()) - skipped;
+  log.note("sequence: " + std::to_string(all.size()) + " frames" +
+           (shard.n > 1 ? ", shard " + params.sequence.shard + " has " + std::to_string(mine.size()) : "") +
+           (skipped ? ", " + std::to_string(skipped) + " already complete" : "") + ", rendering " +
+           std::to_string(to_render) + " on " + backend.description());
+
+  const int jobs = params.sequence.jobs > 0 ? static_cast<int>(params.sequence.jobs) : resolve_threads(threads);
+  WriterPool pool(jobs, static_cast<std::size_t>(jobs), *wopt);
+
+  // Frames are reported in order: a frame's line is printed once it and all before it are done.
+  std::map<int, double> finished;  // index -> ms
+  std::size_t next_report = 0;
+  int written = 0;
+  auto report = [&](bool final_flush) {
+    for (auto& [index, ms] : pool.take_done()) {
+      finished[index] = ms;
+      ++written;
+    }
+    while (next_report < mine.size()) {
+      const PlannedFrame& f = *mine[next_report];
+      Json j = planned_frame_json(f);
+      j.set("path", f.path);
+      if (skip[f.index]) {
+        j.set("skipped", true);
+      } else {
+        auto it = finished.find(f.index);
+        if (it == finished.end()) break;
+        j.set("skipped", false);
+        j.set("ms", it->second);
+      }
+      if (emit) emit(j);
+      ++next_report;
+    }
+    log.progress(written, to_render, final_flush);
+  };
+
+  double render_ms = 0;
+  std::optional<Error> failure;
+  for (const PlannedFrame* f : mine) {
+    if (skip[f->index]) continue;
+    Params p = params;
+    p.light.pos.reset();
+    p.light.dir = f->light_dir;
+    // The direct sun's colour and strength, and nothing when it cannot reach the outer face
+    // (below the horizon, or behind the window): such frames are rendered, honestly dark.
+    const double k = f->lit ? 1.0 : 0.0;
+    p.light.color = {params.light.color.x * f->light.color.x * k, params.light.color.y * f->light.color.y * k,
+                     params.light.color.z * f->light.color.z * k};
+    auto frame = make_frame(p, geom);
+    if (!frame) return frame.error();
+    WriteJob job;
+    job.frame = f;
+    job.started = Clock::now();
+    const auto t0 = Clock::now();
+    if (Status s = backend.render(*frame, job.image); !s.ok()) {
+      failure = s.error();
+      break;
+    }
+    render_ms += ms_since(t0);
+    Json info = frame_json(*frame);
+    info.set("ref_thickness_mm", settings.ref_thickness_mm);
+    info.set("sun", planned_frame_json(*f));
+    info.set("frame_key", frame_key(base_key, *f));
+    job.metadata = output_metadata("sequence", backend.name(), params, cmd_sequence, info, input_name);
+    job.metadata.emplace_back("vitrail:frame_key", frame_key(base_key, *f));
+    job.metadata.emplace_back("vitrail:time", format_local_time(f->time));
+    if (!pool.push(std::move(job))) break;
+    report(false);
+  }
+  pool.finish();
+  report(true);
+  if (!failure) failure = pool.error();
+  if (failure) return *failure;
+
+  Json summary = Json::object();
+  summary.set("type", "sequence");
+  summary.set("input", input_name);
+  summary.set("frames", static_cast<long long>(all.size()));
+  summary.set("shard", shard.n > 1 ? Json(params.sequence.shard) : Json());
+  summary.set("rendered", to_render);
+  summary.set("skipped", skipped);
+  summary.set("backend", backend.name());
+  if (!choice->note.empty()) summary.set("backend_note", choice->note);
+  Json timings = Json::object();
+  timings.set("setup_ms", setup_ms);
+  timings.set("render_ms", render_ms);
+  timings.set("total_ms", ms_since(t_start));
+  timings.set("per_frame_ms", to_render ? ms_since(t_start) / to_render : 0.0);
+  summary.set("timings", timings);
+
+  if (!params.sequence.contact_sheet.empty()) {
+    VT_TRY(write_contact_sheet(all, params.sequence.contact_sheet, params, log));
+    summary.set("contact_sheet", params.sequence.contact_sheet);
+  }
+  if (!params.sequence.video.empty()) {
+    VT_TRY(write_video(all, params.sequence.video, params.sequence.fps, log));
+    summary.set("video", params.sequence.video);
+  }
+  summary.set("params", params_json(params, cmd_sequence));
+  return summary;
+}
+
+Result<Json> sequence_file(const std::string& input, const std::string& out_pattern, const Params& params,
+                           const Log& log, const std::function<void(const Json&)>& emit) {
+  VT_TRY(check_sequence(params, out_pattern)); // before reading anything
+  auto map = read_map_source(input, map_read_options(params));
+  if (!map) return map.error();
+  for (const auto& w : map->warnings) log.warn(input + ": " + w);
+  return run_sequence(*map, input, out_pattern, params, log, emit);
+}
+
+} // namespace vitrail

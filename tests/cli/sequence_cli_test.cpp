@@ -1,0 +1,264 @@
+// `vitrail sequence` and `vitrail sun` as a user runs them: frames of a day, their times and
+// sun angles, resume after an interrupt, shards, the contact sheet and the animation.
+#include "support/test_support.hpp"
+
+#include <gtest/gtest.h>
+
+#include <csignal>
+#include <fcntl.h>
+#include <sstream>
+#include <sys/wait.h>
+#include <thread>
+#include <unistd.h>
+
+namespace vitrail {
+namespace {
+
+using test::run_vitrail;
+
+// A small copy of the rose window keeps a day of frames fast.
+const std::string& small_map() {
+  static const std::string path = [] {
+    static test::TempDir dir;
+    const std::string p = dir.file("rose96.exr");
+    const std::string cmd = std::string(VITRAIL_MAKE_WINDOW_EXE) + " -o " + p + " --size 96 --seed 3";
+    if (std::system(cmd.c_str()) != 0) std::abort();
+    return p;
+  }();
+  return path;
+}
+
+std::vector<std::string> day_args(const std::string& pattern) {
+  return {"sequence", small_map(), "-o", pattern, "--lat", "48.85", "--lon", "2.35", "--date", "2024-03-20",
+          "--utc-offset", "+01:00", "--facing", "180", "--quiet"};
+}
+
+std::vector<std::string> lines_of(const std::string& s) {
+  std::vector<std::string> out;
+  std::istringstream in(s);
+  for (std::string l; std::getline(in, l);) out.push_back(l);
+  return out;
+}
+
+TEST(SequenceCli, SixToNineHourlyIsSixteenFramesIndexedFromZero) {
+  test::TempDir dir;
+  auto args = day_args(dir.file("day_%04d.png"));
+  args.insert(args.end(), {"--from", "06:00", "--to", "21:00", "--every", "60m", "--json"});
+  const auto r = run_vitrail(args);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::vector<std::string> expected;
+  for (int k = 0; k < 16; ++k) {
+    char name[32];
+    std::snprintf(name, sizeof name, "day_%04d.png", k);
+    expected.push_back(name);
+  }
+  EXPECT_EQ(dir.entries(), expected);
+  const auto lines = lines_of(r.out);
+  ASSERT_EQ(lines.size(), 17u) << "one line per frame, then the summary";
+  EXPECT_NE(lines[0].find("\"index\":0,\"time\":\"2024-03-20T06:00:00+01:00\""), std::string::npos) << lines[0];
+  EXPECT_NE(lines[15].find("\"time\":\"2024-03-20T21:00:00+01:00\""), std::string::npos) << lines[15];
+  for (const char* key : {"\"azimuth_deg\"", "\"elevation_deg\"", "\"apparent_elevation_deg\"", "\"light_dir\"",
+                          "\"path\"", "\"ms\""})
+    EXPECT_NE(lines[6].find(key), std::string::npos) << key;
+  EXPECT_NE(lines[16].find("\"type\":\"sequence\""), std::string::npos);
+  EXPECT_NE(lines[16].find("\"rendered\":16"), std::string::npos);
+}
+
+TEST(SequenceCli, NightAndBackLitFramesAreRenderedDark) {
+  test::TempDir dir;
+  auto args = day_args(dir.file("f_%02d.exr"));
+  args.insert(args.end(), {"--from", "03:00", "--to", "12:00", "--every", "9h"});
+  ASSERT_EQ(run_vitrail(args).exit_code, 0);
+  const auto night = test::read_image(dir.file("f_00.exr")), noon = test::read_image(dir.file("f_01.exr"));
+  ASSERT_EQ(night.width, 96);
+  double night_sum = 0, noon_sum = 0;
+  for (float v : night.px) night_sum += v;
+  for (float v : noon.px) noon_sum += v;
+  EXPECT_EQ(night_sum, 0.0) << "03:00 in March: no direct sun";
+  EXPECT_GT(noon_sum, 100.0) << "noon through a south window";
+  // A north-facing window at noon in Paris: the sun is behind it.
+  auto north = day_args(dir.file("n_%d.exr"));
+  north.insert(north.end(), {"--from", "12:00", "--to", "12:00", "--facing", "0"});
+  ASSERT_EQ(run_vitrail(north).exit_code, 0);
+  double north_sum = 0;
+  for (float v : test::read_image(dir.file("n_0.exr")).px) north_sum += v;
+  EXPECT_EQ(north_sum, 0.0);
+}
+
+TEST(SequenceCli, LowSunIsRedderThanHighSunUnlessSunColourIsOff) {
+  test::TempDir dir;
+  auto args = day_args(dir.file("c_%d.exr"));
+  args.insert(args.end(), {"--from", "08:00", "--to", "12:00", "--every", "4h", "--json"});
+  ASSERT_EQ(run_vitrail(args).exit_code, 0);
+  auto ratio = [&](const std::string& f) {
+    const auto img = test::read_image(f);
+    double r = 0, b = 0;
+    for (std::size_t i = 0; i < img.px.size(); i += 3) r += img.px[i], b += img.px[i + 2];
+    return r / b;
+  };
+  EXPECT_GT(ratio(dir.file("c_0.exr")), 1.15 * ratio(dir.file("c_1.exr")));
+  args.insert(args.end(), {"--sun-color", "off", "-o", dir.file("w_%d.exr")});
+  ASSERT_EQ(run_vitrail(args).exit_code, 0);
+  EXPECT_NEAR(ratio(dir.file("w_0.exr")) / ratio(dir.file("w_1.exr")), 1.0, 0.15);
+}
+
+TEST(SequenceCli, ShardsPartitionTheDay) {
+  test::TempDir dir;
+  const std::string pattern = dir.file("s_%03d.png");
+  for (const char* shard : {"0/3", "1/3", "2/3"}) {
+    auto args = day_args(pattern);
+    args.insert(args.end(), {"--from", "08:00", "--to", "16:00", "--every", "1h", "--shard", shard});
+    ASSERT_EQ(run_vitrail(args).exit_code, 0) << shard;
+  }
+  EXPECT_EQ(dir.entries().size(), 9u);
+  test::TempDir one;
+  auto args = day_args(one.file("s_%03d.png"));
+  args.insert(args.end(), {"--from", "08:00", "--to", "16:00", "--every", "1h", "--shard", "1/3"});
+  ASSERT_EQ(run_vitrail(args).exit_code, 0);
+  EXPECT_EQ(one.entries(), (std::vector<std::string>{"s_001.png", "s_004.png", "s_007.png"}));
+  EXPECT_TRUE(test::read_file(one.file("s_004.png")) == test::read_file(dir.file("s_004.png")));
+}
+
+TEST(SequenceCli, FramesAreByteIdenticalAcrossThreadCounts) {
+  test::TempDir a, b;
+  auto args_a = day_args(a.file("t_%d.png")), args_b = day_args(b.file("t_%d.png"));
+  for (auto* args : {&args_a, &args_b}) args->insert(args->end(), {"--from", "09:00", "--to", "15:00", "--every", "2h"});
+  args_a.insert(args_a.end(), {"--threads", "1", "--jobs", "1"});
+  args_b.insert(args_b.end(), {"--threads", "2", "--jobs", "3"});
+  ASSERT_EQ(run_vitrail(args_a).exit_code, 0);
+  ASSERT_EQ(run_vitrail(args_b).exit_code, 0);
+  ASSERT_EQ(a.entries(), b.entries());
+  for (const auto& f : a.entries()) EXPECT_TRUE(test::read_file(a.file(f)) == test::read_file(b.file(f))) << f;
+}
+
+// Starts vitrail, interrupts it with SIGINT once `min_files` frames exist.
+int run_and_interrupt(const std::vector<std::string>& args, const test::TempDir& dir, std::size_t min_files) {
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    const int null_fd = ::open("/dev/null", O_WRONLY);
+    ::dup2(null_fd, 1);
+    ::dup2(null_fd, 2);
+    std::vector<std::string> copy = args;
+    std::string exe = VITRAIL_EXE;
+    std::vector<char*> argv{exe.data()};
+    for (auto& a : copy) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    ::execv(exe.c_str(), argv.data());
+    ::_exit(127);
+  }
+  for (int k = 0; k < 3000 && dir.entries().size() < min_files; ++k)
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  ::kill(pid, SIGINT);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  return status;
+}
+
+TEST(SequenceCli, InterruptedThenResumedEqualsUninterrupted) {
+  test::TempDir full, cut;
+  auto args_full = day_args(full.file("r_%04d.png")), args_cut = day_args(cut.file("r_%04d.png"));
+  for (auto* args : {&args_full, &args_cut})
+    args->insert(args->end(), {"--from", "06:00", "--to", "18:00", "--every", "5m", "--jobs", "1"});
+  ASSERT_EQ(run_vitrail(args_full).exit_code, 0);
+  const auto all = full.entries();
+  ASSERT_EQ(all.size(), 145u);
+
+  const int status = run_and_interrupt(args_cut, cut, 5);
+  const auto partial = cut.entries();
+  ASSERT_TRUE(WIFSIGNALED(status) || WEXITSTATUS(status) != 0) << "the run was interrupted";
+  ASSERT_LT(partial.size(), all.size()) << "interrupted before the end";
+  for (const auto& f : partial) EXPECT_EQ(f.find(".tmp"), std::string::npos) << "temporary file left: " << f;
+  for (const auto& f : partial) EXPECT_TRUE(test::read_file(cut.file(f)) == test::read_file(full.file(f))) << f;
+
+  auto resume = args_cut;
+  resume.insert(resume.end(), {"--resume", "--json"});
+  const auto r = run_vitrail(resume);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("\"skipped\":" + std::to_string(partial.size())), std::string::npos) << r.out.substr(r.out.rfind('\n', r.out.size() - 2));
+  ASSERT_EQ(cut.entries(), all);
+  for (const auto& f : all) EXPECT_TRUE(test::read_file(cut.file(f)) == test::read_file(full.file(f))) << f;
+
+  // Changed parameters: the frames on disk are not the ones asked for, so all are redone.
+  auto changed = args_cut;
+  changed.insert(changed.end(), {"--resume", "--exposure", "1", "--json"});
+  const auto c = run_vitrail(changed);
+  ASSERT_EQ(c.exit_code, 0);
+  EXPECT_NE(c.out.find("\"skipped\":0,"), std::string::npos);
+}
+
+TEST(SequenceCli, ContactSheetAndAnimations) {
+  test::TempDir dir;
+  auto args = day_args(dir.file("d_%02d.png"));
+  args.insert(args.end(), {"--from", "07:00", "--to", "17:00", "--every", "2h", "--contact-sheet",
+                           dir.file("sheet.png"), "--video", dir.file("day.gif")});
+  ASSERT_EQ(run_vitrail(args).exit_code, 0);
+  const auto sheet = test::read_image(dir.file("sheet.png"));
+  EXPECT_GT(sheet.width, 2 * 96);
+  EXPECT_GT(sheet.height, 96);
+  EXPECT_EQ(test::read_file(dir.file("day.gif")).substr(0, 3), "GIF");
+  auto mp4 = day_args(dir.file("d_%02d.png"));
+  mp4.insert(mp4.end(), {"--from", "07:00", "--to", "17:00", "--every", "2h", "--resume", "--video", dir.file("day.mp4")});
+  const auto r = run_vitrail(mp4);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(test::read_file(dir.file("day.mp4")).substr(4, 4), "ftyp");
+  for (const auto& f : dir.entries()) EXPECT_EQ(f.find(".tmp"), std::string::npos) << f;
+}
+
+TEST(SequenceCli, BadOptionsNameThemselvesAndWriteNothing) {
+  test::TempDir dir;
+  const std::string ok_pattern = dir.file("x_%04d.png");
+  const struct {
+    std::vector<std::string> change;
+    int code;
+    std::string expect;
+  } cases[] = {
+      {{"-o", dir.file("no_number.png")}, 2, "-o: "},
+      {{"-o", dir.file("two_%d_%d.png")}, 2, "exactly one"},
+      {{"-o", dir.file("str_%s.png")}, 2, "-o: "},
+      {{"--date", "2024-02-30"}, 2, "--date"},
+      {{"--from", "7am"}, 2, "--from"},
+      {{"--every", "0m"}, 2, "--every"},
+      {{"--utc-offset", "CET"}, 2, "--utc-offset"},
+      {{"--lat", "91"}, 2, "--lat"},
+      {{"--facing", "400"}, 2, "--facing"},
+      {{"--shard", "3/3"}, 2, "--shard"},
+      {{"--from", "18:00", "--to", "06:00"}, 2, "--to"},
+      {{"--video", dir.file("day.avi")}, 2, "--video"},
+      {{"--contact-sheet", dir.file("sheet.xyz")}, 2, "--contact-sheet"},
+      {{"-o", dir.file("missing/x_%d.png")}, 1, "does not exist"},
+  };
+  for (const auto& c : cases) {
+    auto args = day_args(ok_pattern);
+    args.insert(args.end(), c.change.begin(), c.change.end());
+    const auto r = run_vitrail(args);
+    EXPECT_EQ(r.exit_code, c.code) << c.expect << ": " << r.err;
+    const auto lines = r.err_lines();
+    ASSERT_EQ(lines.size(), 1u) << r.err;
+    EXPECT_NE(lines[0].find(c.expect), std::string::npos) << lines[0];
+    EXPECT_TRUE(dir.entries().empty()) << c.expect;
+  }
+  const auto no_lat = run_vitrail({"sequence", small_map(), "-o", ok_pattern, "--lon", "2", "--date", "2024-01-01"});
+  EXPECT_EQ(no_lat.exit_code, 2);
+  EXPECT_NE(no_lat.err.find("--lat: is required"), std::string::npos) << no_lat.err;
+}
+
+TEST(SunCli, ReportsTheNrelCaseAndTheWindowFrame) {
+  const auto r = run_vitrail({"sun", "--lat", "39.742476", "--lon", "-105.1786", "--time",
+                              "2003-10-17T12:30:30-07:00", "--facing", "180", "--json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char* key : {"\"azimuth_deg\":194.34", "\"zenith_deg\":50.12", "\"elevation_deg\":39.87",
+                          "\"apparent_elevation_deg\":39.8", "\"light_dir\":[", "\"lit\":true"})
+    EXPECT_NE(r.out.find(key), std::string::npos) << key << " in " << r.out;
+  const auto human = run_vitrail({"sun", "--lat", "0", "--lon", "0", "--time", "2024-03-20T12:00:00Z"});
+  EXPECT_EQ(human.exit_code, 0);
+  EXPECT_NE(human.out.find("azimuth"), std::string::npos);
+  const auto bad = run_vitrail({"sun", "--lat", "0", "--lon", "0", "--time", "2024-03-20 noon"});
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("--time"), std::string::npos);
+  const auto missing = run_vitrail({"sun", "--lat", "0", "--time", "2024-03-20T12:00:00Z"});
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_NE(missing.err.find("--lon: is required"), std::string::npos);
+}
+
+} // namespace
+} // namespace vitrail
