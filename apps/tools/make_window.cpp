@@ -7,7 +7,8 @@
 // rasterised at 4x, the lead is found with a distance transform, and the coverage is
 // averaged down, so lead edges are anti-aliased.  Deterministic for a given --seed.
 //
-//   vitrail-make-window -o data/rose_window.exr [--size 512] [--seed 7]
+//   vitrail-make-window -o data/rose_window.exr [--size 512 | --width W --height H] [--seed 7]
+// A non-square size centres the rose in a wall of stone.
 
 #include "mapsource/map_source.hpp"
 
@@ -85,7 +86,8 @@ int piece_at(double u, double v, int& colour) {
 }
 
 int usage() {
-  std::fprintf(stderr, "usage: vitrail-make-window -o OUT.exr [--size N] [--seed S] [--lead-width PX]\n");
+  std::fprintf(stderr, "usage: vitrail-make-window -o OUT.exr [--size N | --width W --height H] [--seed S] "
+                       "[--lead-width PX]\n");
   return 2;
 }
 
@@ -93,7 +95,7 @@ int usage() {
 
 int main(int argc, char** argv) {
   std::string out;
-  int size = 512;
+  int size = 512, width = 0, height = 0;
   unsigned seed = 7;
   double lead_px = 0; // 0: size / 110
   for (int k = 1; k < argc; ++k) {
@@ -101,21 +103,26 @@ int main(int argc, char** argv) {
     if (k + 1 >= argc) return usage();
     if (a == "-o") out = argv[++k];
     else if (a == "--size") size = std::atoi(argv[++k]);
+    else if (a == "--width") width = std::atoi(argv[++k]);
+    else if (a == "--height") height = std::atoi(argv[++k]);
     else if (a == "--seed") seed = static_cast<unsigned>(std::strtoul(argv[++k], nullptr, 10));
     else if (a == "--lead-width") lead_px = std::atof(argv[++k]);
     else return usage();
   }
-  if (out.empty() || size < 64 || size > 8192) return usage();
+  if (width == 0) width = size;
+  if (height == 0) height = size;
+  if (out.empty() || width < 64 || height < 64 || width > 8192 || height > 8192) return usage();
+  size = std::min(width, height); // the rose's diameter
   if (lead_px <= 0) lead_px = size / 110.0;
 
   // 1. The plan at 4x: piece ids.
   constexpr int ss = 4;
-  const int S = size * ss;
-  cv::Mat1i ids(S, S);
+  const int S = size * ss, SW = width * ss, SH = height * ss;
+  cv::Mat1i ids(SH, SW);
   std::vector<int> colour_of(2000, 0);
-  for (int y = 0; y < S; ++y)
-    for (int x = 0; x < S; ++x) {
-      const double u = (x + 0.5) / S * 2 - 1, v = 1 - (y + 0.5) / S * 2;
+  for (int y = 0; y < SH; ++y)
+    for (int x = 0; x < SW; ++x) {
+      const double u = (x + 0.5 - SW / 2.0) / S * 2, v = (SH / 2.0 - y - 0.5) / S * 2;
       int colour = 0;
       const int id = piece_at(u, v, colour);
       ids(y, x) = id;
@@ -123,20 +130,20 @@ int main(int argc, char** argv) {
     }
 
   // 2. Lead: every sample within half the lead width of a joint, and all stone.
-  cv::Mat1b not_joint(S, S, uchar(255));
-  for (int y = 0; y < S; ++y)
-    for (int x = 0; x < S; ++x) {
+  cv::Mat1b not_joint(SH, SW, uchar(255));
+  for (int y = 0; y < SH; ++y)
+    for (int x = 0; x < SW; ++x) {
       const int id = ids(y, x);
-      if ((x + 1 < S && ids(y, x + 1) != id) || (y + 1 < S && ids(y + 1, x) != id)) not_joint(y, x) = 0;
+      if ((x + 1 < SW && ids(y, x + 1) != id) || (y + 1 < SH && ids(y + 1, x) != id)) not_joint(y, x) = 0;
     }
   cv::Mat1f dist;
   cv::distanceTransform(not_joint, dist, cv::DIST_L2, cv::DIST_MASK_PRECISE);
-  cv::Mat1f glass(S, S);
+  cv::Mat1f glass(SH, SW);
   const float half_lead = static_cast<float>(lead_px * ss / 2);
-  for (int y = 0; y < S; ++y)
-    for (int x = 0; x < S; ++x) glass(y, x) = (ids(y, x) != 0 && dist(y, x) > half_lead) ? 1.0f : 0.0f;
+  for (int y = 0; y < SH; ++y)
+    for (int x = 0; x < SW; ++x) glass(y, x) = (ids(y, x) != 0 && dist(y, x) > half_lead) ? 1.0f : 0.0f;
   cv::Mat1f coverage;
-  cv::resize(glass, coverage, cv::Size(size, size), 0, 0, cv::INTER_AREA);
+  cv::resize(glass, coverage, cv::Size(width, height), 0, 0, cv::INTER_AREA);
 
   // 3. Each piece's sheet of glass: colour with a little variation, thickness, tilt.
   std::mt19937 rng(seed);
@@ -153,11 +160,11 @@ int main(int argc, char** argv) {
     s.r = s.g = s.b = j;
   }
 
-  vitrail::MapSource map = vitrail::make_blank_map(size, size, 3.0f);
+  vitrail::MapSource map = vitrail::make_blank_map(width, height, 3.0f);
   map.has_thickness = map.has_normals = map.has_tiles = true;
   auto& P = map.planes;
-  for (int y = 0; y < size; ++y)
-    for (int x = 0; x < size; ++x) {
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x) {
       // The piece under the pixel's centre sample (lead pixels keep the nearest piece's id 0).
       const int id = ids(y * ss + ss / 2, x * ss + ss / 2);
       const Glass& g = palette[colour_of[id]];

@@ -4,12 +4,16 @@
 #include "core/version.hpp"
 #include "params/param_table.hpp"
 #include "relight/relight.hpp"
+#include "batch/batch.hpp"
 #include "segment/segment.hpp"
+#include "sequence/sequence.hpp"
+#include "sun/sun_report.hpp"
 
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
 #include <iostream>
+#include <unistd.h>
 #include <map>
 #include <string>
 #include <vector>
@@ -72,6 +76,8 @@ struct TableOptions {
                                                         : "NAME");
       }
       opt->group(def.group);
+      // Scripts override a value by appending the option again: the last one wins.
+      if (def.type != ParamType::flag) opt->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
       options[def.name] = opt;
     }
   }
@@ -95,6 +101,15 @@ Log make_log(const Params& p) {
   if (!p.run.quiet) {
     log.info = [](const std::string& m) { std::fprintf(stderr, "vitrail: %s\n", m.c_str()); };
     log.warning = [](const std::string& m) { std::fprintf(stderr, "vitrail: warning: %s\n", m.c_str()); };
+    // A progress bar only for a person watching: never in logs or pipes.
+    if (::isatty(STDERR_FILENO))
+      log.on_progress = [](int done, int total, bool final) {
+        const int width = 30, filled = total > 0 ? done * width / total : width;
+        std::fprintf(stderr, "\rvitrail: [%s%s] %d/%d frames", std::string(filled, '#').c_str(),
+                     std::string(width - filled, '.').c_str(), done, total);
+        if (final) std::fputc('\n', stderr);
+        std::fflush(stderr);
+      };
   }
   return log;
 }
@@ -103,6 +118,93 @@ void emit_json(const Params& p, const Json& j) {
   if (!p.run.json) return;
   std::fputs((j.dump() + "\n").c_str(), stdout);
   std::fflush(stdout);
+}
+
+// `vitrail sun` for a person: one line per quantity, from the same JSON as --json.
+void print_sun_report(const Json& j) {
+  auto num = [&](const char* key) {
+    const Json* v = j.find(key);
+    return v ? v->dump() : std::string("-");
+  };
+  std::printf("time                    %s\n", j.find("time")->dump().c_str());
+  std::printf("azimuth                 %s deg (from north, clockwise)\n", num("azimuth_deg").c_str());
+  std::printf("elevation               %s deg (geometric)\n", num("elevation_deg").c_str());
+  std::printf("zenith                  %s deg (geometric)\n", num("zenith_deg").c_str());
+  std::printf("apparent elevation      %s deg (with refraction)\n", num("apparent_elevation_deg").c_str());
+  if (j.find("sun_cct_k")) std::printf("direct sun              %s K\n", num("sun_cct_k").c_str());
+  if (j.find("light_dir")) {
+    std::printf("light_dir               %s (window facing %s deg)\n", num("light_dir").c_str(), num("facing_deg").c_str());
+    std::printf("lit from outside        %s\n", num("lit").c_str());
+  }
+}
+
+// The commands that turn inputs into outputs, one output per input.
+struct FileCommand {
+  CLI::App* app = nullptr;
+  TableOptions options;
+  std::vector<std::string> inputs;
+  std::string output;
+  Result<Json> (*run)(const std::string& in, const std::string& out, const Params&, const Log&) = nullptr;
+};
+
+void add_file_command(CLI::App& parent, FileCommand& c, const char* name, const char* help, const char* input_name,
+                      const char* input_help, const char* output_help, unsigned command,
+                      Result<Json> (*run)(const std::string&, const std::string&, const Params&, const Log&)) {
+  c.app = parent.add_subcommand(name, help);
+  c.app->add_option(input_name, c.inputs, input_help)->required();
+  c.app->add_option("-o,--output", c.output, output_help)
+      ->required()
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
+  c.options.command = command;
+  c.options.add_to(*c.app);
+  c.run = run;
+}
+
+int run_file_command(const FileCommand& c) {
+  auto params = c.options.params();
+  if (!params) {
+    print_error(params.error().what());
+    return exit_code_for(params.error());
+  }
+  auto items = plan_batch(c.inputs, c.output, params->sequence.shard);
+  if (!items) {
+    print_error(items.error().what());
+    return exit_code_for(items.error());
+  }
+  const Log log = make_log(*params);
+  const bool single = c.inputs.size() == 1;
+  int last_code = exit_ok;
+  const int failed = run_batch(
+      *items, *params, static_cast<int>(params->sequence.jobs),
+      [&](const BatchItem& item, const Params& p) -> Result<Json> {
+        if (item.input != "-") return c.run(item.input, item.output, p, log);
+        auto in = StdinFile::read_all(std::size_t(4) << 30);
+        if (!in) return in.error();
+        auto r = c.run(in->path(), item.output, p, log);
+        if (!r) return in->rename(r.error());
+        Json j = std::move(r.value());
+        j.set("input", "-");
+        return j;
+      },
+      [&](const BatchItem& item, const Result<Json>& r) {
+        if (!r) {
+          print_error(r.error().what());
+          last_code = exit_code_for(r.error());
+          if (params->run.json) {
+            Json j = Json::object();
+            j.set("input", item.input);
+            j.set("output", item.output);
+            j.set("error", r.error().what());
+            emit_json(*params, j);
+          }
+          return;
+        }
+        emit_json(*params, *r);
+        if (item.output != "-") log.note("wrote " + item.output);
+      });
+  if (failed == 0) return exit_ok;
+  if (!single) log.note(std::to_string(failed) + " of " + std::to_string(items->size()) + " inputs failed");
+  return single ? last_code : exit_failure;
 }
 
 } // namespace
@@ -117,38 +219,42 @@ int run(int argc, char** argv) {
   app.footer("Exit status: 0 success, 2 bad usage or parameter, 1 any other failure.\n"
              "Run 'vitrail COMMAND --help' for the options of a command.");
 
-  // ---- relight ---------------------------------------------------------------------------
-  CLI::App* relight = app.add_subcommand(
-      "relight", "light a map source (EXR from 'segment', or any painted image) and write the window");
-  std::string relight_in, relight_out;
-  relight->add_option("MAP", relight_in, "map source: multi-channel EXR, or a painted image with "
-                                          "black lead lines")
-      ->required();
-  relight->add_option("-o,--output", relight_out, "output image (.png .jpg .tif .exr .webp .hdr), '-' for stdout")
-      ->required();
-  TableOptions relight_opts{cmd_relight, {}, {}, {}};
-  relight_opts.add_to(*relight);
+  const char* many = " (several inputs: -o holds {stem}, {name} or {index}; '-' reads standard input)";
+  FileCommand segment, relight, render;
+  add_file_command(app, segment, "segment",
+                   "cut a photo into pieces of glass with lead came and write the map source (EXR)", "PHOTO",
+                   (std::string("photo(s): any image, 8/16-bit, float, grey, alpha, CMYK") + many).c_str(),
+                   "map source to write (.exr), or a template like 'maps/{stem}.exr'", cmd_segment, &segment_file);
+  add_file_command(app, relight, "relight",
+                   "light a map source (EXR from 'segment', or any painted image) and write the window", "MAP",
+                   (std::string("map source(s): multi-channel EXR, or a painted image with black lead lines") + many)
+                       .c_str(),
+                   "output image (.png .jpg .tif .exr .webp .hdr), a template, or '-' for stdout", cmd_relight,
+                   &relight_file);
+  add_file_command(app, render, "render", "segment a photo and light the window, in one go", "PHOTO",
+                   (std::string("photo(s): any image, 8/16-bit, float, grey, alpha, CMYK") + many).c_str(),
+                   "output image (.png .jpg .tif .exr .webp .hdr), a template, or '-' for stdout", cmd_render,
+                   &render_file);
 
-  // ---- segment ---------------------------------------------------------------------------
-  CLI::App* segment = app.add_subcommand(
-      "segment", "cut a photo into pieces of glass with lead came and write the map source (EXR)");
-  std::string segment_in, segment_out;
-  segment->add_option("PHOTO", segment_in, "photo (any image: 8/16-bit, float, grey, alpha, CMYK)")
+  // ---- sequence --------------------------------------------------------------------------
+  CLI::App* sequence = app.add_subcommand(
+      "sequence", "render a day of frames: the window lit by the moving sun, a frame every --every");
+  std::string sequence_in, sequence_out;
+  sequence->add_option("INPUT", sequence_in,
+                       "map source (.exr, or a painted map with --lead-threshold), or a photo (segmented once)")
       ->required();
-  segment->add_option("-o,--output", segment_out, "map source to write (.exr)")->required();
-  TableOptions segment_opts{cmd_segment, {}, {}, {}};
-  segment_opts.add_to(*segment);
+  sequence->add_option("-o,--output", sequence_out,
+                       "frame path template with one frame number, e.g. 'frames/day_%04d.png'")
+      ->required()
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
+  TableOptions sequence_opts{cmd_sequence, {}, {}, {}};
+  sequence_opts.add_to(*sequence);
 
-  // ---- render ----------------------------------------------------------------------------
-  CLI::App* render = app.add_subcommand(
-      "render", "segment a photo and light the window, in one go");
-  std::string render_in, render_out;
-  render->add_option("PHOTO", render_in, "photo (any image: 8/16-bit, float, grey, alpha, CMYK)")
-      ->required();
-  render->add_option("-o,--output", render_out, "output image (.png .jpg .tif .exr .webp .hdr), '-' for stdout")
-      ->required();
-  TableOptions render_opts{cmd_render, {}, {}, {}};
-  render_opts.add_to(*render);
+  // ---- sun -------------------------------------------------------------------------------
+  CLI::App* sun = app.add_subcommand("sun", "print where the sun is (NOAA solar equations) and, with "
+                                            "--facing, the light direction in a window's frame");
+  TableOptions sun_opts{cmd_sun, {}, {}, {}};
+  sun_opts.add_to(*sun);
 
   const std::vector<std::string> args = normalise_args(argc, argv);
   std::vector<std::string> reversed(args.rbegin(), args.rend() - 1); // CLI11 parses a reversed vector
@@ -178,46 +284,52 @@ int run(int argc, char** argv) {
     return exit_usage;
   }
 
-  if (relight->parsed()) {
-    auto params = relight_opts.params();
+  for (const FileCommand* c : {&segment, &relight, &render})
+    if (c->app->parsed()) return run_file_command(*c);
+
+  if (sequence->parsed()) {
+    auto params = sequence_opts.params();
     if (!params) {
       print_error(params.error().what());
       return exit_code_for(params.error());
     }
     const Log log = make_log(*params);
-    auto result = relight_file(relight_in, relight_out, *params, log);
+    const Params& p = *params;
+    Result<Json> result = Error::usage("INPUT", "standard input is not supported for sequences");
+    if (sequence_in == "-") {
+      auto in = StdinFile::read_all(std::size_t(4) << 30);
+      if (!in) {
+        result = in.error();
+      } else {
+        result = sequence_file(in->path(), sequence_out, p, log, [&](const Json& frame) { emit_json(p, frame); });
+        if (!result) result = in->rename(result.error());
+      }
+    } else {
+      result = sequence_file(sequence_in, sequence_out, p, log, [&](const Json& frame) { emit_json(p, frame); });
+    }
     if (!result) {
       print_error(result.error().what());
       return exit_code_for(result.error());
     }
-    emit_json(*params, *result);
-    log.note("wrote " + relight_out);
+    emit_json(p, *result);
     return exit_ok;
   }
-  // segment and render: photo in; the same error and JSON handling as relight.
-  struct PhotoCommand {
-    CLI::App* app;
-    const TableOptions* opts;
-    const std::string* in;
-    const std::string* out;
-    Result<Json> (*run)(const std::string&, const std::string&, const Params&, const Log&);
-  };
-  for (const PhotoCommand& c : {PhotoCommand{segment, &segment_opts, &segment_in, &segment_out, &segment_file},
-                                PhotoCommand{render, &render_opts, &render_in, &render_out, &render_file}}) {
-    if (!c.app->parsed()) continue;
-    auto params = c.opts->params();
+  if (sun->parsed()) {
+    auto params = sun_opts.params();
     if (!params) {
       print_error(params.error().what());
       return exit_code_for(params.error());
     }
-    const Log log = make_log(*params);
-    auto result = c.run(*c.in, *c.out, *params, log);
-    if (!result) {
-      print_error(result.error().what());
-      return exit_code_for(result.error());
+    auto report = sun_report(*params);
+    if (!report) {
+      print_error(report.error().what());
+      return exit_code_for(report.error());
     }
-    emit_json(*params, *result);
-    if (*c.out != "-") log.note("wrote " + *c.out);
+    if (params->run.json) {
+      emit_json(*params, *report);
+    } else {
+      print_sun_report(*report);
+    }
     return exit_ok;
   }
   return exit_usage;

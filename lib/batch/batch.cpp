@@ -1,0 +1,154 @@
+#include "batch/batch.hpp"
+
+#include "core/parallel.hpp"
+#include "sequence/frame_plan.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <cerrno>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <map>
+#include <mutex>
+#include <thread>
+#include <unistd.h>
+
+namespace vitrail {
+namespace {
+
+std::string base_name(const std::string& path) {
+  const auto slash = path.find_last_of('/');
+  return slash == std::string::npos ? path : path.substr(slash + 1);
+}
+
+std::string stem_of(const std::string& path) {
+  const std::string name = base_name(path);
+  const auto dot = name.find_last_of('.');
+  return dot == std::string::npos || dot == 0 ? name : name.substr(0, dot);
+}
+
+bool has_placeholder(const std::string& t) {
+  return t.find("{stem}") != std::string::npos || t.find("{name}") != std::string::npos ||
+         t.find("{index}") != std::string::npos;
+}
+
+void replace_all(std::string& s, const std::string& from, const std::string& to) {
+  for (std::size_t pos = s.find(from); pos != std::string::npos; pos = s.find(from, pos + to.size()))
+    s.replace(pos, from.size(), to);
+}
+
+} // namespace
+
+std::string expand_output_template(const std::string& pattern, const std::string& input, int index) {
+  std::string out = pattern;
+  const std::string shown = input == "-" ? "stdin" : input;
+  replace_all(out, "{stem}", stem_of(shown));
+  replace_all(out, "{name}", base_name(shown));
+  replace_all(out, "{index}", std::to_string(index));
+  return out;
+}
+
+Result<std::vector<BatchItem>> plan_batch(const std::vector<std::string>& inputs, const std::string& out_template,
+                                          const std::string& shard_text) {
+  if (inputs.empty()) return Error::usage("INPUT", "no input given");
+  if (inputs.size() > 1 && !has_placeholder(out_template))
+    return Error::usage("-o", "with several inputs, -o must hold {stem}, {name} or {index} to tell their outputs "
+                              "apart (got '" + out_template + "')");
+  if (std::count(inputs.begin(), inputs.end(), std::string("-")) > 1)
+    return Error::usage("INPUT", "standard input ('-') can be read only once");
+  if (inputs.size() > 1 && out_template == "-")
+    return Error::usage("-o", "several inputs cannot all be written to standard output");
+  auto shard = parse_shard(shard_text);
+  if (!shard) return shard.error();
+  std::vector<BatchItem> items;
+  std::map<std::string, std::string> owner;
+  for (std::size_t k = 0; k < inputs.size(); ++k) {
+    BatchItem it{static_cast<int>(k), inputs[k], expand_output_template(out_template, inputs[k], static_cast<int>(k))};
+    if (it.output != "-") {
+      auto [pos, fresh] = owner.emplace(it.output, it.input);
+      if (!fresh)
+        return Error::usage("-o", "inputs '" + pos->second + "' and '" + it.input + "' would both write '" +
+                                      it.output + "' (use {index} or {name})");
+    }
+    if (static_cast<int>(k) % shard->n == shard->k) items.push_back(std::move(it));
+  }
+  return items;
+}
+
+int run_batch(const std::vector<BatchItem>& items, const Params& params, int jobs, const BatchJob& job,
+              const BatchDone& done) {
+  if (items.empty()) return 0;
+  const int hw = resolve_threads(0);
+  const int workers = std::clamp(jobs > 0 ? jobs : std::min(hw, 2), 1, static_cast<int>(items.size()));
+  // Each job gets its share of the threads, so that jobs x threads stays at the cores.
+  Params per_item = params;
+  const int threads = resolve_threads(static_cast<int>(params.run.threads));
+  per_item.run.threads = std::max(1, threads / workers);
+
+  std::atomic<std::size_t> next{0};
+  std::atomic<int> failed{0};
+  std::mutex report;
+  auto work = [&] {
+    for (std::size_t k = next.fetch_add(1); k < items.size(); k = next.fetch_add(1)) {
+      Result<Json> r = job(items[k], per_item);
+      if (!r.ok()) ++failed;
+      std::lock_guard<std::mutex> lock(report);
+      done(items[k], r);
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < workers; ++t) pool.emplace_back(work);
+  work();
+  for (auto& t : pool) t.join();
+  return failed.load();
+}
+
+Result<StdinFile> StdinFile::read_all(std::size_t max_bytes) {
+  const char* base = std::getenv("TMPDIR");
+  std::string tmpl = std::string(base && *base ? base : "/tmp") + "/vitrail-stdin-XXXXXX";
+  std::vector<char> name(tmpl.begin(), tmpl.end());
+  name.push_back(0);
+  const int fd = ::mkstemp(name.data());
+  if (fd < 0) return Error::runtime("standard input", std::string("cannot buffer it: ") + std::strerror(errno));
+  StdinFile f;
+  f.path_ = name.data();
+  std::vector<char> buf(1 << 16);
+  std::size_t total = 0;
+  for (;;) {
+    const ssize_t n = ::read(STDIN_FILENO, buf.data(), buf.size());
+    if (n == 0) break;
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      ::close(fd);
+      return Error::input("standard input", std::string("read failed: ") + std::strerror(errno));
+    }
+    total += static_cast<std::size_t>(n);
+    if (total > max_bytes) {
+      ::close(fd);
+      return Error::input("standard input", "is larger than " + std::to_string(max_bytes >> 20) + " MiB");
+    }
+    if (::write(fd, buf.data(), static_cast<std::size_t>(n)) != n) {
+      ::close(fd);
+      return Error::runtime("standard input", std::string("cannot buffer it: ") + std::strerror(errno));
+    }
+  }
+  ::close(fd);
+  if (total == 0) return Error::input("standard input", "is empty (0 bytes)");
+  return f;
+}
+
+StdinFile::StdinFile(StdinFile&& o) noexcept : path_(std::move(o.path_)) { o.path_.clear(); }
+
+StdinFile::~StdinFile() {
+  if (!path_.empty()) ::unlink(path_.c_str());
+}
+
+Error StdinFile::rename(Error e) const {
+  if (e.subject == path_) e.subject = "standard input";
+  const auto pos = e.message.find(path_);
+  if (pos != std::string::npos) e.message.replace(pos, path_.size(), "standard input");
+  return e;
+}
+
+} // namespace vitrail

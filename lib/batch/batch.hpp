@@ -1,0 +1,58 @@
+// Many inputs in one call: `vitrail render a.jpg b.jpg -o 'out/{stem}.png' --jobs 2`.  Each
+// input's output comes from the -o template; one bad input is reported and the others still
+// complete; --shard K/N takes every N-th input from K, so a folder can be spread over
+// machines.  Standard input ('-') is buffered to a temporary file first.
+#pragma once
+
+#include "core/json.hpp"
+#include "core/result.hpp"
+#include "params/params.hpp"
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace vitrail {
+
+struct BatchItem {
+  int index = 0;      // position among all inputs (before sharding), what {index} becomes
+  std::string input;  // a path, or "-" for standard input
+  std::string output; // the expanded -o
+};
+
+// Expands the template: {stem} (file name without extension), {name} (file name), {index}.
+// With several inputs the template must tell them apart; two inputs may not share an output.
+// Errors name -o or --shard.
+Result<std::vector<BatchItem>> plan_batch(const std::vector<std::string>& inputs, const std::string& out_template,
+                                          const std::string& shard);
+
+std::string expand_output_template(const std::string& pattern, const std::string& input, int index);
+
+using BatchJob = std::function<Result<Json>(const BatchItem& item, const Params& params)>;
+using BatchDone = std::function<void(const BatchItem& item, const Result<Json>& result)>;
+
+// Runs `job` on every item, `jobs` at once (0: one per hardware thread, at most the items),
+// each with an equal share of --threads.  `done` is called once per item, serialised, as items
+// finish.  Returns how many failed.
+int run_batch(const std::vector<BatchItem>& items, const Params& params, int jobs, const BatchJob& job,
+              const BatchDone& done);
+
+// Standard input read to a temporary file (formats are detected from content), removed on
+// destruction.  Errors that name the temporary path are renamed to "standard input".
+class StdinFile {
+public:
+  static Result<StdinFile> read_all(std::size_t max_bytes);
+  StdinFile(StdinFile&&) noexcept;
+  StdinFile& operator=(StdinFile&&) = delete;
+  StdinFile(const StdinFile&) = delete;
+  ~StdinFile();
+  const std::string& path() const { return path_; }
+  Error rename(Error e) const;
+
+private:
+  StdinFile() = default;
+  std::string path_;
+};
+
+} // namespace vitrail
