@@ -9,6 +9,7 @@ add_library(vitrail_lib STATIC
   params/param_table.cpp
   params/segment_params.cpp
   params/sequence_params.cpp
+  params/config_file.cpp
   mapsource/read_map.cpp
   mapsource/write_map.cpp
   relight/prepare.cpp

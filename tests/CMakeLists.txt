@@ -10,12 +10,14 @@ add_executable(vitrail_unit_tests
   unit/param_table_test.cpp
   unit/encode_test.cpp
   unit/map_source_test.cpp
+  unit/config_file_test.cpp
   support/reference_model.cpp
   support/test_support.cpp
 )
 add_executable(vitrail_cli_tests
   cli/relight_cli_test.cpp
   cli/sequence_cli_test.cpp
+  cli/batch_cli_test.cpp
   support/reference_model.cpp
   support/test_support.cpp
 )

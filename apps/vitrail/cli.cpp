@@ -1,7 +1,9 @@
 #include "cli.hpp"
 
 #include "core/atomic_file.hpp"
+#include "core/quiet_stderr.hpp"
 #include "core/version.hpp"
+#include "params/config_file.hpp"
 #include "params/param_table.hpp"
 #include "relight/relight.hpp"
 #include "batch/batch.hpp"
@@ -23,7 +25,7 @@ namespace {
 
 constexpr int exit_ok = 0, exit_failure = 1, exit_usage = 2;
 
-void print_error(const std::string& line) { std::fprintf(stderr, "vitrail: error: %s\n", line.c_str()); }
+void print_error(const std::string& line) { std::fprintf(user_stderr(), "vitrail: error: %s\n", line.c_str()); }
 
 int exit_code_for(const Error& e) { return e.kind == ErrorKind::usage ? exit_usage : exit_failure; }
 
@@ -54,6 +56,17 @@ std::vector<std::string> normalise_args(int argc, char** argv) {
   return out;
 }
 
+const char* command_name(unsigned command) {
+  switch (command) {
+  case cmd_segment: return "segment";
+  case cmd_relight: return "relight";
+  case cmd_render: return "render";
+  case cmd_sequence: return "sequence";
+  case cmd_sun: return "sun";
+  }
+  return "vitrail";
+}
+
 // One subcommand's options, generated from the table.
 struct TableOptions {
   unsigned command = 0;
@@ -82,9 +95,17 @@ struct TableOptions {
     }
   }
 
-  // Applies what the user gave, on top of the table's defaults.
+  // Applies what the user gave on top of the table's defaults: first --config's file, then
+  // the command line, which wins.
   Result<Params> params() const {
     Params p = default_params();
+    const CLI::Option* config = options.at("config");
+    if (config->count() > 0) {
+      const std::string path = values.at("config");
+      auto file = read_config_file(path, command, command_name(command));
+      if (!file) return file.error();
+      for (const ConfigValue& v : *file) VT_TRY(set_param(p, *v.def, v.text));
+    }
     for (const ParamDef& def : param_table()) {
       if (!(def.commands & command)) continue;
       const CLI::Option* opt = options.at(def.name);
@@ -99,16 +120,16 @@ struct TableOptions {
 Log make_log(const Params& p) {
   Log log;
   if (!p.run.quiet) {
-    log.info = [](const std::string& m) { std::fprintf(stderr, "vitrail: %s\n", m.c_str()); };
-    log.warning = [](const std::string& m) { std::fprintf(stderr, "vitrail: warning: %s\n", m.c_str()); };
+    log.info = [](const std::string& m) { std::fprintf(user_stderr(), "vitrail: %s\n", m.c_str()); };
+    log.warning = [](const std::string& m) { std::fprintf(user_stderr(), "vitrail: warning: %s\n", m.c_str()); };
     // A progress bar only for a person watching: never in logs or pipes.
     if (::isatty(STDERR_FILENO))
       log.on_progress = [](int done, int total, bool final) {
         const int width = 30, filled = total > 0 ? done * width / total : width;
-        std::fprintf(stderr, "\rvitrail: [%s%s] %d/%d frames", std::string(filled, '#').c_str(),
+        std::fprintf(user_stderr(), "\rvitrail: [%s%s] %d/%d frames", std::string(filled, '#').c_str(),
                      std::string(width - filled, '.').c_str(), done, total);
-        if (final) std::fputc('\n', stderr);
-        std::fflush(stderr);
+        if (final) std::fputc('\n', user_stderr());
+        std::fflush(user_stderr());
       };
   }
   return log;
@@ -211,6 +232,7 @@ int run_file_command(const FileCommand& c) {
 
 int run(int argc, char** argv) {
   install_interrupt_cleanup();
+  (void)user_stderr(); // opened before any decoding silences the libraries' stderr
   CLI::App app{"vitrail: turns photos into stained-glass windows and lights them as real glass "
                "is lit (Kim, Ming & Kim's illumination model)."};
   app.name("vitrail");

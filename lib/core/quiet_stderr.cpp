@@ -15,6 +15,20 @@ int saved_fd = -1;
 
 } // namespace
 
+std::FILE* user_stderr() {
+  static std::FILE* f = [] {
+    std::lock_guard<std::mutex> lock(mutex);
+    // If a quiet scope is open right now, the saved descriptor is the real one.
+    const int src = saved_fd >= 0 ? saved_fd : STDERR_FILENO;
+    const int fd = ::fcntl(src, F_DUPFD_CLOEXEC, 3);
+    std::FILE* out = fd >= 0 ? ::fdopen(fd, "w") : nullptr;
+    if (!out) return stderr;
+    std::setvbuf(out, nullptr, _IOLBF, 0);
+    return out;
+  }();
+  return f;
+}
+
 QuietStderr::QuietStderr() {
   std::lock_guard<std::mutex> lock(mutex);
   if (depth++ > 0) return;

@@ -131,6 +131,11 @@ void add_run_params(std::vector<ParamDef>& t) {
        "worker threads; 0 uses every hardware thread", 0, 1024, nullptr, nullptr,
        +[](Params& p) -> std::int64_t& { return p.run.threads; }});
   t.back().recorded = false;
+  add({"config", ParamType::text, cmd_all, "Run", nullptr,
+       "read options from a TOML file (keys are option names; [command] tables; the command line "
+       "wins)",
+       unbounded_lo, unbounded_hi, nullptr, nullptr, +[](Params& p) -> std::string& { return p.run.config; }});
+  t.back().recorded = false;
   add({"json", ParamType::flag, cmd_all, "Run", "false",
        "print one JSON object per result on stdout (messages stay on stderr)", unbounded_lo,
        unbounded_hi, nullptr, nullptr, +[](Params& p) -> bool& { return p.run.json; }});
@@ -210,7 +215,9 @@ const ParamDef* find_param(std::string_view name) {
 
 std::string format_number(double v) {
   char buf[32];
-  std::snprintf(buf, sizeof buf, "%.9g", v);
+  // Whole numbers in full (a seed range reads [0, 4294967295], not 4.2949673e+09).
+  if (std::floor(v) == v && std::fabs(v) < 1e15) std::snprintf(buf, sizeof buf, "%.0f", v);
+  else std::snprintf(buf, sizeof buf, "%.9g", v);
   return buf;
 }
 

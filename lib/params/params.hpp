@@ -54,6 +54,7 @@ struct RunParams {
   std::int64_t threads = 0; // --threads
   bool json = false;        // --json
   bool quiet = false;       // --quiet
+  std::string config;       // --config FILE (TOML), applied under the command line
 };
 
 struct Params {

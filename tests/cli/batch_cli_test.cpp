@@ -1,0 +1,144 @@
+// Many inputs in one call, standard input, and photos as sequence inputs: what scripts and
+// batch jobs rely on.
+#include "support/test_support.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <sstream>
+
+namespace vitrail {
+namespace {
+
+using test::run_vitrail;
+
+std::string photo(const char* name) { return test::data_path(std::string("photos/") + name); }
+
+int lines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
+
+TEST(BatchCli, RendersEveryInputThroughTheTemplate) {
+  test::TempDir dir;
+  const auto r = run_vitrail({"render", photo("chelsea.png"), photo("coffee.png"), "-o", dir.file("{stem}_glass.png"),
+                              "--jobs", "2", "--backend", "cpu", "--json", "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(dir.entries(), (std::vector<std::string>{"chelsea_glass.png", "coffee_glass.png"}));
+  EXPECT_EQ(lines(r.out), 2) << "one JSON object per input";
+  EXPECT_EQ(test::read_image(dir.file("coffee_glass.png")).width, 600);
+}
+
+TEST(BatchCli, OneBadInputIsReportedAndTheOthersComplete) {
+  test::TempDir dir;
+  test::write_file(dir.file("broken.png"), "not a png");
+  const auto r = run_vitrail({"relight", test::data_path("rose_window.exr"), dir.file("broken.png"),
+                              test::data_path("rose_window.exr"), "-o", dir.file("out_{index}.png"), "--json"});
+  EXPECT_EQ(r.exit_code, 1) << "something failed";
+  EXPECT_TRUE(test::file_exists(dir.file("out_0.png")));
+  EXPECT_TRUE(test::file_exists(dir.file("out_2.png")));
+  EXPECT_FALSE(test::file_exists(dir.file("out_1.png")));
+  int error_lines = 0;
+  for (const auto& l : r.err_lines())
+    if (l.rfind("vitrail: error: ", 0) == 0) {
+      ++error_lines;
+      EXPECT_NE(l.find("broken.png"), std::string::npos) << l;
+    }
+  EXPECT_EQ(error_lines, 1) << r.err;
+  EXPECT_NE(r.out.find("\"error\":"), std::string::npos) << "the failure is in --json too";
+  EXPECT_EQ(lines(r.out), 3);
+}
+
+TEST(BatchCli, TemplatesMustTellOutputsApart) {
+  test::TempDir dir;
+  const auto same = run_vitrail({"relight", test::data_path("rose_window.exr"), test::data_path("rose_window.exr"),
+                                 "-o", dir.file("one.png")});
+  EXPECT_EQ(same.exit_code, 2);
+  EXPECT_NE(same.err.find("-o: with several inputs"), std::string::npos) << same.err;
+  const auto clash = run_vitrail({"relight", test::data_path("rose_window.exr"), test::data_path("rose_window.exr"),
+                                  "-o", dir.file("{stem}.png")});
+  EXPECT_EQ(clash.exit_code, 2);
+  EXPECT_NE(clash.err.find("would both write"), std::string::npos) << clash.err;
+  EXPECT_TRUE(dir.entries().empty());
+}
+
+TEST(BatchCli, ShardsSplitTheInputs) {
+  test::TempDir dir;
+  const std::vector<std::string> inputs = {photo("chelsea.png"), photo("coffee.png"), photo("astronaut.png")};
+  for (const char* shard : {"0/2", "1/2"}) {
+    std::vector<std::string> args = {"segment"};
+    args.insert(args.end(), inputs.begin(), inputs.end());
+    args.insert(args.end(), {"-o", dir.file(std::string("{stem}.") + (shard[0] == '0' ? "a" : "b") + ".exr"),
+                             "--shard", shard, "--quiet"});
+    ASSERT_EQ(run_vitrail(args).exit_code, 0) << shard;
+  }
+  EXPECT_EQ(dir.entries(), (std::vector<std::string>{"astronaut.a.exr", "chelsea.a.exr", "coffee.b.exr"}));
+}
+
+TEST(BatchCli, StandardInputAndOutput) {
+  const std::string map = test::read_file(test::data_path("rose_window.exr"));
+  const auto r = run_vitrail({"relight", "-", "-o", "-", "--format", "png", "--quiet", "--backend", "cpu"}, map);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out.substr(1, 3), "PNG");
+  const auto empty = run_vitrail({"relight", "-", "-o", "-", "--format", "png"}, "");
+  EXPECT_EQ(empty.exit_code, 1);
+  EXPECT_NE(empty.err.find("standard input: is empty"), std::string::npos) << empty.err;
+  const auto garbage = run_vitrail({"relight", "-", "-o", "-", "--format", "png"}, "garbage bytes");
+  EXPECT_EQ(garbage.exit_code, 1);
+  EXPECT_NE(garbage.err.find("standard input"), std::string::npos) << garbage.err;
+  EXPECT_EQ(garbage.err.find("vitrail-stdin"), std::string::npos) << "no temporary name leaks: " << garbage.err;
+}
+
+TEST(BatchCli, APhotoIsSegmentedOnceForADay) {
+  test::TempDir dir;
+  const auto r = run_vitrail({"sequence", photo("chelsea.png"), "-o", dir.file("c_%02d.png"), "--lat", "51.5", "--lon",
+                              "-0.12", "--date", "2024-09-01", "--utc-offset", "+01:00", "--from", "09:00", "--to",
+                              "15:00", "--every", "3h", "--save-map", dir.file("chelsea.exr"), "--quiet", "--json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(dir.entries(), (std::vector<std::string>{"c_00.png", "c_01.png", "c_02.png", "chelsea.exr"}));
+  // The saved map relit at one of the day's times gives that frame again.
+  EXPECT_EQ(test::read_image(dir.file("chelsea.exr")).channels, 9);
+}
+
+} // namespace
+} // namespace vitrail
+
+namespace vitrail {
+namespace {
+
+TEST(BatchCli, SlurmScriptRendersItsArrayTasksShard) {
+  test::TempDir dir;
+  const std::string cmd = std::string("cd ") + VITRAIL_SOURCE_DIR + " && VITRAIL=" + VITRAIL_EXE +
+                          " MAP=data/rose_window.exr OUT='" + dir.file("day_%02d.png") +
+                          "' LAT=48.85 LON=2.35 DATE=2024-06-21 FROM=08:00 TO=16:00 EVERY=2h EXTRA=--quiet"
+                          " SLURM_ARRAY_TASK_ID=1 SLURM_ARRAY_TASK_COUNT=2 bash scripts/slurm_day.sh >/dev/null";
+  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  EXPECT_EQ(dir.entries(), (std::vector<std::string>{"day_01.png", "day_03.png"}));
+}
+
+} // namespace
+} // namespace vitrail
+
+namespace vitrail {
+namespace {
+
+TEST(ConfigCli, FileOptionsApplyAndTheCommandLineWins) {
+  test::TempDir dir;
+  test::write_file(dir.file("v.toml"), "ior = 1.33\nlight-dir = [-0.3, 0.5, -0.8]\ntiles = 80  # not relight's\n"
+                                       "[relight]\nexposure = 1\n");
+  const auto r = test::run_vitrail({"relight", test::data_path("rose_window.exr"), "-o", dir.file("a.png"), "--config",
+                                    dir.file("v.toml"), "--exposure", "2", "--json", "--quiet", "--backend", "cpu"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("\"ior\":1.33"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\"light-dir\":[-0.3,0.5,-0.8]"), std::string::npos);
+  EXPECT_NE(r.out.find("\"exposure\":2"), std::string::npos) << "the command line wins";
+  test::write_file(dir.file("bad.toml"), "ior = 1.5\niorr = 2\n");
+  const auto bad = test::run_vitrail({"relight", test::data_path("rose_window.exr"), "-o", dir.file("b.png"),
+                                      "--config", dir.file("bad.toml")});
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("bad.toml:2: unknown option 'iorr'"), std::string::npos) << bad.err;
+  EXPECT_FALSE(test::file_exists(dir.file("b.png")));
+  const auto missing = test::run_vitrail({"sun", "--config", dir.file("none.toml")});
+  EXPECT_EQ(missing.exit_code, 1);
+  EXPECT_NE(missing.err.find("none.toml"), std::string::npos);
+}
+
+} // namespace
+} // namespace vitrail
