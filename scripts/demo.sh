@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
-# The README's quick start: sets up (installs what is missing, builds) and runs the main job
-# on a sample shipped in data/, leaving a PNG in out/.
+# The README's quick start: sets up (installs what is missing, builds) and runs the main job,
+# `vitrail render`, on a photo shipped in data/, leaving PNGs in out/: the lit window and the
+# flat, unlit one.  Extra arguments go to vitrail render (e.g. --backend cpu).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh
 mkdir -p out
-build/apps/vitrail relight data/rose_window.exr -o out/rose_window.png "$@"
-echo "open out/rose_window.png" >&2
+build/apps/vitrail render data/photos/coffee.png -o out/coffee.png --preview out/coffee_flat.png \
+  --light-dir -0.35,0.4,-1 --exposure 1.2 --tonemap reinhard "$@"
+echo "open out/coffee.png (lit) and out/coffee_flat.png (flat)" >&2
