@@ -92,9 +92,14 @@ Attributes output_metadata(const std::string& command, const std::string& backen
   return a;
 }
 
-Result<Json> relight_map(const MapSource& map, const std::string& input_name,
-                         const std::string& out_path, const Params& params, const Log& log,
-                         const std::string& command, unsigned command_bit, Json timings) {
+namespace {
+
+// relight_map's work.  When `owned` is given (it is `map`), the map is released as soon as it
+// is prepared: the prepared planes are all that rendering reads, and a 12-megapixel map is
+// 430 MB that need not stay alive during the render.
+Result<Json> relight(const MapSource& map, MapSource* owned, const std::string& input_name,
+                     const std::string& out_path, const Params& params, const Log& log,
+                     const std::string& command, unsigned command_bit, Json timings) {
   auto wopt = output_options(params, out_path);
   if (!wopt) return wopt.error();
   const int threads = static_cast<int>(params.run.threads);
@@ -108,13 +113,14 @@ Result<Json> relight_map(const MapSource& map, const std::string& input_name,
   auto t0 = Clock::now();
   const PreparedMap prepared = prepare_map(map, settings.ref_thickness_mm, settings.window_width_m, threads);
   timings.set("prepare_ms", ms_since(t0));
+  const int W = prepared.width(), H = prepared.height();
+  if (owned) *owned = MapSource{};
 
   auto choice = select_backend(params.run.backend, threads, log);
   if (!choice) return choice.error();
   Backend& backend = *choice->backend;
   if (!choice->note.empty()) log.note(choice->note);
-  log.note("relighting " + std::to_string(map.width()) + "x" + std::to_string(map.height()) +
-           " on " + backend.description());
+  log.note("relighting " + std::to_string(W) + "x" + std::to_string(H) + " on " + backend.description());
 
   t0 = Clock::now();
   VT_TRY(backend.load(prepared));
@@ -136,8 +142,8 @@ Result<Json> relight_map(const MapSource& map, const std::string& input_name,
   j.set("command", command);
   j.set("input", input_name);
   j.set("output", out_path);
-  j.set("width", map.width());
-  j.set("height", map.height());
+  j.set("width", W);
+  j.set("height", H);
   j.set("backend", backend.name());
   if (!choice->note.empty()) j.set("backend_note", choice->note);
   j.set("format", w.format.name);
@@ -147,6 +153,20 @@ Result<Json> relight_map(const MapSource& map, const std::string& input_name,
   j.set("timings", timings);
   j.set("stats", radiance_stats(image));
   return j;
+}
+
+} // namespace
+
+Result<Json> relight_map(const MapSource& map, const std::string& input_name, const std::string& out_path,
+                         const Params& params, const Log& log, const std::string& command, unsigned command_bit,
+                         Json timings) {
+  return relight(map, nullptr, input_name, out_path, params, log, command, command_bit, std::move(timings));
+}
+
+Result<Json> relight_map(MapSource&& map, const std::string& input_name, const std::string& out_path,
+                         const Params& params, const Log& log, const std::string& command, unsigned command_bit,
+                         Json timings) {
+  return relight(map, &map, input_name, out_path, params, log, command, command_bit, std::move(timings));
 }
 
 Result<Json> relight_file(const std::string& map_path, const std::string& out_path,
@@ -160,7 +180,7 @@ Result<Json> relight_file(const std::string& map_path, const std::string& out_pa
   for (const auto& w : map->warnings) log.warn(map_path + ": " + w);
   Json timings = Json::object();
   timings.set("read_ms", ms_since(t0));
-  return relight_map(*map, map_path, out_path, params, log, "relight", cmd_relight,
+  return relight_map(std::move(*map), map_path, out_path, params, log, "relight", cmd_relight,
                      std::move(timings));
 }
 

@@ -42,5 +42,10 @@ Result<Json> relight_map(const MapSource& map, const std::string& input_name,
                          const std::string& out_path, const Params& params, const Log& log,
                          const std::string& command, unsigned command_bit,
                          Json timings = Json::object());
+// The same, taking the map: it is released once prepared, before rendering (less memory).
+Result<Json> relight_map(MapSource&& map, const std::string& input_name,
+                         const std::string& out_path, const Params& params, const Log& log,
+                         const std::string& command, unsigned command_bit,
+                         Json timings = Json::object());
 
 } // namespace vitrail

@@ -245,7 +245,12 @@ Result<Json> render_file(const std::string& photo_path, const std::string& out_p
   VT_TRY(check_optional_destination(params.segment.preview));
   auto r = segment_photo_file(photo_path, params, log, params.run.json);
   if (!r) return r.error();
-  auto j = relight_map(r->map, photo_path, out_path, params, log, "render", cmd_render, r->timings);
+  // Without --save-map and --preview nothing needs the map after it is prepared: let the
+  // relight release it (a 12-megapixel map is 430 MB).
+  const bool map_needed_after = !params.segment.save_map.empty() || !params.segment.preview.empty();
+  auto j = map_needed_after
+               ? relight_map(r->map, photo_path, out_path, params, log, "render", cmd_render, r->timings)
+               : relight_map(std::move(r->map), photo_path, out_path, params, log, "render", cmd_render, r->timings);
   if (!j) return j.error();
   const Attributes meta = map_attributes(params, cmd_render, photo_path, r->targets, params.segment.palette);
   if (!params.segment.save_map.empty()) {

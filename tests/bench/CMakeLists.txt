@@ -2,7 +2,7 @@ find_package(benchmark REQUIRED)
 
 # Relight throughput of the CPU back end against the memory-bandwidth floor (a pass that
 # reads and writes the same bytes).  Run: build/tests/bench/relight_bench
-add_executable(relight_bench relight_bench.cpp bench_ratio_reporter.cpp)
+add_executable(relight_bench relight_bench.cpp bench_ratio_reporter.cpp bench_maps.cpp)
 target_include_directories(relight_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(relight_bench PRIVATE vitrail_lib benchmark::benchmark vitrail_warnings vitrail_simd)
 

@@ -6,6 +6,7 @@
 //     shader); for the CPU the same load + first render.
 //   build/tests/bench/gl_bench [--benchmark_repetitions=3]
 // Mesa's shader cache changes the first frame: compare with MESA_SHADER_CACHE_DISABLE=true.
+#include "bench_maps.hpp"
 #include "bench_ratio_reporter.hpp"
 
 #include "backend/backend.hpp"
@@ -32,33 +33,6 @@ double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
-// A window-like map: 64 px tiles of one glass colour each, lead between, rippled normals.
-const PreparedMap& prepared(int W, int H) {
-  static std::map<std::pair<int, int>, std::unique_ptr<PreparedMap>> cache;
-  auto& slot = cache[{W, H}];
-  if (!slot) {
-    MapSource m = make_blank_map(W, H);
-    std::mt19937 rng(1);
-    std::uniform_real_distribution<float> u(0.05f, 0.95f);
-    std::vector<float> colour(3 * 4096);
-    for (auto& c : colour) c = u(rng);
-    for (int y = 0; y < H; ++y)
-      for (int x = 0; x < W; ++x) {
-        const int t = ((x / 64) + (y / 64) * 64) % 4096;
-        for (int c = 0; c < 3; ++c) m.planes.at(ch_r + c, x, y) = colour[3 * t + c];
-        m.planes.at(ch_a, x, y) = (x % 64 < 3 || y % 64 < 3) ? 0.0f : 1.0f;
-        m.planes.at(ch_thickness, x, y) = 2.5f + 0.1f * static_cast<float>(t % 5);
-        const float nx = 0.05f * std::sin(0.1f * static_cast<float>(x));
-        const float ny = 0.05f * std::cos(0.13f * static_cast<float>(y));
-        const float n = std::sqrt(nx * nx + ny * ny + 1);
-        m.planes.at(ch_nx, x, y) = nx / n;
-        m.planes.at(ch_ny, x, y) = ny / n;
-        m.planes.at(ch_nz, x, y) = 1 / n;
-      }
-    slot = std::make_unique<PreparedMap>(prepare_map(m, 3.0, 1.0, 0));
-  }
-  return *slot;
-}
 
 // A point light and a perspective eye: the costliest path of the model.
 FrameConstants frame_for(const PreparedMap& pm, int i) {
@@ -94,7 +68,7 @@ void set_rate(benchmark::State& state, int W, int H) {
 void steady(benchmark::State& state, std::unique_ptr<Backend> backend) {
   if (!backend) return;
   const int W = static_cast<int>(state.range(0)), H = static_cast<int>(state.range(1));
-  const PreparedMap& pm = prepared(W, H);
+  const PreparedMap& pm = bench::window_like_map(W, H);
   if (!backend->load(pm).ok()) return state.SkipWithError("load failed");
   LinearRGB out(W, H, 3);
   if (!backend->render(frame_for(pm, 0), out).ok()) return state.SkipWithError("render failed");
@@ -113,7 +87,7 @@ void BM_FrameCpu(benchmark::State& state) { steady(state, make_cpu_backend(0)); 
 // Whole first frame, with its parts as counters (seconds, averaged over the iterations).
 void BM_FirstFrameGl(benchmark::State& state) {
   const int W = static_cast<int>(state.range(0)), H = static_cast<int>(state.range(1));
-  const PreparedMap& pm = prepared(W, H);
+  const PreparedMap& pm = bench::window_like_map(W, H);
   double t_ctx = 0, t_prog = 0, t_load = 0, t_draw = 0;
   LinearRGB out(W, H, 3);
   for (auto _ : state) {
@@ -142,7 +116,7 @@ void BM_FirstFrameGl(benchmark::State& state) {
 
 void BM_FirstFrameCpu(benchmark::State& state) {
   const int W = static_cast<int>(state.range(0)), H = static_cast<int>(state.range(1));
-  const PreparedMap& pm = prepared(W, H);
+  const PreparedMap& pm = bench::window_like_map(W, H);
   LinearRGB out(W, H, 3);
   for (auto _ : state) {
     auto b = make_cpu_backend(0);

@@ -2,6 +2,7 @@
 // in the same run the memory-bandwidth floor: a pass over the same 9 prepared planes that
 // reads every byte the kernel reads and writes every byte it writes, with no arithmetic.
 //   build/tests/bench/relight_bench [--benchmark_repetitions=5]
+#include "bench_maps.hpp"
 #include "bench_ratio_reporter.hpp"
 
 #include "backend/backend.hpp"
@@ -22,33 +23,6 @@ namespace {
 
 using namespace vitrail;
 
-// A window-like map: tiles of constant glass with lead between, rippled normals.
-const PreparedMap& prepared(int W, int H) {
-  static std::map<std::pair<int, int>, std::unique_ptr<PreparedMap>> cache;
-  auto& slot = cache[{W, H}];
-  if (!slot) {
-    MapSource m = make_blank_map(W, H);
-    std::mt19937 rng(1);
-    std::uniform_real_distribution<float> u(0.05f, 0.95f);
-    std::vector<float> tile_colour(3 * 4096);
-    for (auto& c : tile_colour) c = u(rng);
-    for (int y = 0; y < H; ++y)
-      for (int x = 0; x < W; ++x) {
-        const int t = (x / 64) + (y / 64) * 64;
-        const bool lead = x % 64 < 3 || y % 64 < 3;
-        for (int c = 0; c < 3; ++c) m.planes.at(ch_r + c, x, y) = tile_colour[(t % 4096) * 3 + c];
-        m.planes.at(ch_a, x, y) = lead ? 0.0f : 1.0f;
-        m.planes.at(ch_thickness, x, y) = 2.5f + 0.5f * static_cast<float>((t * 7) % 5) / 5.0f;
-        const float nx = 0.05f * std::sin(static_cast<float>(x) * 0.1f), ny = 0.05f * std::cos(static_cast<float>(y) * 0.13f);
-        const float n = std::sqrt(nx * nx + ny * ny + 1);
-        m.planes.at(ch_nx, x, y) = nx / n;
-        m.planes.at(ch_ny, x, y) = ny / n;
-        m.planes.at(ch_nz, x, y) = 1 / n;
-      }
-    slot = std::make_unique<PreparedMap>(prepare_map(m, 3.0, 1.0, 0));
-  }
-  return *slot;
-}
 
 FrameConstants frame_for(const PreparedMap& pm) {
   Params p = default_params();
@@ -58,7 +32,7 @@ FrameConstants frame_for(const PreparedMap& pm) {
 
 void BM_RelightPaperCpu(benchmark::State& state) {
   const int W = static_cast<int>(state.range(0)), H = static_cast<int>(state.range(1));
-  const PreparedMap& pm = prepared(W, H);
+  const PreparedMap& pm = bench::window_like_map(W, H);
   auto backend = make_cpu_backend(0);
   (void)backend->load(pm);
   const FrameConstants f = frame_for(pm);
@@ -75,7 +49,7 @@ void BM_RelightPaperCpu(benchmark::State& state) {
 // The floor: same bytes in (9 planes) and out (3 planes), same threads and row blocks.
 void BM_BandwidthFloor(benchmark::State& state) {
   const int W = static_cast<int>(state.range(0)), H = static_cast<int>(state.range(1));
-  const PreparedMap& pm = prepared(W, H);
+  const PreparedMap& pm = bench::window_like_map(W, H);
   LinearRGB out(W, H, 3);
   for (auto _ : state) {
     parallel_rows(H, 0, [&](int y0, int y1) {

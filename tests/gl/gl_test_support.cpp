@@ -30,17 +30,7 @@ PreparedMap prepare(const MapSource& map, const RefScene& s) {
 }
 
 FrameConstants frame_for(const PreparedMap& pm, const RefScene& s) {
-  Params p = default_params();
-  const Vec3 l{s.light[0], s.light[1], s.light[2]};
-  if (s.point_light) p.light.pos = l;
-  else p.light.dir = l;
-  const Vec3 e{s.eye[0], s.eye[1], s.eye[2]};
-  if (s.perspective) p.view.eye = e;
-  else p.view.view_dir = e;
-  p.light.intensity = s.intensity;
-  p.light.color = {s.light_color[0], s.light_color[1], s.light_color[2]};
-  p.model.ior = s.eta;
-  p.model.highlight_exponent = s.n;
+  const Params p = scene_params(s);
   FrameGeometry g{pm.width(), pm.height(), pm.window_width_m, pm.window_height_m};
   auto f = make_frame(p, g);
   EXPECT_TRUE(f.ok()) << (f.ok() ? "" : f.error().what());

@@ -1,5 +1,7 @@
 #include "support/reference_model.hpp"
 
+#include "params/param_table.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -14,6 +16,21 @@ V3 normalize(const V3& a) {
 }
 
 } // namespace
+
+Params scene_params(const RefScene& s) {
+  Params p = default_params();
+  const Vec3 l{s.light[0], s.light[1], s.light[2]};
+  if (s.point_light) p.light.pos = l;
+  else p.light.dir = l;
+  const Vec3 e{s.eye[0], s.eye[1], s.eye[2]};
+  if (s.perspective) p.view.eye = e;
+  else p.view.view_dir = e;
+  p.light.intensity = s.intensity;
+  p.light.color = {s.light_color[0], s.light_color[1], s.light_color[2]};
+  p.model.ior = s.eta;
+  p.model.highlight_exponent = s.n;
+  return p;
+}
 
 double reference_fresnel(double t1, double eta) {
   if (t1 >= M_PI / 2) return 1.0;

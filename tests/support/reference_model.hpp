@@ -4,6 +4,7 @@
 #pragma once
 
 #include "mapsource/map_source.hpp"
+#include "params/params.hpp"
 
 #include <array>
 
@@ -18,6 +19,10 @@ struct RefScene {
   std::array<double, 3> light_color{1, 1, 1};
   double eta = 1.5, n = 20, ref_thickness = 3, window_width = 1;
 };
+
+// The same scene as vitrail's parameters (what the command line would set), for rendering it
+// with the library while the reference evaluates it independently.
+Params scene_params(const RefScene& s);
 
 // F(theta1) from eq. 3-5 in the tangent/sine form, with its limits at 0 and 90 degrees.
 double reference_fresnel(double theta1_rad, double eta);

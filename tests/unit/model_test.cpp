@@ -14,26 +14,10 @@
 namespace vitrail {
 namespace {
 
-Params params_for(const test::RefScene& s) {
-  Params p = default_params();
-  const Vec3 l{s.light[0], s.light[1], s.light[2]};
-  if (s.point_light) p.light.pos = l;
-  else p.light.dir = l;
-  const Vec3 e{s.eye[0], s.eye[1], s.eye[2]};
-  if (s.perspective) p.view.eye = e;
-  else p.view.view_dir = e;
-  p.light.intensity = s.intensity;
-  p.light.color = {s.light_color[0], s.light_color[1], s.light_color[2]};
-  p.model.ior = s.eta;
-  p.model.highlight_exponent = s.n;
-  p.run.threads = 2;
-  return p;
-}
-
 LinearRGB render_cpu(const MapSource& map, const test::RefScene& s) {
   const PreparedMap pm = prepare_map(map, s.ref_thickness, s.window_width, 2);
   FrameGeometry g{map.width(), map.height(), pm.window_width_m, pm.window_height_m};
-  auto frame = make_frame(params_for(s), g);
+  auto frame = make_frame(test::scene_params(s), g);
   EXPECT_TRUE(frame.ok()) << (frame.ok() ? "" : frame.error().what());
   auto backend = make_cpu_backend(2);
   LinearRGB out;
