@@ -4,11 +4,13 @@
 #include "core/quiet_stderr.hpp"
 #include "core/srgb.hpp"
 
+#include <OpenImageIO/half.h>
 #include <OpenImageIO/imageio.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <sys/stat.h>
 
 namespace vitrail {
@@ -59,11 +61,56 @@ std::string pixel_text(std::size_t i, int width) {
          std::to_string(i / static_cast<std::size_t>(width)) + ")";
 }
 
-// The file's header and its samples as float, interleaved.
+// The file's header and its samples, interleaved: either as float (converted by OIIO), or,
+// for half/float files, in the file's own per-channel types, converted a row at a time by
+// row().  OIIO converts a file with mixed channel types (the canonical map: half and float)
+// one value at a time, which took longer than decompressing it (1.0 s of 1.8 s for a 12 MP
+// map); converting here, inside the parallel pass, is a table look-up per half value and
+// leaves no whole-image float copy in memory.
 struct DecodedFile {
   OIIO::ImageSpec spec;
-  std::vector<float> samples;
+  std::vector<float> samples;          // float path: every sample, interleaved
+  std::vector<unsigned char> native;   // native path: the file's bytes per pixel
+  std::vector<unsigned char> is_half;  // native path: per channel, half (else float)
+  std::vector<std::size_t> offset;     // native path: byte offset of each channel in a pixel
+  std::size_t pixel_bytes = 0;
+
+  // Row y as float, interleaved; `scratch` holds it when it must be converted.
+  const float* row(int y, std::vector<float>& scratch) const {
+    const std::size_t W = static_cast<std::size_t>(spec.width);
+    const int nch = spec.nchannels;
+    if (native.empty()) return samples.data() + static_cast<std::size_t>(y) * W * nch;
+    scratch.resize(W * nch);
+    const unsigned char* src = native.data() + static_cast<std::size_t>(y) * W * pixel_bytes;
+    for (int c = 0; c < nch; ++c) {
+      const unsigned char* s = src + offset[c];
+      float* d = scratch.data() + c;
+      if (is_half[c]) {
+        for (std::size_t x = 0; x < W; ++x, s += pixel_bytes, d += nch) {
+          half h;
+          std::memcpy(&h, s, sizeof(half));
+          *d = static_cast<float>(h);
+        }
+      } else {
+        for (std::size_t x = 0; x < W; ++x, s += pixel_bytes, d += nch)
+          std::memcpy(d, s, sizeof(float));
+      }
+    }
+    return scratch.data();
+  }
 };
+
+// The channel types when every channel is half or float (the EXR map source), else empty.
+std::vector<unsigned char> half_or_float_channels(const OIIO::ImageSpec& spec) {
+  std::vector<unsigned char> is_half;
+  for (int c = 0; c < spec.nchannels; ++c) {
+    const OIIO::TypeDesc t = spec.channelformat(c);
+    if (t == OIIO::TypeHalf) is_half.push_back(1);
+    else if (t == OIIO::TypeFloat) is_half.push_back(0);
+    else return {};
+  }
+  return is_half;
+}
 
 Result<DecodedFile> decode_file(const std::string& path, const MapReadOptions& options) {
   struct stat st {};
@@ -96,14 +143,24 @@ Result<DecodedFile> decode_file(const std::string& path, const MapReadOptions& o
     return Error::input(path, "has " + std::to_string(spec.nchannels) + " channels");
 
   const int nch = spec.nchannels;
-  std::vector<float>& raw = decoded.samples;
+  decoded.is_half = half_or_float_channels(spec);
+  const bool native = !decoded.is_half.empty();
+  if (native) {
+    for (int c = 0; c < nch; ++c) {
+      decoded.offset.push_back(decoded.pixel_bytes);
+      decoded.pixel_bytes += decoded.is_half[c] ? sizeof(half) : sizeof(float);
+    }
+  }
   try {
-    raw.resize(static_cast<std::size_t>(pixels) * nch);
+    if (native) decoded.native.resize(static_cast<std::size_t>(pixels) * decoded.pixel_bytes);
+    else decoded.samples.resize(static_cast<std::size_t>(pixels) * nch);
   } catch (const std::bad_alloc&) {
     return Error::input(path, "is too large to hold in memory");
   }
   // read_image() reports success on a truncated JPEG; has_error() tells the truth.
-  const bool read_ok = in->read_image(0, 0, 0, nch, OIIO::TypeFloat, raw.data());
+  const bool read_ok =
+      native ? in->read_image(0, 0, 0, nch, OIIO::TypeUnknown, decoded.native.data())
+             : in->read_image(0, 0, 0, nch, OIIO::TypeFloat, decoded.samples.data());
   if (!read_ok || in->has_error()) {
     std::string why = in->geterror();
     if (why.empty()) why = "the file is damaged or truncated";
@@ -119,7 +176,6 @@ Result<MapSource> read_map_source(const std::string& path, const MapReadOptions&
   auto file = decode_file(path, options);
   if (!file) return file.error();
   const OIIO::ImageSpec& spec = file->spec;
-  const std::vector<float>& raw = file->samples;
   const int W = spec.width, H = spec.height, nch = spec.nchannels;
 
   // Which stored channel feeds which map channel.
@@ -143,7 +199,11 @@ Result<MapSource> read_map_source(const std::string& path, const MapReadOptions&
   const bool linear = is_float_format(spec.format);
   const double ref_from_file = numeric_attribute(spec, "vitrail:ref_thickness_mm").value_or(3.0);
 
-  MapSource map = make_blank_map(W, H, static_cast<float>(ref_from_file));
+  // Not make_blank_map: the pass below writes every channel of every pixel, defaults
+  // included, so filling 400 MB with defaults first (serially) would be wasted.
+  MapSource map;
+  map.planes = Planes(W, H, map_channel_count, 0.0f);
+  const float default_thickness = static_cast<float>(ref_from_file);
   map.has_thickness = src[ch_thickness] >= 0;
   map.has_normals = has_normals;
   map.has_tiles = src[ch_tile] >= 0;
@@ -180,11 +240,13 @@ Result<MapSource> read_map_source(const std::string& path, const MapReadOptions&
   const double lead_t = options.lead_threshold.value_or(-1.0);
 
   parallel_rows(H, options.threads, [&](int y0, int y1) {
+    std::vector<float> scratch;
     for (int y = y0; y < y1; ++y) {
       Problem& prob = problems[y];
+      const float* row = file->row(y, scratch);
       for (int x = 0; x < W; ++x) {
         const std::size_t i = static_cast<std::size_t>(y) * W + x;
-        const float* px = raw.data() + i * nch;
+        const float* px = row + static_cast<std::size_t>(x) * nch;
         auto note = [&](const std::string& what) {
           if (prob.pixel == SIZE_MAX) prob = {i, what};
         };
@@ -217,6 +279,8 @@ Result<MapSource> read_map_source(const std::string& path, const MapReadOptions&
           const float d = px[src[ch_thickness]];
           if (d < 0.0f || d > 1000.0f) note("thickness " + std::to_string(d) + " mm is outside [0, 1000]");
           map.planes.plane(ch_thickness)[i] = d;
+        } else {
+          map.planes.plane(ch_thickness)[i] = default_thickness;
         }
         if (has_normals) {
           const float nx = px[src[ch_nx]], ny = px[src[ch_ny]], nz = px[src[ch_nz]];
@@ -231,6 +295,8 @@ Result<MapSource> read_map_source(const std::string& path, const MapReadOptions&
             map.planes.plane(ch_ny)[i] = ny / len;
             map.planes.plane(ch_nz)[i] = nz / len;
           }
+        } else {
+          map.planes.plane(ch_nz)[i] = 1.0f; // flat: (0, 0, 1)
         }
         if (map.has_tiles) map.planes.plane(ch_tile)[i] = px[src[ch_tile]];
       }

@@ -1,14 +1,39 @@
 #include "mapsource/map_source.hpp"
 
 #include "core/atomic_file.hpp"
+#include "core/parallel.hpp"
 #include "params/param_table.hpp"
 
+#include <OpenImageIO/half.h>
 #include <OpenImageIO/imageio.h>
+
+#include <algorithm>
+#include <cstring>
 
 namespace vitrail {
 
 namespace OIIO = OIIO_NAMESPACE;
 
+namespace {
+
+// Colours, coverage and normals are fine in half; thickness and tile ids are not (half holds
+// integers exactly only up to 2048).
+bool stored_as_float(int c) { return c == ch_thickness || c == ch_tile; }
+
+// Rows handed to the EXR writer per call: a multiple of every scanline compression's block
+// height (16 for zip, 32 for piz), large enough to keep OpenEXR's compression threads busy,
+// small enough that the packed copy stays a few tens of MB instead of a second whole image.
+constexpr int strip_rows = 256;
+
+} // namespace
+
+// Where the time went (4000x3000, 2 cores): about 3 s of CPU in zlib (zip, level 4), and
+// about 0.8 s in OIIO converting an interleaved float buffer to the per-channel half/float
+// layout, which it does one value at a time.  So: samples are packed here, in the file's own
+// layout, in parallel, and written without conversion; and the compression is RLE, which is
+// lossless and needs about a fifth of zip's CPU for under twice the size (see
+// tests/bench/map_io_bench.cpp).  The bytes depend neither on our thread count (each row is
+// packed alone) nor on OpenEXR's (scanline blocks are written in increasing y).
 Status write_map_source(const MapSource& map, const std::string& path, double ref_thickness_mm,
                         double window_width_m, const Attributes& extra) {
   VT_TRY(check_destination(path));
@@ -16,33 +41,54 @@ Status write_map_source(const MapSource& map, const std::string& path, double re
   OIIO::ImageSpec spec(W, H, map_channel_count, OIIO::TypeFloat);
   spec.channelnames.clear();
   spec.channelformats.clear();
+  std::size_t offset[map_channel_count]; // byte offset of each channel within a pixel
+  std::size_t pixel_bytes = 0;
   for (int c = 0; c < map_channel_count; ++c) {
     spec.channelnames.emplace_back(map_channel_names[c]);
-    // Colours, coverage and normals are fine in half; thickness and tile ids are not
-    // (half holds integers exactly only up to 2048).
-    const bool full = c == ch_thickness || c == ch_tile;
-    spec.channelformats.push_back(full ? OIIO::TypeFloat : OIIO::TypeHalf);
+    spec.channelformats.push_back(stored_as_float(c) ? OIIO::TypeFloat : OIIO::TypeHalf);
+    offset[c] = pixel_bytes;
+    pixel_bytes += stored_as_float(c) ? sizeof(float) : sizeof(half);
   }
   spec.alpha_channel = ch_a;
-  spec.attribute("compression", "zip");
+  spec.attribute("compression", "rle");
   spec.attribute("vitrail:ref_thickness_mm", static_cast<float>(ref_thickness_mm));
   spec.attribute("vitrail:window_width_m", static_cast<float>(window_width_m));
   for (const auto& [k, v] : map.attributes) spec.attribute(k, v);
   for (const auto& [k, v] : extra) spec.attribute(k, v);
   spec.attribute("DateTime", ""); // no time stamp: same map, same bytes
 
-  // Interleave once; the EXR writer converts each channel to its stored type.
-  std::vector<float> buf(map.planes.pixels() * map_channel_count);
-  for (std::size_t i = 0; i < map.planes.pixels(); ++i)
-    for (int c = 0; c < map_channel_count; ++c) buf[i * map_channel_count + c] = map.planes.plane(c)[i];
-
   AtomicFile file(path);
   auto out = OIIO::ImageOutput::create("openexr");
   if (!out) return Error::output(path, "OpenEXR writer unavailable: " + OIIO::geterror());
   if (!out->open(file.temp_path(), spec))
     return Error::output(path, "cannot write: " + out->geterror());
-  if (!out->write_image(OIIO::TypeFloat, buf.data()) || !out->close())
-    return Error::output(path, "cannot write: " + out->geterror());
+
+  const std::size_t row_bytes = static_cast<std::size_t>(W) * pixel_bytes;
+  std::vector<unsigned char> strip(row_bytes * static_cast<std::size_t>(std::min(H, strip_rows)));
+  for (int y0 = 0; y0 < H; y0 += strip_rows) {
+    const int y1 = std::min(H, y0 + strip_rows);
+    parallel_rows(y1 - y0, 0, [&](int r0, int r1) {
+      for (int r = r0; r < r1; ++r) {
+        unsigned char* dst = strip.data() + static_cast<std::size_t>(r) * row_bytes;
+        for (int c = 0; c < map_channel_count; ++c) {
+          const float* src = map.planes.row(c, y0 + r);
+          unsigned char* d = dst + offset[c];
+          if (stored_as_float(c)) {
+            for (int x = 0; x < W; ++x, d += pixel_bytes) std::memcpy(d, src + x, sizeof(float));
+          } else {
+            for (int x = 0; x < W; ++x, d += pixel_bytes) {
+              const half h(src[x]); // round to nearest even, as OIIO's own conversion does
+              std::memcpy(d, &h, sizeof(half));
+            }
+          }
+        }
+      }
+    });
+    // TypeUnknown: the buffer is already in the file's per-channel types.
+    if (!out->write_scanlines(y0, y1, 0, OIIO::TypeUnknown, strip.data()))
+      return Error::output(path, "cannot write: " + out->geterror());
+  }
+  if (!out->close()) return Error::output(path, "cannot write: " + out->geterror());
   return file.commit();
 }
 

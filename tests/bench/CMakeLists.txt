@@ -10,3 +10,6 @@ target_link_libraries(relight_bench PRIVATE vitrail_lib benchmark::benchmark vit
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/gl_bench.cmake)
   include(${CMAKE_CURRENT_SOURCE_DIR}/gl_bench.cmake)
 endif()
+
+# Map source EXR write and read at 12 MP (speed, size, determinism, lossless read-back).
+include(${CMAKE_CURRENT_SOURCE_DIR}/map_io_bench.cmake)
