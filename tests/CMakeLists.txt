@@ -31,7 +31,7 @@ foreach(t vitrail_unit_tests vitrail_cli_tests)
 endforeach()
 add_dependencies(vitrail_cli_tests vitrail vitrail-make-window)
 
-foreach(area segment gl sun)
+foreach(area segment gl sun hardening fuzz)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}.cmake)
     include(${CMAKE_CURRENT_SOURCE_DIR}/${area}.cmake)
   endif()
