@@ -56,6 +56,8 @@ MapReadOptions map_read_options(const Params& params) {
 Result<WriteOptions> output_options(const Params& params, const std::string& out_path) {
   auto format = resolve_output_format(out_path, params.output.format, params.output.bit_depth);
   if (!format) return format.error();
+  if (out_path == "-" && params.run.json)
+    return Error::usage("--json", "cannot be combined with -o - (both would write to standard output)");
   if (out_path != "-") VT_TRY(check_destination(out_path));
   WriteOptions w;
   w.format = *format;

@@ -218,6 +218,7 @@ TEST_F(RelightErrors, EachGetsOneLineAnExitCodeAndNoOutput) {
       {"unknown tonemap", {"--tonemap", "hable"}, 2, "--tonemap: must be one of none, reinhard, aces"},
       {"jpeg at 16 bits", {"!", rose, "-o", dir.file("x.jpg"), "--bit-depth", "16"}, 2, "--bit-depth"},
       {"stdout without format", {"!", rose, "-o", "-"}, 2, "--format: is required"},
+      {"stdout and json", {"!", rose, "-o", "-", "--format", "png", "--json"}, 2, "--json: cannot be combined"},
   };
   for (const auto& run : runs) {
     std::vector<std::string> args = {"relight"};
