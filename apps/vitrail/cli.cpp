@@ -211,7 +211,7 @@ int run_file_command(const FileCommand& c) {
         if (!r) {
           print_error(r.error().what());
           last_code = exit_code_for(r.error());
-          if (params->run.json) {
+          if (params->run.json && item.output != "-") { // stdout is the image's when -o -
             Json j = Json::object();
             j.set("input", item.input);
             j.set("output", item.output);
