@@ -233,7 +233,7 @@ Result<Json> segment_file(const std::string& photo_path, const std::string& map_
   j.set("work_height", r->work_height);
   j.set("params", params_json(params, cmd_segment));
   j.set("timings", r->timings);
-  j.set("stats", r->stats);
+  j.set("tiling", r->stats); // the same key as render's
   return j;
 }
 

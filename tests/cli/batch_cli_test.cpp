@@ -142,3 +142,31 @@ TEST(ConfigCli, FileOptionsApplyAndTheCommandLineWins) {
 
 } // namespace
 } // namespace vitrail
+
+namespace vitrail {
+namespace {
+
+// The --json fields the README documents, which scripts rely on.
+TEST(JsonContract, DocumentedFieldsArePresent) {
+  test::TempDir dir;
+  const auto seg = test::run_vitrail({"segment", photo("chelsea.png"), "-o", dir.file("m.exr"), "--json", "--quiet"});
+  ASSERT_EQ(seg.exit_code, 0) << seg.err;
+  for (const char* key : {"\"input\"", "\"output\"", "\"params\"", "\"timings\"", "\"tiling\":{", "\"tile_count\"",
+                          "\"tile_area_px\":{\"min\"", "\"median\"", "\"max\"", "\"solidity\":{\"min\"", "\"p05\"",
+                          "\"mean_delta_e\"", "\"lead_fraction\"", "\"edge_on_lead_fraction\""})
+    EXPECT_NE(seg.out.find(key), std::string::npos) << "segment: " << key;
+  const auto rel = test::run_vitrail({"relight", dir.file("m.exr"), "-o", dir.file("l.png"), "--json", "--quiet"});
+  ASSERT_EQ(rel.exit_code, 0) << rel.err;
+  for (const char* key : {"\"input\"", "\"output\"", "\"backend\"", "\"frame\":{", "\"light_dir\"", "\"eye\"",
+                          "\"params\"", "\"timings\"", "\"render_ms\"", "\"stats\":{\"mean_radiance\""})
+    EXPECT_NE(rel.out.find(key), std::string::npos) << "relight: " << key;
+  const auto sun = test::run_vitrail({"sun", "--lat", "10", "--lon", "20", "--time", "2024-01-01T10:00:00+01:00",
+                                      "--facing", "90", "--json"});
+  ASSERT_EQ(sun.exit_code, 0) << sun.err;
+  for (const char* key : {"\"azimuth_deg\"", "\"elevation_deg\"", "\"zenith_deg\"", "\"apparent_elevation_deg\"",
+                          "\"light_dir\":["})
+    EXPECT_NE(sun.out.find(key), std::string::npos) << "sun: " << key;
+}
+
+} // namespace
+} // namespace vitrail
