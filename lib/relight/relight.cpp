@@ -124,6 +124,7 @@ Result<Json> relight(const MapSource& map, MapSource* owned, const std::string& 
   if (!choice->note.empty()) log.note(choice->note);
   log.note("relighting " + std::to_string(W) + "x" + std::to_string(H) + " on " + backend.description());
 
+  const std::string chosen = backend.name();
   t0 = Clock::now();
   VT_TRY(backend.load(prepared));
   timings.set("load_ms", ms_since(t0));
@@ -131,6 +132,10 @@ Result<Json> relight(const MapSource& map, MapSource* owned, const std::string& 
   LinearRGB image;
   VT_TRY(backend.render(*frame, image));
   timings.set("render_ms", ms_since(t0));
+  // Under auto a failed GL pass is finished on the CPU: the note says what really happened.
+  std::string note = choice->note;
+  if (backend.name() != chosen)
+    note = "the " + chosen + " pass failed and the image was rendered on the " + backend.name() + " instead";
 
   Json frame_info = frame_json(*frame);
   frame_info.set("ref_thickness_mm", settings.ref_thickness_mm);
@@ -147,7 +152,7 @@ Result<Json> relight(const MapSource& map, MapSource* owned, const std::string& 
   j.set("width", W);
   j.set("height", H);
   j.set("backend", backend.name());
-  if (!choice->note.empty()) j.set("backend_note", choice->note);
+  if (!note.empty()) j.set("backend_note", note);
   j.set("format", w.format.name);
   j.set("bit_depth", sample_type_name(w.format.sample));
   j.set("frame", frame_info);
