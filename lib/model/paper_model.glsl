@@ -22,6 +22,7 @@ struct FrameConstants {
   float highlight_n;     // highlight exponent n, >= 0
   vec2 window_size_m;    // (w, h) in metres
   vec2 image_size_px;    // (W, H) in pixels
+  vec3 sky;              // radiance of the sky seen through the window (linear; 0: none)
 };
 
 // Centre of the pixel at column i, row j (counted from the top) on the window plane z = 0,
@@ -86,6 +87,33 @@ VT_FN vec3 paper_pixel(vec2 pixel_centre, vec3 coverage_colour, vec3 depth, vec3
   float falloff = 1.0f / mix(1.0f, r2, f.light_is_point);
   return f.radiance * falloff *
          paper_transmitted(coverage_colour, depth, N, L, V, f.eta, f.highlight_n);
+}
+
+// Skylight, an extension outside the paper (off unless --sky is given): the diffuse sky
+// behind the window seen through the glass along the view ray, with the same Fresnel and
+// Bouguer-Lambert terms at the viewing angle, per unit sky radiance: A (1 - F) C_g T.
+VT_FN vec3 sky_transmitted(vec3 coverage_colour, vec3 depth, vec3 N, vec3 V, float eta) {
+  float cosv = max(0.0f, dot(V, N));
+  float F = fresnel_reflectance(cosv, eta);
+  float cos2 = refracted_cos(cosv, eta);
+  vec3 T = exp2(depth * (-1.0f / max(cos2, 1e-6f)));
+  return coverage_colour * (1.0f - F) * T;
+}
+
+// The skylight at one pixel.  Back ends evaluate paper_pixel_with_sky() instead of
+// paper_pixel() only when f.sky is not zero (a choice per frame, not per pixel), so the
+// paper model alone costs nothing extra.
+VT_FN vec3 sky_pixel(vec2 pixel_centre, vec3 coverage_colour, vec3 depth, vec3 N, FrameConstants f) {
+  vec3 p = window_point(pixel_centre, f);
+  vec3 V = normalize(f.eye - p * f.eye_is_point);
+  return f.sky * sky_transmitted(coverage_colour, depth, N, V, f.eta);
+}
+
+// paper_pixel() plus the skylight: what back ends evaluate when f.sky is not zero.
+VT_FN vec3 paper_pixel_with_sky(vec2 pixel_centre, vec3 coverage_colour, vec3 depth, vec3 N,
+                                FrameConstants f) {
+  return paper_pixel(pixel_centre, coverage_colour, depth, N, f) +
+         sky_pixel(pixel_centre, coverage_colour, depth, N, f);
 }
 
 #endif

@@ -53,6 +53,11 @@ void add_relight_params(std::vector<ParamDef>& t) {
        "light intensity E (a multiplier on the light colour)", 0, 1e6, nullptr, nullptr,
        +[](Params& p) -> double& { return p.light.intensity; }});
 
+  add({"sky", ParamType::vec3, cmd_lighting, "Light", "0,0,0",
+       "linear RGB radiance of the sky seen through the glass (an extension outside the paper "
+       "model; 0 = none). In sequences it follows the sun's elevation from twilight to day",
+       unbounded_lo, unbounded_hi, nullptr, colour, +[](Params& p) -> Vec3& { return p.light.sky; }});
+
   // ---- view ----------------------------------------------------------------------------
   add({"eye", ParamType::vec3, cmd_lighting, "View", nullptr,
        "eye position in metres, x,y,z with z > 0 (perspective); default 0,0,1.5*max(w,h)",

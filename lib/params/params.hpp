@@ -21,6 +21,7 @@ struct LightParams {
   std::optional<Vec3> pos;   // --light-pos (metres)
   Vec3 color;                // --light-color, linear
   double intensity = 1;      // --light-intensity E
+  Vec3 sky;                  // --sky: radiance of the sky behind the window (0: none)
 };
 
 struct ViewParams {

@@ -54,6 +54,7 @@ Result<FrameConstants> make_frame(const Params& params, const FrameGeometry& g) 
 
   const Vec3& c = light.color;
   f.radiance = to_vec3({c.x * light.intensity, c.y * light.intensity, c.z * light.intensity});
+  f.sky = to_vec3(light.sky);
   f.eta = static_cast<float>(params.model.ior);
   f.highlight_n = static_cast<float>(params.model.highlight_exponent);
   f.window_size_m = {static_cast<float>(g.width_m), static_cast<float>(g.height_m)};

@@ -215,6 +215,10 @@ Result<Json> run_sequence(const MapSource& map, const std::string& input_name, c
     const double k = f->lit ? 1.0 : 0.0;
     p.light.color = {params.light.color.x * f->light.color.x * k, params.light.color.y * f->light.color.y * k,
                      params.light.color.z * f->light.color.z * k};
+    // The sky behind the window brightens from civil twilight to full day (whatever side
+    // the sun is on: a north window is lit by the sky all day).
+    const double day = daylight_fraction(f->sun.apparent_elevation_deg);
+    p.light.sky = {params.light.sky.x * day, params.light.sky.y * day, params.light.sky.z * day};
     auto frame = make_frame(p, geom);
     if (!frame) return frame.error();
     WriteJob job;

@@ -96,4 +96,9 @@ SunLight sun_light(double apparent_elevation_deg, double turbidity) {
   return out;
 }
 
+double daylight_fraction(double e) {
+  const double t = std::fmin(1.0, std::fmax(0.0, (e + 6.0) / 26.0));
+  return t * t * (3.0 - 2.0 * t);
+}
+
 } // namespace vitrail

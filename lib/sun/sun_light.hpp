@@ -27,4 +27,9 @@ struct SunLight {
 // analytic fit).  apparent_elevation_deg <= 0: no direct sun.
 SunLight sun_light(double apparent_elevation_deg, double turbidity = 3.0);
 
+// How much of its daytime brightness the clear sky has: 0 at the end of civil twilight
+// (elevation -6 degrees), 1 from 20 degrees up, smooth in between (a smoothstep; sky
+// brightness follows the sun's elevation roughly so, not a sky model).
+double daylight_fraction(double apparent_elevation_deg);
+
 } // namespace vitrail

@@ -85,6 +85,18 @@ TEST(SequenceCli, NightAndBackLitFramesAreRenderedDark) {
   EXPECT_EQ(north_sum, 0.0);
 }
 
+TEST(SequenceCli, TheSkyLightsAWindowTheSunCannotReach) {
+  test::TempDir dir;
+  auto args = day_args(dir.file("k_%d.exr"));
+  args.insert(args.end(), {"--from", "03:00", "--to", "12:00", "--every", "9h", "--facing", "0", "--sky", "0.3,0.4,0.6"});
+  ASSERT_EQ(run_vitrail(args).exit_code, 0);
+  double night = 0, noon = 0;
+  for (float v : test::read_image(dir.file("k_0.exr")).px) night += v;
+  for (float v : test::read_image(dir.file("k_1.exr")).px) noon += v;
+  EXPECT_EQ(night, 0.0) << "no sky light at night";
+  EXPECT_GT(noon, 10.0) << "a north window at noon: the sun is behind it, the sky is not";
+}
+
 TEST(SequenceCli, LowSunIsRedderThanHighSunUnlessSunColourIsOff) {
   test::TempDir dir;
   auto args = day_args(dir.file("c_%d.exr"));

@@ -55,6 +55,17 @@ std::vector<ParityCase> parity_cases() {
   s.eta = 1.5;
   s.ref_thickness = 6;
   cases.push_back({"grazing directional light, far perspective eye", s, 1.0f});
+
+  s = {};
+  s.light = {-0.2, 0.3, 0.5}; // the sun behind the window: only the sky lights it
+  s.eye = {0.1, 0.0, 0.7};
+  s.sky = {0.4, 0.6, 1.0};
+  cases.push_back({"sky only (--sky), sun behind the window", s, 1.0f});
+
+  s.light = {0.2, 0.4, -1};
+  s.perspective = false;
+  s.eye = {0.3, -0.2, 1};
+  cases.push_back({"sun and sky, distant viewer", s, 1.0f});
   return cases;
 }
 

@@ -40,5 +40,18 @@ TEST(SunLight, NoDirectSunBelowTheHorizon) {
   }
 }
 
+TEST(SunLight, DaylightFractionRisesThroughTwilight) {
+  EXPECT_EQ(daylight_fraction(-10.0), 0.0);
+  EXPECT_EQ(daylight_fraction(-6.0), 0.0);
+  EXPECT_EQ(daylight_fraction(20.0), 1.0);
+  EXPECT_EQ(daylight_fraction(60.0), 1.0);
+  double prev = 0;
+  for (double e = -6; e <= 20; e += 0.5) {
+    EXPECT_GE(daylight_fraction(e), prev);
+    prev = daylight_fraction(e);
+  }
+  EXPECT_NEAR(daylight_fraction(7.0), 0.5, 1e-12);
+}
+
 } // namespace
 } // namespace vitrail

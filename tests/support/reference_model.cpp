@@ -29,6 +29,7 @@ Params scene_params(const RefScene& s) {
   p.light.color = {s.light_color[0], s.light_color[1], s.light_color[2]};
   p.model.ior = s.eta;
   p.model.highlight_exponent = s.n;
+  p.light.sky = {s.sky[0], s.sky[1], s.sky[2]};
   return p;
 }
 
@@ -79,6 +80,17 @@ std::array<double, 3> reference_pixel(const MapSource& map, int i, int j, const 
     const double a = -std::log10(std::max(Cg, 1e-4)) / s.ref_thickness;
     const double T = std::pow(10.0, -a * l);
     out[c] = A * s.intensity * s.light_color[c] * Cr * T * falloff;
+  }
+  // The sky seen along the view ray (an extension; zero unless asked for).
+  const double cosv = std::max(0.0, dot(V, N));
+  const double tv = std::acos(std::min(1.0, cosv));
+  const double Fv = reference_fresnel(tv, s.eta);
+  const double sinv2 = std::sin(tv) / s.eta;
+  const double lv = d / std::sqrt(1 - sinv2 * sinv2);
+  for (int c = 0; c < 3; ++c) {
+    const double Cg = map.planes.at(ch_r + c, i, j);
+    const double a = -std::log10(std::max(Cg, 1e-4)) / s.ref_thickness;
+    out[c] += A * s.sky[c] * (1 - Fv) * Cg * std::pow(10.0, -a * lv);
   }
   return out;
 }

@@ -18,6 +18,7 @@ struct RefScene {
   double intensity = 1;
   std::array<double, 3> light_color{1, 1, 1};
   double eta = 1.5, n = 20, ref_thickness = 3, window_width = 1;
+  std::array<double, 3> sky{0, 0, 0}; // --sky: A (1 - F(theta_v)) C_g T(theta_v) per unit
 };
 
 // The same scene as vitrail's parameters (what the command line would set), for rendering it

@@ -199,5 +199,34 @@ TEST(PaperModel, HighlightPeaksWhereTheEyeLooksIntoTheLight) {
   EXPECT_GT(out.at(0, 50, 50), out.at(0, 50, 90));
 }
 
+TEST(PaperModel, SkyTermMatchesReferenceAndAddsToTheSun) {
+  const MapSource map = test::random_map(40, 30, 7);
+  test::RefScene s;
+  s.light = {0.2, 0.1, -1};
+  s.eye = {0.2, -0.1, 0.8};
+  s.sky = {0.3, 0.5, 0.9};
+  expect_matches_reference(map, s, "sun and sky");
+  // Sky alone: a light behind the window in the room gives nothing, the sky still shows.
+  s.light = {0, 0, 1};
+  expect_matches_reference(map, s, "sky only");
+  const LinearRGB sky_only = render_cpu(map, s);
+  double sum = 0;
+  for (std::size_t i = 0; i < sky_only.pixels(); ++i) sum += sky_only.plane(2)[i];
+  EXPECT_GT(sum, 1.0);
+}
+
+TEST(PaperModel, SkyNeverCreatesEnergy) {
+  const MapSource map = test::random_map(32, 32, 8);
+  test::RefScene s;
+  s.sky = {2, 1, 0.5};
+  const LinearRGB out = render_cpu(map, s);
+  for (int y = 0; y < 32; ++y)
+    for (int x = 0; x < 32; ++x)
+      for (int c = 0; c < 3; ++c) {
+        const double A = map.planes.at(ch_a, x, y), Cg = map.planes.at(ch_r + c, x, y);
+        ASSERT_LE(out.at(c, x, y), (2 * s.intensity + s.sky[c]) * A * Cg * (1 + 1e-5) + 1e-7);
+      }
+}
+
 } // namespace
 } // namespace vitrail

@@ -19,10 +19,24 @@ void paper_kernel_row(const RowIn& in, const RowOut& out, int x0, int x1, int y,
   float* __restrict o_r = out.r;
   float* __restrict o_g = out.g;
   float* __restrict o_b = out.b;
+  // The sky term is chosen once per row, never per pixel: two vectorised loops.  (Keep the
+  // loop bodies one expression: named vec3 locals inside an omp simd loop become per-lane
+  // arrays in memory and stop GCC from vectorising.)
+  if (f.sky.x == 0.0f && f.sky.y == 0.0f && f.sky.z == 0.0f) {
+#pragma omp simd
+    for (int x = x0; x < x1; ++x) {
+      const vec3 c = paper_pixel(vec2(static_cast<float>(x) + 0.5f, py), vec3(cr[x], cg[x], cb[x]),
+                                 vec3(dr[x], dg[x], db[x]), vec3(nx[x], ny[x], nz[x]), f);
+      o_r[x] = c.x;
+      o_g[x] = c.y;
+      o_b[x] = c.z;
+    }
+    return;
+  }
 #pragma omp simd
   for (int x = x0; x < x1; ++x) {
-    const vec3 c = paper_pixel(vec2(static_cast<float>(x) + 0.5f, py), vec3(cr[x], cg[x], cb[x]),
-                               vec3(dr[x], dg[x], db[x]), vec3(nx[x], ny[x], nz[x]), f);
+    const vec3 c = paper_pixel_with_sky(vec2(static_cast<float>(x) + 0.5f, py), vec3(cr[x], cg[x], cb[x]),
+                                        vec3(dr[x], dg[x], db[x]), vec3(nx[x], ny[x], nz[x]), f);
     o_r[x] = c.x;
     o_g[x] = c.y;
     o_b[x] = c.z;

@@ -15,17 +15,17 @@ namespace {
 
 // The uniforms below set FrameConstants member by member; a member added to the struct in
 // paper_model.glsl must be added to set_frame() too, and this catches the omission.
-static_assert(sizeof(FrameConstants) == 17 * sizeof(float),
+static_assert(sizeof(FrameConstants) == 20 * sizeof(float),
               "FrameConstants changed: update GlPass::set_frame() and frame_uniform_names");
 
 enum FrameUniform : int {
   fu_light, fu_light_is_point, fu_eye, fu_eye_is_point, fu_radiance, fu_eta, fu_highlight_n,
-  fu_window_size_m, fu_image_size_px, fu_count
+  fu_window_size_m, fu_image_size_px, fu_sky, fu_count
 };
 constexpr const char* frame_uniform_names[fu_count] = {
     "u_frame.light", "u_frame.light_is_point", "u_frame.eye",           "u_frame.eye_is_point",
     "u_frame.radiance", "u_frame.eta",         "u_frame.highlight_n",   "u_frame.window_size_m",
-    "u_frame.image_size_px"};
+    "u_frame.image_size_px", "u_frame.sky"};
 
 bool is_software_renderer(const std::string& renderer) {
   for (const char* name : {"llvmpipe", "softpipe", "swrast", "Software Rasterizer"})
@@ -188,6 +188,7 @@ private:
     v1(fu_highlight_n, f.highlight_n);
     v2(fu_window_size_m, f.window_size_m);
     v2(fu_image_size_px, f.image_size_px);
+    v3(fu_sky, f.sky);
   }
 
   // Texture slots (one per tile when resident, one for all when streaming) and the target.

@@ -24,5 +24,9 @@ void main() {
   float nz = texelFetch(u_nz, t, 0).r;
   // gl_FragCoord.xy = (k + 0.5): the centre (i + 0.5, j + 0.5) exactly, as on the CPU.
   vec2 centre = u_tile_origin + gl_FragCoord.xy;
-  o_radiance = vec4(paper_pixel(centre, a.rgb, b.rgb, vec3(a.a, b.a, nz), u_frame), 1.0);
+  vec3 N = vec3(a.a, b.a, nz);
+  // A uniform branch (the same for every fragment), as the CPU chooses per row.
+  vec3 c = u_frame.sky == vec3(0.0) ? paper_pixel(centre, a.rgb, b.rgb, N, u_frame)
+                                    : paper_pixel_with_sky(centre, a.rgb, b.rgb, N, u_frame);
+  o_radiance = vec4(c, 1.0);
 }
