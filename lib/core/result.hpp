@@ -3,6 +3,8 @@
 // status 2 and everything else to 1) and names what it concerns: a file or an option.
 #pragma once
 
+#include <exception>
+#include <new>
 #include <optional>
 #include <string>
 #include <utility>
@@ -75,6 +77,23 @@ private:
 };
 
 using Status = Result<void>;
+
+} // namespace vitrail
+
+namespace vitrail {
+
+// Runs f, which returns Result<T> or Status, and turns what third-party libraries throw
+// (OpenCV's cv::Exception, std::bad_alloc from a huge image) into an Error about `subject`:
+// the boundary that keeps exceptions from crossing lib's interface.
+template <class F> auto without_exceptions(const std::string& subject, F&& f) -> decltype(f()) {
+  try {
+    return f();
+  } catch (const std::bad_alloc&) {
+    return Error::runtime(subject, "out of memory");
+  } catch (const std::exception& e) {
+    return Error::runtime(subject, one_line(e.what()));
+  }
+}
 
 } // namespace vitrail
 

@@ -167,13 +167,17 @@ Result<Json> relight(const MapSource& map, MapSource* owned, const std::string& 
 Result<Json> relight_map(const MapSource& map, const std::string& input_name, const std::string& out_path,
                          const Params& params, const Log& log, const std::string& command, unsigned command_bit,
                          Json timings) {
-  return relight(map, nullptr, input_name, out_path, params, log, command, command_bit, std::move(timings));
+  return without_exceptions(input_name, [&] {
+    return relight(map, nullptr, input_name, out_path, params, log, command, command_bit, std::move(timings));
+  });
 }
 
 Result<Json> relight_map(MapSource&& map, const std::string& input_name, const std::string& out_path,
                          const Params& params, const Log& log, const std::string& command, unsigned command_bit,
                          Json timings) {
-  return relight(map, &map, input_name, out_path, params, log, command, command_bit, std::move(timings));
+  return without_exceptions(input_name, [&] {
+    return relight(map, &map, input_name, out_path, params, log, command, command_bit, std::move(timings));
+  });
 }
 
 Result<Json> relight_file(const std::string& map_path, const std::string& out_path,

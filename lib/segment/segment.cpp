@@ -87,8 +87,20 @@ Planes flat_window(const MapSource& map) {
   return img;
 }
 
+namespace {
+Result<SegmentResult> segment_photo_unguarded(const Photo& photo, const Params& params, const Log& log,
+                                             bool with_stats);
+} // namespace
+
 Result<SegmentResult> segment_photo(const Photo& photo, const Params& params, const Log& log,
                                     bool with_stats) {
+  // OpenCV reports failures by throwing; they end here as an Error.
+  return without_exceptions("segmentation", [&] { return segment_photo_unguarded(photo, params, log, with_stats); });
+}
+
+namespace {
+Result<SegmentResult> segment_photo_unguarded(const Photo& photo, const Params& params, const Log& log,
+                                             bool with_stats) {
   const SegmentParams& sp = params.segment;
   auto palette = seg::load_palette(sp.palette);
   if (!palette) return palette.error();
@@ -177,6 +189,8 @@ Result<SegmentResult> segment_photo(const Photo& photo, const Params& params, co
   }
   return out;
 }
+
+} // namespace
 
 Result<SegmentResult> segment_photo_file(const std::string& photo_path, const Params& params,
                                          const Log& log, bool with_stats) {

@@ -93,8 +93,9 @@ Status check_video_path(const std::string& path) {
   return check_destination(path);
 }
 
-Status write_contact_sheet(const std::vector<PlannedFrame>& frames, const std::string& path, const Params& params,
-                           const Log& log) {
+namespace {
+Status contact_sheet(const std::vector<PlannedFrame>& frames, const std::string& path, const Params& params,
+                     const Log& log) {
   if (frames.empty()) return {};
   auto first = read_frame_rgb8(frames.front().path);
   if (!first) return first.error();
@@ -126,7 +127,7 @@ Status write_contact_sheet(const std::vector<PlannedFrame>& frames, const std::s
   return {};
 }
 
-Status write_video(const std::vector<PlannedFrame>& frames, const std::string& path, double fps, const Log& log) {
+Status video(const std::vector<PlannedFrame>& frames, const std::string& path, double fps, const Log& log) {
   if (frames.empty()) return {};
   const std::string ext = extension_of(path);
   if (ext == ".gif") {
@@ -186,6 +187,18 @@ Status write_video(const std::vector<PlannedFrame>& frames, const std::string& p
   VT_TRY(file.commit());
   log.note("wrote video " + path);
   return {};
+}
+
+} // namespace
+
+// OpenCV (drawing, resizing, the video writer) reports failures by throwing.
+Status write_contact_sheet(const std::vector<PlannedFrame>& frames, const std::string& path, const Params& params,
+                           const Log& log) {
+  return without_exceptions(path, [&] { return contact_sheet(frames, path, params, log); });
+}
+
+Status write_video(const std::vector<PlannedFrame>& frames, const std::string& path, double fps, const Log& log) {
+  return without_exceptions(path, [&] { return video(frames, path, fps, log); });
 }
 
 } // namespace vitrail

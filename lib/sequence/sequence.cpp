@@ -281,8 +281,21 @@ bool sequence_input_is_map(const std::string& input, const Params& params) {
   return ext == ".exr" || params.map.lead_threshold.has_value();
 }
 
+namespace {
+Result<Json> sequence_file_unguarded(const std::string& input, const std::string& out_pattern,
+                                     const Params& params, const Log& log,
+                                     const std::function<void(const Json&)>& emit);
+} // namespace
+
 Result<Json> sequence_file(const std::string& input, const std::string& out_pattern, const Params& params,
                            const Log& log, const std::function<void(const Json&)>& emit) {
+  return without_exceptions(input, [&] { return sequence_file_unguarded(input, out_pattern, params, log, emit); });
+}
+
+namespace {
+Result<Json> sequence_file_unguarded(const std::string& input, const std::string& out_pattern,
+                                     const Params& params, const Log& log,
+                                     const std::function<void(const Json&)>& emit) {
   VT_TRY(check_sequence(params, out_pattern)); // before reading anything
   if (sequence_input_is_map(input, params)) {
     auto map = read_map_source(input, map_read_options(params));
@@ -300,5 +313,7 @@ Result<Json> sequence_file(const std::string& input, const std::string& out_patt
   }
   return run_sequence(seg->map, input, out_pattern, params, log, emit);
 }
+
+} // namespace
 
 } // namespace vitrail
