@@ -14,6 +14,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(VITRAIL_NATIVE "Optimise for this machine's CPU (-march=native)" ON)
 option(VITRAIL_BUILD_TESTS "Build the test suite" ON)
 option(VITRAIL_BUILD_BENCH "Build the benchmarks" ON)
+option(VITRAIL_FUZZ "Build the libFuzzer targets (clang only; see tests/fuzz.cmake, scripts/fuzz.sh)" OFF)
 
 # Warnings on for our code only (targets add them through this interface library).
 add_library(vitrail_warnings INTERFACE)

@@ -6,9 +6,12 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
+# clang + libclang-rt-14-dev: libFuzzer and clang's sanitizer runtimes (scripts/fuzz.sh);
+# g++ brings its own ASan/UBSan runtimes (scripts/test_sanitizers.sh).
 packages=(cmake g++ make pkg-config
   libopencv-dev libopencv-contrib-dev libopenimageio-dev openimageio-tools
-  libcli11-dev libosmesa6-dev libegl-dev libgtest-dev libbenchmark-dev)
+  libcli11-dev libosmesa6-dev libegl-dev libgtest-dev libbenchmark-dev
+  clang libclang-rt-14-dev)
 
 missing=()
 for p in "${packages[@]}"; do

@@ -11,6 +11,7 @@ add_executable(vitrail_unit_tests
   unit/encode_test.cpp
   unit/map_source_test.cpp
   unit/config_file_test.cpp
+  unit/fuzz_regressions_test.cpp
   support/reference_model.cpp
   support/test_support.cpp
 )
@@ -18,6 +19,7 @@ add_executable(vitrail_cli_tests
   cli/relight_cli_test.cpp
   cli/sequence_cli_test.cpp
   cli/batch_cli_test.cpp
+  cli/determinism_test.cpp
   support/reference_model.cpp
   support/test_support.cpp
 )

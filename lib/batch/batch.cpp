@@ -113,6 +113,7 @@ Result<StdinFile> StdinFile::read_all(std::size_t max_bytes) {
   if (fd < 0) return Error::runtime("standard input", std::string("cannot buffer it: ") + std::strerror(errno));
   StdinFile f;
   f.path_ = name.data();
+  f.cleanup_ = std::make_unique<TempFileCleanup>(f.path_);
   std::vector<char> buf(1 << 16);
   std::size_t total = 0;
   for (;;) {
@@ -128,9 +129,15 @@ Result<StdinFile> StdinFile::read_all(std::size_t max_bytes) {
       ::close(fd);
       return Error::input("standard input", "is larger than " + std::to_string(max_bytes >> 20) + " MiB");
     }
-    if (::write(fd, buf.data(), static_cast<std::size_t>(n)) != n) {
-      ::close(fd);
-      return Error::runtime("standard input", std::string("cannot buffer it: ") + std::strerror(errno));
+    for (ssize_t done = 0; done < n;) { // a short write is not an error; EINTR is retried
+      const ssize_t w = ::write(fd, buf.data() + done, static_cast<std::size_t>(n - done));
+      if (w < 0 && errno == EINTR) continue;
+      if (w <= 0) {
+        const int e = w < 0 ? errno : ENOSPC;
+        ::close(fd);
+        return Error::runtime("standard input", std::string("cannot buffer it in the temporary folder ($TMPDIR): ") + std::strerror(e));
+      }
+      done += w;
     }
   }
   ::close(fd);
@@ -138,10 +145,13 @@ Result<StdinFile> StdinFile::read_all(std::size_t max_bytes) {
   return f;
 }
 
-StdinFile::StdinFile(StdinFile&& o) noexcept : path_(std::move(o.path_)) { o.path_.clear(); }
+StdinFile::StdinFile(StdinFile&& o) noexcept : path_(std::move(o.path_)), cleanup_(std::move(o.cleanup_)) {
+  o.path_.clear();
+}
 
 StdinFile::~StdinFile() {
   if (!path_.empty()) ::unlink(path_.c_str());
+  cleanup_.reset();
 }
 
 Error StdinFile::rename(Error e) const {

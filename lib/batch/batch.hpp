@@ -4,11 +4,13 @@
 // machines.  Standard input ('-') is buffered to a temporary file first.
 #pragma once
 
+#include "core/atomic_file.hpp"
 #include "core/json.hpp"
 #include "core/result.hpp"
 #include "params/params.hpp"
 
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -53,6 +55,7 @@ public:
 private:
   StdinFile() = default;
   std::string path_;
+  std::unique_ptr<TempFileCleanup> cleanup_; // removed on SIGINT/SIGTERM/SIGHUP too
 };
 
 } // namespace vitrail

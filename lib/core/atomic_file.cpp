@@ -4,6 +4,7 @@
 #include <cerrno>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <fcntl.h>
 #include <mutex>
@@ -14,8 +15,9 @@ namespace vitrail {
 namespace {
 
 // Temporary files alive right now, for the signal handler.  Fixed-size slots of plain
-// chars, because a signal handler may only touch async-signal-safe state.
-constexpr int max_live = 64;
+// chars, because a signal handler may only touch async-signal-safe state.  Enough for every
+// writer at once: --jobs is at most 256, and each job holds at most a few temporary files.
+constexpr int max_live = 1024;
 constexpr int max_path = 4096;
 char live_paths[max_live][max_path];
 std::atomic<bool> live_used[max_live];
@@ -39,12 +41,20 @@ void unregister_live(const std::string& path) {
     if (live_used[k].load() && path == live_paths[k]) live_used[k].store(false);
 }
 
-extern "C" void cleanup_and_reraise(int sig) {
+void unlink_live() {
   for (int k = 0; k < max_live; ++k)
     if (live_used[k].load()) ::unlink(live_paths[k]);
+}
+
+extern "C" void cleanup_and_reraise(int sig) {
+  unlink_live();
   std::signal(sig, SIG_DFL);
   std::raise(sig);
 }
+
+// A library that gives up by calling exit() (libjpeg's default error handler does) skips the
+// destructors of the AtomicFiles on the stack: their temporary files go here.
+extern "C" void cleanup_at_exit() { unlink_live(); }
 
 std::string folder_of(const std::string& path) {
   const auto slash = path.find_last_of('/');
@@ -63,9 +73,15 @@ std::atomic<unsigned> temp_counter{0};
 } // namespace
 
 AtomicFile::AtomicFile(std::string final_path, const std::string& suffix) : final_(std::move(final_path)) {
-  // Hidden, unique per process and per file, in the same folder (rename stays atomic).
-  temp_ = folder_of(final_) + "/." + name_of(final_) + ".vitrail-" + std::to_string(::getpid()) +
-          "-" + std::to_string(temp_counter.fetch_add(1)) + suffix;
+  // Hidden, unique per process and per file, in the same folder (rename stays atomic).  The
+  // name is shortened if need be: a temporary name over NAME_MAX (255) bytes would make a
+  // valid output path fail.
+  const std::string tail = ".vitrail-" + std::to_string(::getpid()) + "-" +
+                           std::to_string(temp_counter.fetch_add(1)) + suffix;
+  std::string name = name_of(final_);
+  constexpr std::size_t name_max = 255;
+  if (1 + name.size() + tail.size() > name_max) name.resize(name_max > 1 + tail.size() ? name_max - 1 - tail.size() : 0);
+  temp_ = folder_of(final_) + "/." + name + tail;
   register_live(temp_);
 }
 
@@ -82,6 +98,10 @@ Status AtomicFile::commit() {
   ::close(fd);
   if (!synced)
     return Error::output(final_, std::string("cannot flush to disk: ") + std::strerror(sync_errno));
+  // Never rename over a device or a pipe (as root, '-o /dev/null' would replace the device node).
+  struct stat st {};
+  if (::stat(final_.c_str(), &st) == 0 && !S_ISREG(st.st_mode))
+    return Error::output(final_, "is not a regular file: it is not replaced");
   if (::rename(temp_.c_str(), final_.c_str()) != 0)
     return Error::output(final_, std::string("cannot rename into place: ") + std::strerror(errno));
   committed_ = true;
@@ -91,18 +111,38 @@ Status AtomicFile::commit() {
 Status check_destination(const std::string& path) {
   if (path.empty()) return Error::usage("-o", "the output path is empty");
   struct stat st {};
-  if (::stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode))
-    return Error::output(path, "is a folder, not a file");
+  if (::stat(path.c_str(), &st) == 0) {
+    if (S_ISDIR(st.st_mode)) return Error::output(path, "is a folder, not a file");
+    // Outputs replace the destination by a rename, which would replace a device node (as root,
+    // '-o /dev/null' would leave a regular file in its place) or a named pipe.
+    if (!S_ISREG(st.st_mode))
+      return Error::output(path, "is not a regular file (a device, pipe or socket); write to standard output "
+                                 "with '-o -' instead");
+  }
   const std::string folder = folder_of(path);
-  if (::stat(folder.c_str(), &st) != 0 || !S_ISDIR(st.st_mode))
+  if (::stat(folder.c_str(), &st) != 0) {
+    if (errno == ENOTDIR) return Error::output(path, "folder '" + folder + "' is not a folder (part of it is a file)");
     return Error::output(path, "folder '" + folder + "' does not exist");
+  }
+  if (!S_ISDIR(st.st_mode)) return Error::output(path, "folder '" + folder + "' is not a folder (it is a file)");
   if (::access(folder.c_str(), W_OK) != 0)
     return Error::output(path, "folder '" + folder + "' is not writable");
   return {};
 }
 
 void install_interrupt_cleanup() {
-  for (int sig : {SIGINT, SIGTERM, SIGHUP}) std::signal(sig, cleanup_and_reraise);
+  for (int sig : {SIGINT, SIGTERM, SIGHUP}) {
+    // A signal ignored by whoever started us (nohup, a background job) stays ignored.
+    struct sigaction old {};
+    if (::sigaction(sig, nullptr, &old) == 0 && old.sa_handler == SIG_IGN) continue;
+    std::signal(sig, cleanup_and_reraise);
+  }
+  static std::once_flag at_exit;
+  std::call_once(at_exit, [] { std::atexit(cleanup_at_exit); });
 }
+
+TempFileCleanup::TempFileCleanup(std::string path) : path_(std::move(path)) { register_live(path_); }
+
+TempFileCleanup::~TempFileCleanup() { unregister_live(path_); }
 
 } // namespace vitrail

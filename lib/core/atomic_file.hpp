@@ -28,11 +28,27 @@ private:
 };
 
 // Checks, before any work is done, that `path` can be created: its folder exists and is
-// writable, and it is not a folder itself.  Errors name the path.
+// writable, and it is neither a folder nor a device, pipe or socket (outputs are renamed
+// into place).  Errors name the path.
 Status check_destination(const std::string& path);
 
 // Installs SIGINT/SIGTERM/SIGHUP handlers that delete every live AtomicFile's temporary
-// file and then end the process with the signal's usual status.
+// file and then end the process with the signal's usual status (signals that were ignored
+// when the process started stay ignored), and an exit handler that deletes them too, for
+// libraries that end the process with exit().
 void install_interrupt_cleanup();
+
+// Registers another temporary file (standard input buffered to disk) for that same removal,
+// for the lifetime of this object.  Removing the file itself stays the owner's job.
+class TempFileCleanup {
+public:
+  explicit TempFileCleanup(std::string path);
+  ~TempFileCleanup();
+  TempFileCleanup(const TempFileCleanup&) = delete;
+  TempFileCleanup& operator=(const TempFileCleanup&) = delete;
+
+private:
+  std::string path_;
+};
 
 } // namespace vitrail

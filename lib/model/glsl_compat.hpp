@@ -96,7 +96,8 @@ inline float log2(float x) {
   // Shift the mantissa range to [0.7071, 1.4142) so the series converges fast.
   const std::int32_t off = float_to_bits(0.70710678f);
   const std::int32_t e = (i - off) >> 23;
-  i -= e << 23;
+  i -= e * (std::int32_t(1) << 23); // not e << 23: e < 0 for x < 0.7071, and C++17 leaves
+                                    // a left shift of a negative value undefined
   const float m = bits_to_float(i);
   const float s = (m - 1.0f) / (m + 1.0f);
   const float s2 = s * s;

@@ -72,6 +72,16 @@ bool parse_byte(const std::string& t, int& out) {
   return out <= 255;
 }
 
+// The user's text in a message: at most 60 bytes of it (a line of a binary file can be
+// any length; Error::what() escapes what is not printable).
+std::string quoted(const std::string& text) {
+  constexpr std::size_t max_shown = 60;
+  if (text.size() <= max_shown) return "'" + text + "'";
+  std::size_t cut = max_shown;
+  while (cut > 0 && (static_cast<unsigned char>(text[cut]) & 0xC0) == 0x80) --cut; // whole characters
+  return "'" + text.substr(0, cut) + "...' (" + std::to_string(text.size()) + " bytes)";
+}
+
 int hex_digit(char ch) {
   if (ch >= '0' && ch <= '9') return ch - '0';
   if (ch >= 'a' && ch <= 'f') return ch - 'a' + 10;
@@ -84,7 +94,9 @@ int hex_digit(char ch) {
 Result<Palette> parse_palette(const std::string& text, const std::string& source) {
   Palette p;
   p.name = source;
-  std::istringstream in(text);
+  // A UTF-8 byte-order mark, as some editors write, is not part of the first line.
+  const bool bom = text.rfind("\xEF\xBB\xBF", 0) == 0;
+  std::istringstream in(bom ? text.substr(3) : text);
   std::string line;
   int number = 0;
   while (std::getline(in, line)) {
@@ -105,10 +117,10 @@ Result<Palette> parse_palette(const std::string& text, const std::string& source
     int rgb[3] = {0, 0, 0};
     if (first[0] == '#') {
       if (first.size() != 7)
-        return Error::input(where, "expected '#RRGGBB [name]', got '" + first + "'");
+        return Error::input(where, "expected '#RRGGBB [name]', got " + quoted(first));
       for (int c = 0; c < 3; ++c) {
         const int hi = hex_digit(first[1 + 2 * c]), lo = hex_digit(first[2 + 2 * c]);
-        if (hi < 0 || lo < 0) return Error::input(where, "'" + first + "' is not a hex colour");
+        if (hi < 0 || lo < 0) return Error::input(where, quoted(first) + " is not a hex colour");
         rgb[c] = hi * 16 + lo;
       }
     } else {
@@ -116,7 +128,7 @@ Result<Palette> parse_palette(const std::string& text, const std::string& source
       words >> g >> b;
       if (!parse_byte(first, rgb[0]) || !parse_byte(g, rgb[1]) || !parse_byte(b, rgb[2]))
         return Error::input(where, "expected 'R G B [name]' with integers 0-255 or '#RRGGBB "
-                                   "[name]', got '" + line + "'");
+                                   "[name]', got " + quoted(line));
     }
     std::string name;
     std::getline(words, name);
@@ -142,11 +154,16 @@ Result<Palette> load_palette(const std::string& spec) {
     return Error::usage("--palette", "'" + spec + "' is neither cathedral, heraldic, photo nor a "
                                      "palette file that exists");
   if (S_ISDIR(st.st_mode)) return Error::input(spec, "is a folder, not a palette file");
+  // Read at most max_bytes + 1: a device (/dev/zero) or a huge file must not be read forever.
+  constexpr std::size_t max_bytes = std::size_t(4) << 20; // 4 MiB: ~250000 glasses
   std::ifstream f(spec, std::ios::binary);
   if (!f) return Error::input(spec, "cannot be opened");
-  std::ostringstream s;
-  s << f.rdbuf();
-  return parse_palette(s.str(), spec);
+  std::string text(max_bytes + 1, '\0');
+  f.read(text.data(), static_cast<std::streamsize>(text.size()));
+  if (f.bad()) return Error::input(spec, "cannot be read");
+  text.resize(static_cast<std::size_t>(f.gcount()));
+  if (text.size() > max_bytes) return Error::input(spec, "is over 4 MiB: not a palette file");
+  return parse_palette(text, spec);
 }
 
 std::size_t nearest_glass(const Palette& palette, const Lab& lab) {

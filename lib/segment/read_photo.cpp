@@ -1,5 +1,6 @@
 #include "segment/photo.hpp"
 
+#include "core/quiet_stderr.hpp"
 #include "core/srgb.hpp"
 
 #include <OpenImageIO/imageio.h>
@@ -43,13 +44,19 @@ int channel_named(const OIIO::ImageSpec& spec, const char* name) {
 
 } // namespace
 
+// Decoding runs inside a QuietStderr scope: libpng and libtiff print their own diagnostics
+// ("libpng error: ...") on stderr, on top of the message that OIIO hands back to us, and a
+// failure must be one line.
+
 Result<std::pair<int, int>> photo_size(const std::string& path) {
+  QuietStderr quiet;
   auto in = open_photo(path);
   if (!in) return in.error();
   return std::make_pair((*in)->spec().width, (*in)->spec().height);
 }
 
 Result<Photo> read_photo(const std::string& path, const PhotoLimits& limits) {
+  QuietStderr quiet;
   auto opened = open_photo(path);
   if (!opened) return opened.error();
   OIIO::ImageInput& in = **opened;

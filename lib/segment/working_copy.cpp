@@ -4,6 +4,7 @@
 #include <opencv2/ximgproc/edge_filter.hpp>
 
 #include <cmath>
+#include <mutex>
 
 namespace vitrail::seg {
 
@@ -18,6 +19,16 @@ cv::Mat simplify_photo(const cv::Mat& rgb8) {
 }
 
 static cv::Mat lab_of(const cv::Mat& rgb8) {
+  // OpenCV 4.6 builds its RGB->Lab tables on the first call, unguarded: two photos segmented
+  // at once (--jobs) raced to build them (both allocated them, one set leaked: LSan found
+  // 3.4 MB lost per run, and a thread could read a half-built table).  Build them once here,
+  // before any concurrent call.
+  static std::once_flag tables;
+  std::call_once(tables, [] {
+    const cv::Mat px(1, 1, CV_32FC3, cv::Scalar(0.5, 0.5, 0.5));
+    cv::Mat out;
+    cv::cvtColor(px, out, cv::COLOR_RGB2Lab);
+  });
   cv::Mat f, lab;
   rgb8.convertTo(f, CV_32F, 1.0 / 255.0);
   cv::cvtColor(f, lab, cv::COLOR_RGB2Lab); // float input: sRGB-encoded, D65, L in [0, 100]

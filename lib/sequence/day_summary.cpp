@@ -53,6 +53,30 @@ Result<cv::Mat> read_frame_rgb8(const std::string& path) {
   return out;
 }
 
+// The GIF and MP4 writers (giflib, FFmpeg through OpenCV) do not all report failed writes: on
+// a full disk they can leave a truncated file and say nothing.  So the finished temporary
+// file is read back before it is renamed into place: it must open and hold every frame.
+Status check_animation(const std::string& temp, const std::string& path, std::size_t frames, bool gif) {
+  QuietStderr quiet;
+  const std::string damaged = "cannot write: the animation came out damaged (is the disk full?)";
+  if (gif) {
+    auto in = OIIO::ImageInput::open(temp);
+    if (!in) return Error::output(path, damaged);
+    const int last = static_cast<int>(frames) - 1;
+    if (!in->seek_subimage(last, 0)) return Error::output(path, damaged);
+    const OIIO::ImageSpec spec = in->spec();
+    std::vector<unsigned char> px(static_cast<std::size_t>(spec.width) * spec.height * spec.nchannels);
+    if (!in->read_image(last, 0, 0, spec.nchannels, OIIO::TypeUInt8, px.data()) || in->has_error())
+      return Error::output(path, damaged);
+    return {};
+  }
+  cv::VideoCapture video(temp, cv::CAP_FFMPEG);
+  if (!video.isOpened()) return Error::output(path, damaged);
+  const double count = video.get(cv::CAP_PROP_FRAME_COUNT);
+  if (!(count >= static_cast<double>(frames))) return Error::output(path, damaged);
+  return {};
+}
+
 std::string clock_label(const PlannedFrame& f) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%02d:%02d  sun %+.1f", f.time.hour, f.time.minute, f.sun.apparent_elevation_deg);
@@ -156,6 +180,8 @@ Status video(const std::vector<PlannedFrame>& frames, const std::string& path, d
       if (!out->write_image(OIIO::TypeUInt8, small.data)) return Error::output(path, "cannot write: " + out->geterror());
     }
     if (!out->close()) return Error::output(path, "cannot write: " + out->geterror());
+    out.reset();
+    VT_TRY(check_animation(file.temp_path(), path, frames.size(), true));
     VT_TRY(file.commit());
     log.note("wrote animation " + path);
     return {};
@@ -184,6 +210,7 @@ Status video(const std::vector<PlannedFrame>& frames, const std::string& path, d
     writer.write(bgr);
   }
   writer.release();
+  VT_TRY(check_animation(file.temp_path(), path, frames.size(), false));
   VT_TRY(file.commit());
   log.note("wrote video " + path);
   return {};

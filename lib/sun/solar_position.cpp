@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <limits>
 
 namespace vitrail {
 namespace {
@@ -47,6 +48,8 @@ bool parse_int(const std::string& s, std::size_t pos, std::size_t len, int& out)
   out = 0;
   for (std::size_t k = pos; k < pos + len; ++k) {
     if (s[k] < '0' || s[k] > '9') return false;
+    // More digits than an int holds: not a valid field (and no signed overflow).
+    if (out > (std::numeric_limits<int>::max() - (s[k] - '0')) / 10) return false;
     out = out * 10 + (s[k] - '0');
   }
   return true;

@@ -1,0 +1,56 @@
+#!/usr/bin/env bash
+# Builds the whole project with AddressSanitizer + UndefinedBehaviorSanitizer in ./build-asan
+# (g++, the production compiler) and runs the whole test suite against it.  The CLI tests
+# spawn the vitrail executable of the same build, so the program is checked too, not only
+# the library.  Any report fails the run: UB is not recoverable, ASan and LSan halt, and the
+# sanitizers exit with 86, a status no vitrail command uses (a report cannot pass for an
+# expected "exit 1").
+#   scripts/test_sanitizers.sh               configure if needed, build, run every test
+#   scripts/test_sanitizers.sh -R Config     extra arguments go to ctest
+#   BUILD_DIR=out scripts/test_sanitizers.sh
+# Suppressions (third-party allocations only, each justified): tests/sanitizers/lsan.supp.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+root=$PWD
+build_dir=${BUILD_DIR:-build-asan}
+mkdir -p "$build_dir"
+
+sanitize="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
+if [ ! -f "$build_dir/CMakeCache.txt" ]; then
+  # -O1 keeps the sanitized suite quick to build and run; -g1 gives file:line in reports.
+  # Asserts stay on (no NDEBUG): this is a checking build.  -march=native is kept: the
+  # sanitizers do not care, and it is the code that ships.  No benchmarks: they time, not test.
+  # -Wno-maybe-uninitialized: GCC warns falsely inside libstdc++ (<regex>) under ASan; GCC's
+  # manual: "sanitizers tend to increase the rate of false positive warnings, most notably
+  # those around -Wmaybe-uninitialized".  The normal build keeps the warning.
+  cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Sanitize \
+    -DCMAKE_CXX_COMPILER=g++ \
+    -DCMAKE_CXX_FLAGS_SANITIZE="-O1 -g1 $sanitize -Wno-maybe-uninitialized" \
+    -DCMAKE_EXE_LINKER_FLAGS_SANITIZE="$sanitize" \
+    -DCMAKE_SHARED_LINKER_FLAGS_SANITIZE="$sanitize" \
+    -DVITRAIL_BUILD_BENCH=OFF >"$build_dir/configure.log" 2>&1 ||
+    { cat "$build_dir/configure.log" >&2; exit 1; }
+fi
+if ! cmake --build "$build_dir" -j"$(nproc)" >"$build_dir/build.log" 2>&1; then
+  cat "$build_dir/build.log" >&2
+  echo "test_sanitizers: build failed (log: $build_dir/build.log)" >&2
+  exit 1
+fi
+if grep -E 'warning:' "$build_dir/build.log" >&2; then
+  echo "test_sanitizers: the sanitized build has warnings (log: $build_dir/build.log)" >&2
+  exit 1
+fi
+
+# Inherited by every test and by every vitrail process the tests start.
+# The fast unwinder (the default) for allocation stacks: see tests/sanitizers/lsan.supp.
+export ASAN_OPTIONS="halt_on_error=1:abort_on_error=0:exitcode=86:detect_leaks=1:strict_string_checks=1:check_initialization_order=1:detect_stack_use_after_return=0:print_summary=1"
+export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1:exitcode=86:report_error_type=1"
+export LSAN_OPTIONS="suppressions=$root/tests/sanitizers/lsan.supp:print_suppressions=0"
+# The GL tests and the CLI's GL back end must not write a shader cache under $HOME.
+export MESA_SHADER_CACHE_DISABLE=true
+
+# Two tests measure resident memory (flat over 200 frames / repeated loads), which ASan
+# makes meaningless: its quarantine keeps freed blocks (up to 256 MB) and its allocator and
+# shadow grow.  They run in the ordinary suite; here they are left out, by name.
+cd "$build_dir"
+ctest --output-on-failure -j"$(nproc)" -E '^GlFrames\.MemoryIsFlatOver(200Frames|RepeatedLoads)$' "$@"

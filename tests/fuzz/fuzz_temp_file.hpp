@@ -1,0 +1,42 @@
+// The fuzzers' one scratch file: the readers under test take a path, so each input is written
+// to a file of this process (made once with mkstemp, removed at exit) and read back.
+#pragma once
+
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <unistd.h>
+
+namespace vitrail::fuzz {
+
+inline const std::string& scratch_path() {
+  static const std::string path = [] {
+    const char* dir = std::getenv("TMPDIR");
+    std::string p = std::string(dir && *dir ? dir : "/tmp") + "/vitrail-fuzz-XXXXXX";
+    const int fd = ::mkstemp(p.data());
+    if (fd < 0) {
+      std::perror("vitrail fuzz: mkstemp");
+      std::abort();
+    }
+    ::close(fd);
+    static std::string to_remove;
+    to_remove = p;
+    std::atexit([] { ::unlink(to_remove.c_str()); });
+    return p;
+  }();
+  return path;
+}
+
+// Replaces the scratch file's contents with the input; aborts if it cannot (not a finding).
+inline const std::string& write_scratch(const std::uint8_t* data, std::size_t size) {
+  const std::string& path = scratch_path();
+  std::FILE* f = std::fopen(path.c_str(), "wb");
+  if (!f || (size && std::fwrite(data, 1, size, f) != size) || std::fclose(f) != 0) {
+    std::perror("vitrail fuzz: writing the scratch file");
+    std::abort();
+  }
+  return path;
+}
+
+} // namespace vitrail::fuzz
