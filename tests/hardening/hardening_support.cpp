@@ -106,19 +106,6 @@ std::string fingerprint(const std::string& path) {
   return std::to_string(bytes.size()) + ":" + std::to_string(h);
 }
 
-std::vector<std::string> list_folder(const std::string& path) {
-  std::vector<std::string> out;
-  if (DIR* d = ::opendir(path.c_str())) {
-    while (dirent* e = ::readdir(d)) {
-      const std::string n = e->d_name;
-      if (n != "." && n != "..") out.push_back(n);
-    }
-    ::closedir(d);
-  }
-  std::sort(out.begin(), out.end());
-  return out;
-}
-
 bool image_is_readable(const std::string& path, std::string* why) {
   auto in = OIIO::ImageInput::open(path);
   if (!in) {

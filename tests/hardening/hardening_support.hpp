@@ -37,7 +37,7 @@ BoundedRun run_bounded(const std::vector<std::string>& args, const RunLimits& li
 std::string fingerprint(const std::string& path);
 
 // Entries of a folder (names, sorted), hidden ones included.
-std::vector<std::string> list_folder(const std::string& path);
+using test::list_folder; // tests/support
 
 // True when OIIO opens the file and reads all of its pixels (every subimage's first).
 bool image_is_readable(const std::string& path, std::string* why = nullptr);

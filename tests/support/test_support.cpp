@@ -33,9 +33,11 @@ TempDir::~TempDir() {
   }
 }
 
-std::vector<std::string> TempDir::entries() const {
+std::vector<std::string> TempDir::entries() const { return list_folder(path_); }
+
+std::vector<std::string> list_folder(const std::string& path) {
   std::vector<std::string> out;
-  if (DIR* d = ::opendir(path_.c_str())) {
+  if (DIR* d = ::opendir(path.c_str())) {
     while (dirent* e = ::readdir(d)) {
       const std::string n = e->d_name;
       if (n != "." && n != "..") out.push_back(n);

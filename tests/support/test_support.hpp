@@ -34,6 +34,9 @@ struct RunResult {
 // Runs the vitrail executable with `args` (no shell), capturing stdout and stderr.
 RunResult run_vitrail(const std::vector<std::string>& args, const std::string& stdin_data = "");
 
+// Names in a folder, sorted, without . and .. (empty if it cannot be read).
+std::vector<std::string> list_folder(const std::string& path);
+
 bool file_exists(const std::string& path);
 std::string read_file(const std::string& path);
 void write_file(const std::string& path, const std::string& bytes);
