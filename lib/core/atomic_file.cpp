@@ -108,6 +108,12 @@ Status AtomicFile::commit() {
   return {};
 }
 
+Status commit_all(PendingFiles& files) {
+  for (auto& f : files) VT_TRY(f->commit());
+  files.clear();
+  return {};
+}
+
 Status check_destination(const std::string& path) {
   if (path.empty()) return Error::usage("-o", "the output path is empty");
   struct stat st {};

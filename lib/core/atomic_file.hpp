@@ -5,7 +5,9 @@
 
 #include "core/result.hpp"
 
+#include <memory>
 #include <string>
+#include <vector>
 
 namespace vitrail {
 
@@ -26,6 +28,13 @@ private:
   std::string final_, temp_;
   bool committed_ = false;
 };
+
+// Files written but not yet renamed into place, committed together by the caller once every
+// part of a job has succeeded (destroying the list removes them instead).
+using PendingFiles = std::vector<std::unique_ptr<AtomicFile>>;
+
+// Commits every pending file, in order; stops at the first failure.
+Status commit_all(PendingFiles& files);
 
 // Checks, before any work is done, that `path` can be created: its folder exists and is
 // writable, and it is neither a folder nor a device, pipe or socket (outputs are renamed

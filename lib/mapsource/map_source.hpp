@@ -4,6 +4,7 @@
 // painted texture with black lead lines.
 #pragma once
 
+#include "core/atomic_file.hpp"
 #include "core/planes.hpp"
 #include "core/result.hpp"
 
@@ -50,7 +51,9 @@ Result<MapSource> read_map_source(const std::string& path, const MapReadOptions&
 
 // Writes the canonical EXR map source atomically: R G B A N.* as half, thickness and tile
 // as float, with vitrail:ref_thickness_mm, vitrail:window_width_m and `extra` attributes.
+// With `defer_commit`, the file is left for the caller to commit (core/atomic_file.hpp).
 Status write_map_source(const MapSource& map, const std::string& path, double ref_thickness_mm,
-                        double window_width_m, const Attributes& extra);
+                        double window_width_m, const Attributes& extra,
+                        PendingFiles* defer_commit = nullptr);
 
 } // namespace vitrail

@@ -35,7 +35,7 @@ constexpr int strip_rows = 256;
 // tests/bench/map_io_bench.cpp).  The bytes depend neither on our thread count (each row is
 // packed alone) nor on OpenEXR's (scanline blocks are written in increasing y).
 Status write_map_source(const MapSource& map, const std::string& path, double ref_thickness_mm,
-                        double window_width_m, const Attributes& extra) {
+                        double window_width_m, const Attributes& extra, PendingFiles* defer_commit) {
   VT_TRY(check_destination(path));
   const int W = map.width(), H = map.height();
   OIIO::ImageSpec spec(W, H, map_channel_count, OIIO::TypeFloat);
@@ -57,7 +57,8 @@ Status write_map_source(const MapSource& map, const std::string& path, double re
   for (const auto& [k, v] : extra) spec.attribute(k, v);
   spec.attribute("DateTime", ""); // no time stamp: same map, same bytes
 
-  AtomicFile file(path);
+  auto owned = std::make_unique<AtomicFile>(path);
+  AtomicFile& file = *owned;
   auto out = OIIO::ImageOutput::create("openexr");
   if (!out) return Error::output(path, "OpenEXR writer unavailable: " + OIIO::geterror());
   if (!out->open(file.temp_path(), spec))
@@ -89,6 +90,10 @@ Status write_map_source(const MapSource& map, const std::string& path, double re
       return Error::output(path, "cannot write: " + out->geterror());
   }
   if (!out->close()) return Error::output(path, "cannot write: " + out->geterror());
+  if (defer_commit) {
+    defer_commit->push_back(std::move(owned));
+    return {};
+  }
   return file.commit();
 }
 

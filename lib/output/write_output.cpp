@@ -223,9 +223,13 @@ Status write_output(const LinearRGB& image, const std::string& path, const Write
   }
 
   VT_TRY(check_destination(path));
-  AtomicFile file(path);
-  VT_TRY(write_encoded(img, path, file.temp_path(), options, nullptr));
-  return file.commit();
+  auto file = std::make_unique<AtomicFile>(path);
+  VT_TRY(write_encoded(img, path, file->temp_path(), options, nullptr));
+  if (options.defer_commit) {
+    options.defer_commit->push_back(std::move(file));
+    return {};
+  }
+  return file->commit();
 }
 
 } // namespace vitrail

@@ -44,13 +44,14 @@ Status check_optional_destination(const std::string& path) {
 }
 
 Status write_preview(const MapSource& map, const std::string& path, const Params& params,
-                     const Attributes& meta) {
+                     const Attributes& meta, PendingFiles* defer_commit = nullptr) {
   auto format = resolve_output_format(path, "", "auto");
   if (!format) return Error::usage("--preview", format.error().message);
   WriteOptions w;
   w.format = *format;
   w.encode.threads = static_cast<int>(params.run.threads);
   w.metadata = meta;
+  w.defer_commit = defer_commit;
   return write_output(flat_window(map), path, w);
 }
 
@@ -228,14 +229,17 @@ Result<Json> segment_file(const std::string& photo_path, const std::string& map_
   auto r = segment_photo_file(photo_path, params, log, params.run.json);
   if (!r) return r.error();
   const Attributes meta = map_attributes(params, cmd_segment, photo_path, r->targets, params.segment.palette);
+  // The map and the preview are committed together: a failure leaves neither.
+  PendingFiles pending;
   auto t0 = Clock::now();
-  VT_TRY(write_map_source(r->map, map_path, map_ref_thickness_mm, 1.0, meta));
+  VT_TRY(write_map_source(r->map, map_path, map_ref_thickness_mm, 1.0, meta, &pending));
   r->timings.set("write_ms", ms_since(t0));
   if (!params.segment.preview.empty()) {
     t0 = Clock::now();
-    VT_TRY(write_preview(r->map, params.segment.preview, params, meta));
+    VT_TRY(write_preview(r->map, params.segment.preview, params, meta, &pending));
     r->timings.set("preview_ms", ms_since(t0));
   }
+  VT_TRY(commit_all(pending));
   Json j = Json::object();
   j.set("command", "segment");
   j.set("input", photo_path);
@@ -259,23 +263,22 @@ Result<Json> render_file(const std::string& photo_path, const std::string& out_p
   VT_TRY(check_optional_destination(params.segment.preview));
   auto r = segment_photo_file(photo_path, params, log, params.run.json);
   if (!r) return r.error();
-  // Without --save-map and --preview nothing needs the map after it is prepared: let the
-  // relight release it (a 12-megapixel map is 430 MB).
-  const bool map_needed_after = !params.segment.save_map.empty() || !params.segment.preview.empty();
-  auto j = map_needed_after
-               ? relight_map(r->map, photo_path, out_path, params, log, "render", cmd_render, r->timings)
-               : relight_map(std::move(r->map), photo_path, out_path, params, log, "render", cmd_render, r->timings);
-  if (!j) return j.error();
+  // The map and the preview are written first but committed only once the lit window is
+  // written too: a failure anywhere leaves none of the three (their temporary files go).
+  PendingFiles pending;
   const Attributes meta = map_attributes(params, cmd_render, photo_path, r->targets, params.segment.palette);
   if (!params.segment.save_map.empty()) {
     const MapSettings ms = resolve_map_settings(params, r->map);
-    VT_TRY(write_map_source(r->map, params.segment.save_map, ms.ref_thickness_mm, ms.window_width_m, meta));
-    j->set("map", params.segment.save_map);
+    VT_TRY(write_map_source(r->map, params.segment.save_map, ms.ref_thickness_mm, ms.window_width_m, meta, &pending));
   }
-  if (!params.segment.preview.empty()) {
-    VT_TRY(write_preview(r->map, params.segment.preview, params, meta));
-    j->set("preview", params.segment.preview);
-  }
+  if (!params.segment.preview.empty())
+    VT_TRY(write_preview(r->map, params.segment.preview, params, meta, &pending));
+  // Nothing needs the map once it is prepared: the relight releases it (430 MB at 12 MP).
+  auto j = relight_map(std::move(r->map), photo_path, out_path, params, log, "render", cmd_render, r->timings);
+  if (!j) return j.error();
+  VT_TRY(commit_all(pending));
+  if (!params.segment.save_map.empty()) j->set("map", params.segment.save_map);
+  if (!params.segment.preview.empty()) j->set("preview", params.segment.preview);
   j->set("tiling", r->stats);
   return j;
 }
