@@ -162,9 +162,33 @@ std::vector<ParamDef> make_table() {
 template <class... F> struct overloaded : F... { using F::operator()...; };
 template <class... F> overloaded(F...) -> overloaded<F...>;
 
+// A plain decimal number: [+-] digits [. digits] [e [+-] digits].  strtod alone would also
+// take leading spaces, hexadecimal ("0x10") and "infinity", none of which a user means.
+bool is_decimal(std::string_view s) {
+  std::size_t i = 0, digits = 0;
+  auto skip_digits = [&] {
+    std::size_t n = 0;
+    while (i < s.size() && s[i] >= '0' && s[i] <= '9') ++i, ++n;
+    return n;
+  };
+  if (i < s.size() && (s[i] == '+' || s[i] == '-')) ++i;
+  digits += skip_digits();
+  if (i < s.size() && s[i] == '.') {
+    ++i;
+    digits += skip_digits();
+  }
+  if (digits == 0) return false;
+  if (i < s.size() && (s[i] == 'e' || s[i] == 'E')) {
+    ++i;
+    if (i < s.size() && (s[i] == '+' || s[i] == '-')) ++i;
+    if (skip_digits() == 0) return false;
+  }
+  return i == s.size();
+}
+
 std::optional<double> parse_real(std::string_view text) {
   std::string s(text);
-  if (s.empty()) return std::nullopt;
+  if (s.empty() || !is_decimal(s)) return std::nullopt;
   char* end = nullptr;
   errno = 0;
   const double v = std::strtod(s.c_str(), &end);
@@ -174,7 +198,7 @@ std::optional<double> parse_real(std::string_view text) {
 
 std::optional<std::int64_t> parse_integer(std::string_view text) {
   std::string s(text);
-  if (s.empty()) return std::nullopt;
+  if (s.empty() || !is_decimal(s)) return std::nullopt;
   char* end = nullptr;
   errno = 0;
   const long long v = std::strtoll(s.c_str(), &end, 10);

@@ -49,7 +49,9 @@ TEST(ParamTable, OutOfRangeValuesNameTheOption) {
       {"light-dir", "0,0,0"},   {"light-dir", "1,2"},     {"light-dir", "1,2,3,4"},
       {"eye", "0,0,-1"},        {"eye", "0,0,0"},         {"view-dir", "0,1,0"},
       {"light-color", "-1,1,1"}, {"light-pos", "1,1,0"},   {"lead-threshold", "1.5"},
-      {"quality", "0"},         {"bit-depth", "12"},
+      {"quality", "0"},         {"bit-depth", "12"},      {"seed", "0x10"},
+      {"ior", " 1.5"},          {"ior", "1.5 "},          {"exposure", "infinity"},
+      {"light-dir", "1,0x1,-1"}, {"tiles", "1e"},        {"threads", " 2"},
   };
   for (const auto& b : bad) {
     const ParamDef* d = find_param(b.name);
