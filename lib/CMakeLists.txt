@@ -9,14 +9,18 @@ add_library(vitrail_lib STATIC
   params/param_table.cpp
   params/segment_params.cpp
   params/sequence_params.cpp
+  params/room_params.cpp
   params/config_file.cpp
   mapsource/read_map.cpp
   mapsource/write_map.cpp
   relight/prepare.cpp
   relight/frame.cpp
   relight/relight.cpp
+  relight/model_frame.cpp
+  relight/room_outputs.cpp
   backend/cpu/paper_kernel.cpp
   backend/cpu/cpu_backend.cpp
+  backend/cpu/physical_kernel.cpp
   backend/select_backend.cpp
   output/output_format.cpp
   output/encode.cpp
@@ -32,7 +36,7 @@ target_link_libraries(vitrail_lib
 set_property(TARGET vitrail_lib PROPERTY VITRAIL_MODEL_DIR ${CMAKE_CURRENT_SOURCE_DIR}/model)
 
 # Areas that add their own sources to the library (segmentation, the GL pass, the sun).
-foreach(area segment backend/gl sun sequence batch)
+foreach(area segment backend/gl sun sequence batch spectral room)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/sources.cmake)
     include(${CMAKE_CURRENT_SOURCE_DIR}/${area}/sources.cmake)
   endif()

@@ -8,10 +8,12 @@ cd "$(dirname "$0")/.."
 
 # clang + libclang-rt-14-dev: libFuzzer and clang's sanitizer runtimes (scripts/fuzz.sh);
 # g++ brings its own ASan/UBSan runtimes (scripts/test_sanitizers.sh).
+# colord-data: the CIE 1931 colour-matching functions and CIE illuminants that --model
+# physical reads at run time (GPL data: installed, never copied into this repository).
 packages=(cmake g++ make pkg-config
   libopencv-dev libopencv-contrib-dev libopenimageio-dev openimageio-tools
   libcli11-dev libosmesa6-dev libegl-dev libgtest-dev libbenchmark-dev
-  clang libclang-rt-14-dev)
+  clang libclang-rt-14-dev colord-data)
 
 missing=()
 for p in "${packages[@]}"; do

@@ -20,6 +20,7 @@ add_executable(vitrail_cli_tests
   cli/sequence_cli_test.cpp
   cli/batch_cli_test.cpp
   cli/determinism_test.cpp
+  cli/room_cli_test.cpp
   support/reference_model.cpp
   support/test_support.cpp
 )
@@ -33,7 +34,7 @@ foreach(t vitrail_unit_tests vitrail_cli_tests)
 endforeach()
 add_dependencies(vitrail_cli_tests vitrail vitrail-make-window)
 
-foreach(area segment gl sun hardening fuzz)
+foreach(area segment gl sun hardening fuzz spectral room)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}.cmake)
     include(${CMAKE_CURRENT_SOURCE_DIR}/${area}.cmake)
   endif()

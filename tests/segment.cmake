@@ -5,7 +5,9 @@ add_executable(vitrail_segment_tests
   segment/palette_test.cpp
   segment/tiling_quality_test.cpp
   segment/segment_cli_test.cpp
+  segment/glass_character_test.cpp
   support/test_support.cpp
+  support/reference_model.cpp
 )
 target_include_directories(vitrail_segment_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(vitrail_segment_tests PRIVATE vitrail_lib GTest::gtest_main vitrail_warnings)

@@ -192,12 +192,17 @@ int run_file_command(const FileCommand& c) {
     print_error(items.error().what());
     return exit_code_for(items.error());
   }
+  if (Status s = check_side_outputs(*params, c.inputs.size()); !s.ok()) {
+    print_error(s.error().what());
+    return exit_code_for(s.error());
+  }
   const Log log = make_log(*params);
   const bool single = c.inputs.size() == 1;
   int last_code = exit_ok;
   const int failed = run_batch(
       *items, *params, static_cast<int>(params->sequence.jobs),
-      [&](const BatchItem& item, const Params& p) -> Result<Json> {
+      [&](const BatchItem& item, const Params& shared) -> Result<Json> {
+        const Params p = side_outputs_for(shared, item);
         if (item.input != "-") return c.run(item.input, item.output, p, log);
         auto in = StdinFile::read_all(std::size_t(4) << 30);
         if (!in) return in.error();
@@ -222,6 +227,9 @@ int run_file_command(const FileCommand& c) {
         }
         emit_json(*params, *r);
         if (item.output != "-") log.note("wrote " + item.output);
+        const Params side = side_outputs_for(*params, item);
+        if (!side.room.floor.empty()) log.note("wrote the floor's light pool " + side.room.floor);
+        if (!side.room.scene.empty()) log.note("wrote the scene " + side.room.scene);
       });
   if (failed == 0) return exit_ok;
   if (!single) log.note(std::to_string(failed) + " of " + std::to_string(items->size()) + " inputs failed");

@@ -7,7 +7,7 @@
 #include "core/log.hpp"
 #include "core/planes.hpp"
 #include "core/result.hpp"
-#include "model/paper_model.hpp"
+#include "model/physical_model.hpp"
 #include "relight/prepared_map.hpp"
 
 #include <memory>
@@ -22,8 +22,11 @@ public:
   virtual std::string description() const = 0; // for humans: "CPU, 2 threads"
   // Takes the map for every following render(); the map must outlive those calls.
   virtual Status load(const PreparedMap& map) = 0;
-  // Renders linear radiance (3 planes, the map's size) for one frame.
+  // Renders linear radiance (3 planes, the map's size) for one frame of the paper model.
   virtual Status render(const FrameConstants& frame, LinearRGB& out) = 0;
+  // The same for a map prepared for the physical model, with the frame's spectral constants.
+  virtual Status render_physical(const FrameConstants& frame, const PhysicalConstants& constants,
+                                 LinearRGB& out);
 };
 
 std::unique_ptr<Backend> make_cpu_backend(int threads);

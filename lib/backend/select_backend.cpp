@@ -3,6 +3,10 @@
 #include "backend/gl/gl_backend.hpp"
 
 namespace vitrail {
+
+Status Backend::render_physical(const FrameConstants&, const PhysicalConstants&, LinearRGB&) {
+  return Error::runtime(name() + " back end", "does not run the physical model");
+}
 namespace {
 
 using GlContextFactory = Result<std::unique_ptr<gl::GlContext>> (*)();

@@ -49,6 +49,34 @@ std::string expand_output_template(const std::string& pattern, const std::string
   return out;
 }
 
+namespace {
+std::string* side_output(Params& p, int k) {
+  std::string* outs[] = {&p.room.floor, &p.room.scene, &p.segment.preview, &p.segment.save_map};
+  return outs[k];
+}
+constexpr const char* side_output_names[] = {"--floor", "--scene", "--preview", "--save-map"};
+} // namespace
+
+Status check_side_outputs(const Params& params, std::size_t inputs) {
+  Params p = params;
+  for (int k = 0; k < 4; ++k) {
+    const std::string& t = *side_output(p, k);
+    if (inputs > 1 && !t.empty() && !has_placeholder(t))
+      return Error::usage(side_output_names[k], "with several inputs, it must hold {stem}, {name} or {index} like -o "
+                                                "(got '" + t + "')");
+  }
+  return {};
+}
+
+Params side_outputs_for(const Params& params, const BatchItem& item) {
+  Params p = params;
+  for (int k = 0; k < 4; ++k) {
+    std::string& t = *side_output(p, k);
+    if (!t.empty()) t = expand_output_template(t, item.input, item.index);
+  }
+  return p;
+}
+
 Result<std::vector<BatchItem>> plan_batch(const std::vector<std::string>& inputs, const std::string& out_template,
                                           const std::string& shard_text) {
   if (inputs.empty()) return Error::usage("INPUT", "no input given");

@@ -26,6 +26,12 @@ struct BatchItem {
 // Expands the template: {stem} (file name without extension), {name} (file name), {index}.
 // With several inputs the template must tell them apart; two inputs may not share an output.
 // Errors name -o or --shard.
+// The other outputs of a command (--floor, --scene, --preview, --save-map) take the same
+// placeholders as -o; with several inputs each must hold one, or they would overwrite each
+// other (a usage error naming the option).  side_outputs_for() expands them for one item.
+Status check_side_outputs(const Params& params, std::size_t inputs);
+Params side_outputs_for(const Params& params, const BatchItem& item);
+
 Result<std::vector<BatchItem>> plan_batch(const std::vector<std::string>& inputs, const std::string& out_template,
                                           const std::string& shard);
 

@@ -38,6 +38,8 @@ public:
   Json& set(const std::string& key, Json value);
   Json& push(Json value);
   const Json* find(const std::string& key) const;
+  // Object: the members in order.
+  const std::vector<std::pair<std::string, Json>>& members() const { return members_; }
 
   // Compact one-line serialisation (one object per line on stdout).
   std::string dump() const;

@@ -126,5 +126,6 @@ inline vec3 clamp(vec3 a, float lo, float hi) {
   return {clamp(a.x, lo, hi), clamp(a.y, lo, hi), clamp(a.z, lo, hi)};
 }
 inline vec3 mix(vec3 a, vec3 b, float t) { return a + (b - a) * t; }
+inline vec2 mix(vec2 a, vec2 b, float t) { return a + (b - a) * t; }
 
 } // namespace vitrail::glsl

@@ -116,4 +116,21 @@ VT_FN vec3 paper_pixel_with_sky(vec2 pixel_centre, vec3 coverage_colour, vec3 de
          sky_pixel(pixel_centre, coverage_colour, depth, N, f);
 }
 
+// The direct beam behind the window under the paper's model, for the light pools (lib/room):
+// the paper's transmitted colour without its viewing terms, A C_g (1 - F) T (eq. 6-7 with
+// the lobe C_d + C_h, which says how the lit glass looks from the eye, left out), so that a
+// pool has the colour the paper gives the glass.
+VT_FN vec3 paper_beam(vec2 pixel_centre, vec3 coverage_colour, vec3 depth, vec3 N, FrameConstants f) {
+  vec3 p = window_point(pixel_centre, f);
+  vec3 to_light = f.light - p * f.light_is_point;
+  float r2 = dot(to_light, to_light);
+  vec3 L = to_light * inversesqrt(r2);
+  float falloff = 1.0f / mix(1.0f, r2, f.light_is_point);
+  float cos1 = max(0.0f, -dot(L, N));
+  float F = fresnel_reflectance(cos1, f.eta);
+  float cos2 = refracted_cos(cos1, f.eta);
+  vec3 T = exp2(depth * (-1.0f / max(cos2, 1e-6f)));
+  return f.radiance * coverage_colour * (falloff * (1.0f - F) * step(1e-7f, cos1)) * T;
+}
+
 #endif

@@ -58,6 +58,16 @@ void add_relight_params(std::vector<ParamDef>& t) {
        "model; 0 = none). In sequences it follows the sun's elevation from twilight to day",
        unbounded_lo, unbounded_hi, nullptr, colour, +[](Params& p) -> Vec3& { return p.light.sky; }});
 
+  add({"light-spectrum", ParamType::choice, cmd_lighting, "Light", "d65",
+       "physical model: the light's spectrum: CIE daylight d65, d50, d55, d93, CIE a "
+       "(tungsten), blackbody (at --light-cct) or sun (the direct sun at the elevation of the "
+       "light's direction, --turbidity); sequences use the sun unless --sun-color off",
+       unbounded_lo, unbounded_hi, "d65|d50|d55|d93|a|blackbody|sun", nullptr,
+       +[](Params& p) -> std::string& { return p.light.spectrum; }});
+  add({"light-cct", ParamType::real, cmd_lighting, "Light", "6504",
+       "colour temperature in kelvin of --light-spectrum blackbody", 1000, 40000, nullptr, nullptr,
+       +[](Params& p) -> double& { return p.light.cct_kelvin; }});
+
   // ---- view ----------------------------------------------------------------------------
   add({"eye", ParamType::vec3, cmd_lighting, "View", nullptr,
        "eye position in metres, x,y,z with z > 0 (perspective); default 0,0,1.5*max(w,h)",
@@ -71,14 +81,21 @@ void add_relight_params(std::vector<ParamDef>& t) {
 
   // ---- glass and model -----------------------------------------------------------------
   add({"model", ParamType::choice, cmd_lighting, "Model", "paper",
-       "illumination model: paper (Kim, Ming & Kim, eq. 1-9)", unbounded_lo, unbounded_hi,
-       "paper", nullptr, +[](Params& p) -> std::string& { return p.model.model; }});
+       "illumination model: paper (Kim, Ming & Kim, eq. 1-9, as design.md defines it) or "
+       "physical (the whole slab with Fresnel per polarisation and every internal reflection, "
+       "spectral absorption under --light-spectrum, a diffusing surface lobe)",
+       unbounded_lo, unbounded_hi, "paper|physical", nullptr,
+       +[](Params& p) -> std::string& { return p.model.model; }});
   add({"ior", ParamType::real, cmd_lighting, "Model", "1.5",
        "index of refraction of the glass (eta)", 1, 4, nullptr, nullptr,
        +[](Params& p) -> double& { return p.model.ior; }});
   add({"highlight-exponent", ParamType::real, cmd_lighting, "Model", "20",
        "exponent n of the highlight term max(0,-V.L)^n", 0, 1e4, nullptr, nullptr,
        +[](Params& p) -> double& { return p.model.highlight_exponent; }});
+  add({"diffusion", ParamType::real, cmd_lighting, "Model", "0.5",
+       "physical model: fraction of the transmitted light the glass spreads evenly (Lambertian); "
+       "the rest leaves in a lobe of exponent --highlight-exponent around the light's direction",
+       0, 1, nullptr, nullptr, +[](Params& p) -> double& { return p.model.diffusion; }});
   add({"ref-thickness", ParamType::real, cmd_lighting, "Model", nullptr,
        "reference thickness d_ref in mm at which glass transmits its map colour; default "
        "the map's vitrail:ref_thickness_mm, else 3",
@@ -155,6 +172,7 @@ std::vector<ParamDef> make_table() {
   add_segment_params(t);
   add_relight_params(t);
   add_sequence_params(t);
+  add_room_params(t);
   add_run_params(t);
   return t;
 }

@@ -68,6 +68,7 @@ const std::vector<ParamDef>& param_table();
 // Sections of the table defined beside the code they configure.
 void add_segment_params(std::vector<ParamDef>& table);  // lib/params/segment_params.cpp
 void add_sequence_params(std::vector<ParamDef>& table); // lib/params/sequence_params.cpp
+void add_room_params(std::vector<ParamDef>& table);     // lib/params/room_params.cpp
 const ParamDef* find_param(std::string_view name);
 
 // Params with every default of the table applied (optional parameters stay unset).

@@ -7,14 +7,12 @@
 #include <optional>
 #include <string>
 
+#include "params/room_params.hpp"
 #include "params/segment_params.hpp"
 #include "params/sequence_params.hpp"
+#include "params/vec3.hpp"
 
 namespace vitrail {
-
-struct Vec3 {
-  double x = 0, y = 0, z = 0;
-};
 
 struct LightParams {
   std::optional<Vec3> dir;   // --light-dir (towards the light), or
@@ -22,6 +20,8 @@ struct LightParams {
   Vec3 color;                // --light-color, linear
   double intensity = 1;      // --light-intensity E
   Vec3 sky;                  // --sky: radiance of the sky behind the window (0: none)
+  std::string spectrum;      // --light-spectrum (physical model)
+  double cct_kelvin = 6504;  // --light-cct (blackbody)
 };
 
 struct ViewParams {
@@ -33,6 +33,7 @@ struct ModelParams {
   std::string model;                         // --model
   double ior = 1.5;                          // --ior
   double highlight_exponent = 20;            // --highlight-exponent
+  double diffusion = 0.5;                    // --diffusion (physical model)
   std::optional<double> ref_thickness_mm;    // --ref-thickness (else the map's header, else 3)
 };
 
@@ -61,6 +62,7 @@ struct RunParams {
 struct Params {
   SegmentParams segment;
   SequenceParams sequence;
+  RoomParams room;
   LightParams light;
   ViewParams view;
   ModelParams model;

@@ -35,12 +35,33 @@ void add_segment_params(std::vector<ParamDef>& t) {
        1, 1e9, nullptr, nullptr,
        +[](Params& p) -> std::optional<double>& { return p.segment.min_tile_area; }});
   add({"seed", ParamType::integer, cmd_from_photo, "Segmentation", "1",
-       "seed of the glass texture (thickness, tilt, ream): same photo and seed give the same map",
+       "seed of the glass texture (thickness, tilt, surface, bubbles, streaks): same photo and seed "
+       "give the same map",
        0, 4294967295.0, nullptr, nullptr,
        +[](Params& p) -> std::int64_t& { return p.segment.seed; }});
   add({"glass-variation", ParamType::real, cmd_from_photo, "Segmentation", "1",
        "scale of the per-piece thickness and surface-normal variation (0: flat, even glass)", 0,
        4, nullptr, nullptr, +[](Params& p) -> double& { return p.segment.glass_variation; }});
+  add({"bubbles", ParamType::real, cmd_from_photo, "Segmentation", "0",
+       "seedy glass: mean number of small air bubbles per piece (more in larger pieces), each a "
+       "tiny lens with a dark rim",
+       0, 50, nullptr, nullptr, +[](Params& p) -> double& { return p.segment.bubbles; }});
+  add({"streaks", ParamType::real, cmd_from_photo, "Segmentation", "0",
+       "streaky glass: strength of the bands of lighter and darker, slightly shifted tone and "
+       "thickness that run along each piece",
+       0, 1, nullptr, nullptr, +[](Params& p) -> double& { return p.segment.streaks; }});
+  add({"surface", ParamType::choice, cmd_from_photo, "Segmentation", "ream",
+       "texture of the glass surface: ream (the gentle waviness of antique glass), hammered "
+       "(dimpled cathedral glass) or rippled (wavy parallel ripples)",
+       unbounded_lo, unbounded_hi, "ream|hammered|rippled", nullptr,
+       +[](Params& p) -> std::string& { return p.segment.surface; }});
+  add({"surface-depth", ParamType::real, cmd_from_photo, "Segmentation", "1",
+       "scale of the surface texture's relief (0: smooth faces)", 0, 4, nullptr, nullptr,
+       +[](Params& p) -> double& { return p.segment.surface_depth; }});
+  add({"blown", ParamType::real, cmd_from_photo, "Segmentation", "0",
+       "hand-blown glass: strength of the smooth thickness variation over each piece (a wedge "
+       "and a swell or hollow, up to +-40% at 1)",
+       0, 1, nullptr, nullptr, +[](Params& p) -> double& { return p.segment.blown; }});
   add({"work-pixels", ParamType::integer, cmd_from_photo, "Segmentation", "480000",
        "the tiling is computed on a copy of at most this many pixels and drawn at full size",
        10000, 50000000, nullptr, nullptr,

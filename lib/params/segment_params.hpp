@@ -17,6 +17,11 @@ struct SegmentParams {
   std::optional<double> min_tile_area;  // --min-tile-area (px); default from the tile size
   std::int64_t seed = 0;                // --seed: glass texture and tie-breaking
   double glass_variation = 1;           // --glass-variation: thickness/normal variation scale
+  double bubbles = 0;                   // --bubbles: mean seeds (air bubbles) per piece
+  double streaks = 0;                   // --streaks: streaky glass, 0..1
+  std::string surface;                  // --surface: ream|hammered|rippled
+  double surface_depth = 1;             // --surface-depth: relief scale of the surface
+  double blown = 0;                     // --blown: hand-blown thickness variation, 0..1
   std::int64_t work_pixels = 0;         // --work-pixels: size of the segmented working copy
   std::string preview;                  // --preview FILE.png: flat unlit window, sRGB
   std::string save_map;                 // --save-map MAP.exr (render, sequence)

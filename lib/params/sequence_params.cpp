@@ -71,7 +71,8 @@ void add_sequence_params(std::vector<ParamDef>& t) {
        "colour and strength of the direct sun from its elevation (air mass): on, or off for a "
        "constant white sun",
        unbounded_lo, unbounded_hi, "on|off", nullptr, +[](Params& p) -> std::string& { return p.sequence.sun_color; }});
-  add({"turbidity", ParamType::real, both, "Sun", "3", "atmospheric turbidity for the sun's colour (2 very clear, 3 clear, 6 hazy)",
+  add({"turbidity", ParamType::real, cmd_lighting | cmd_sun, "Sun", "3",
+       "atmospheric turbidity for the sun's colour and spectrum (2 very clear, 3 clear, 6 hazy)",
        1.7, 10, nullptr, nullptr, +[](Params& p) -> double& { return p.sequence.turbidity; }});
   add({"contact-sheet", ParamType::text, seq, "Sequence output", nullptr,
        "also write a grid of all frames with their times to FILE", unbounded_lo, unbounded_hi, nullptr, nullptr,

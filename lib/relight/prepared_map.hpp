@@ -3,6 +3,7 @@
 #pragma once
 
 #include "core/planes.hpp"
+#include "core/result.hpp"
 #include "mapsource/map_source.hpp"
 
 namespace vitrail {
@@ -13,9 +14,20 @@ enum PreparedChannel : int {
   pc_depth_r, pc_depth_g, pc_depth_b, // optical_depth(C_g, d, d_ref): T = 2^(-depth / cos t2)
   pc_nx, pc_ny, pc_nz,                // unit normal
 };
+// The physical model reads the same nine planes with other meanings in the first six, so
+// that both models share the GL pass's upload and tiling.
+enum PhysicalChannel : int {
+  pc_coeff0, pc_coeff1, pc_coeff2, // sigmoid-polynomial coefficients of the glass colour
+  pc_coverage,                     // A
+  pc_thickness_ratio,              // d / d_ref
+  pc_unused,                       // 0
+};
 constexpr int prepared_channel_count = 9;
 
+enum class ModelKind { paper, physical };
+
 struct PreparedMap {
+  ModelKind model = ModelKind::paper;
   Planes planes;
   double window_width_m = 1, window_height_m = 1;
   double ref_thickness_mm = 3;
@@ -27,5 +39,15 @@ struct PreparedMap {
 // Uses the shared model's optical_depth(), so the precomputation is part of the one model.
 PreparedMap prepare_map(const MapSource& map, double ref_thickness_mm, double window_width_m,
                         int threads);
+
+struct SpectralPrepStats {
+  std::size_t distinct_colours = 0;
+  double worst_delta_e = 0;
+};
+
+// For --model physical: every distinct glass colour's spectrum fitted once (lib/spectral),
+// coverage and thickness ratio.  Fails only when the CIE tables cannot be read.
+Result<PreparedMap> prepare_physical_map(const MapSource& map, double ref_thickness_mm, double window_width_m,
+                                         int threads, SpectralPrepStats* stats = nullptr);
 
 } // namespace vitrail

@@ -5,6 +5,8 @@
 #include "core/parallel.hpp"
 #include "core/version.hpp"
 #include "params/param_table.hpp"
+#include "relight/model_frame.hpp"
+#include "relight/room_outputs.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -109,11 +111,17 @@ Result<Json> relight(const MapSource& map, MapSource* owned, const std::string& 
   const MapSettings settings = resolve_map_settings(params, map);
   FrameGeometry geom{map.width(), map.height(), settings.window_width_m,
                      settings.window_width_m * map.height() / map.width()};
-  auto frame = make_frame(params, geom);
-  if (!frame) return frame.error();
+  VT_TRY(check_room_outputs(params, params.room.floor, params.room.scene, geom.width_m, geom.height_m));
+  auto model_frame = make_model_frame(params, geom);
+  if (!model_frame) return model_frame.error();
+  const FrameConstants* frame = &model_frame->frame;
 
   auto t0 = Clock::now();
-  const PreparedMap prepared = prepare_map(map, settings.ref_thickness_mm, settings.window_width_m, threads);
+  Json spectral_stats;
+  auto prepared_or = prepare_for_model(params, map, settings.ref_thickness_mm, settings.window_width_m, threads,
+                                       &spectral_stats);
+  if (!prepared_or) return prepared_or.error();
+  const PreparedMap& prepared = *prepared_or;
   timings.set("prepare_ms", ms_since(t0));
   const int W = prepared.width(), H = prepared.height();
   if (owned) *owned = MapSource{};
@@ -130,19 +138,46 @@ Result<Json> relight(const MapSource& map, MapSource* owned, const std::string& 
   timings.set("load_ms", ms_since(t0));
   t0 = Clock::now();
   LinearRGB image;
-  VT_TRY(backend.render(*frame, image));
+  VT_TRY(render_model(backend, *model_frame, image));
   timings.set("render_ms", ms_since(t0));
   // Under auto a failed GL pass is finished on the CPU: the note says what really happened.
   std::string note = choice->note;
   if (backend.name() != chosen)
     note = "the " + chosen + " pass failed and the image was rendered on the " + backend.name() + " instead";
 
+  // The room behind the window, from the same frame; written before the window and committed
+  // with it (a failure leaves none of them).
+  PendingFiles pending;
+  Json room_info;
+  if (wants_room(params)) {
+    t0 = Clock::now();
+    auto room = render_room(params, prepared, *model_frame, backend, threads);
+    if (!room) return room.error();
+    timings.set("room_ms", ms_since(t0));
+    room_info = room->info;
+    const Json meta_frame = frame_json(*frame);
+    const std::pair<const std::string*, const LinearRGB*> extra[] = {{&params.room.floor, &room->floor},
+                                                                      {&params.room.scene, &room->scene}};
+    for (const auto& [path, img] : extra) {
+      if (path->empty()) continue;
+      auto wo = output_options(params, *path);
+      if (!wo) return wo.error();
+      wo->metadata = output_metadata(command, backend.name(), params, command_bit, meta_frame, input_name);
+      wo->defer_commit = &pending;
+      VT_TRY(write_output(*img, *path, *wo));
+    }
+  }
+
   Json frame_info = frame_json(*frame);
   frame_info.set("ref_thickness_mm", settings.ref_thickness_mm);
+  const Json model_info = model_json(*model_frame, params);
+  for (const auto& [k, v] : model_info.members()) frame_info.set(k, v);
   WriteOptions w = *wopt;
   w.metadata = output_metadata(command, backend.name(), params, command_bit, frame_info, input_name);
   t0 = Clock::now();
+  if (!pending.empty()) w.defer_commit = &pending;
   VT_TRY(write_output(image, out_path, w));
+  VT_TRY(commit_all(pending));
   timings.set("write_ms", ms_since(t0));
 
   Json j = Json::object();
@@ -159,6 +194,12 @@ Result<Json> relight(const MapSource& map, MapSource* owned, const std::string& 
   j.set("params", params_json(params, command_bit));
   j.set("timings", timings);
   j.set("stats", radiance_stats(image));
+  if (spectral_stats.type() != Json::Type::null) j.set("spectral", spectral_stats);
+  if (room_info.type() != Json::Type::null) {
+    if (!params.room.floor.empty()) j.set("floor", params.room.floor);
+    if (!params.room.scene.empty()) j.set("scene", params.room.scene);
+    j.set("room", room_info);
+  }
   return j;
 }
 
@@ -185,6 +226,7 @@ Result<Json> relight_file(const std::string& map_path, const std::string& out_pa
   // Fail on the output before spending time on the input.
   auto wopt = output_options(params, out_path);
   if (!wopt) return wopt.error();
+  VT_TRY(check_room_paths(params, params.room.floor, params.room.scene));
   const auto t0 = Clock::now();
   auto map = read_map_source(map_path, map_read_options(params));
   if (!map) return map.error();

@@ -6,6 +6,8 @@
 #include "output/write_output.hpp"
 #include "params/param_table.hpp"
 #include "relight/relight.hpp"
+#include "relight/room_outputs.hpp"
+#include "segment/glass_character.hpp"
 #include "segment/palette.hpp"
 #include "segment/tiling_metrics.hpp"
 #include "segment/window_plan.hpp"
@@ -169,9 +171,19 @@ Result<SegmentResult> segment_photo_unguarded(const Photo& photo, const Params& 
   plan.ref_thickness_mm = map_ref_thickness_mm;
   plan.labels = labels;
   plan.boundary = seg::boundary_distance(labels);
-  seg::choose_glass(plan, wc, *palette, static_cast<std::uint64_t>(sp.seed), sp.glass_variation);
+  const auto seed = static_cast<std::uint64_t>(sp.seed);
+  seg::choose_glass(plan, wc, *palette, seed, sp.glass_variation);
+  const seg::GlassCharacter character = seg::glass_character(sp);
+  seg::prepare_surface(plan, character);
   out.map = seg::draw_map(plan, sp.glass_variation, threads);
   out.timings.set("draw_ms", ms_since(t0));
+  seg::CharacterReport drawn;
+  if (character.draws()) {
+    t0 = Clock::now();
+    drawn = seg::add_glass_character(out.map, plan, character, seed, threads);
+    out.timings.set("character_ms", ms_since(t0));
+    if (character.bubbles > 0) log.note("glass with " + std::to_string(drawn.bubbles) + " bubbles");
+  }
 
   if (with_stats) {
     t0 = Clock::now();
@@ -186,6 +198,7 @@ Result<SegmentResult> segment_photo_unguarded(const Photo& photo, const Params& 
     out.stats = tiling_metrics(photo, view, t.lead_width, sp.work_pixels);
     out.stats.set("target_tiles", t.tiles);
     out.stats.set("min_tile_area_px", t.min_area);
+    if (character.bubbles > 0) out.stats.set("bubbles", drawn.bubbles);
     out.timings.set("stats_ms", ms_since(t0));
   }
   return out;
@@ -259,6 +272,7 @@ Result<Json> render_file(const std::string& photo_path, const std::string& out_p
                          const Params& params, const Log& log) {
   auto wopt = output_options(params, out_path);
   if (!wopt) return wopt.error();
+  VT_TRY(check_room_paths(params, params.room.floor, params.room.scene));
   VT_TRY(check_optional_destination(params.segment.save_map));
   VT_TRY(check_optional_destination(params.segment.preview));
   auto r = segment_photo_file(photo_path, params, log, params.run.json);

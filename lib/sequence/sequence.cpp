@@ -5,7 +5,9 @@
 #include "core/parallel.hpp"
 #include "core/version.hpp"
 #include "params/param_table.hpp"
+#include "relight/model_frame.hpp"
 #include "relight/relight.hpp"
+#include "relight/room_outputs.hpp"
 #include "sequence/day_summary.hpp"
 #include "sequence/frame_plan.hpp"
 #include "sequence/resume.hpp"
@@ -26,8 +28,15 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double ms_since(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
 
+// A frame's other outputs (--floor, --scene), written and committed with it.
+struct ExtraImage {
+  std::string path;
+  LinearRGB image;
+};
+
 struct WriteJob {
   LinearRGB image;
+  std::vector<ExtraImage> extras;
   const PlannedFrame* frame = nullptr;
   Attributes metadata;
   Clock::time_point started;
@@ -94,7 +103,24 @@ private:
       WriteOptions o = options_;
       o.metadata = std::move(job.metadata);
       o.encode.threads = 1; // each writer is one thread; several frames are written at once
-      const Status s = write_output(job.image, job.frame->path, o);
+      // The floor and scene first, then the frame, all renamed into place at the end, the
+      // frame last: a frame that --resume finds complete has its floor and scene too.
+      PendingFiles pending;
+      Status s;
+      for (const ExtraImage& e : job.extras) {
+        WriteOptions eo = o;
+        auto format = resolve_output_format(e.path, "", "auto");
+        if (!format) { s = format.error(); break; }
+        eo.format = *format;
+        eo.defer_commit = &pending;
+        s = write_output(e.image, e.path, eo);
+        if (!s.ok()) break;
+      }
+      if (s.ok()) {
+        if (!job.extras.empty()) o.defer_commit = &pending;
+        s = write_output(job.image, job.frame->path, o);
+      }
+      if (s.ok()) s = commit_all(pending);
       std::lock_guard<std::mutex> lock(m_);
       if (!s.ok()) {
         if (!error_) error_ = s.error();
@@ -129,6 +155,15 @@ Status check_sequence(const Params& params, const std::string& out_pattern) {
   if (!w) return w.error();
   if (!params.sequence.contact_sheet.empty()) VT_TRY(check_contact_sheet_path(params.sequence.contact_sheet));
   if (!params.sequence.video.empty()) VT_TRY(check_video_path(params.sequence.video));
+  for (const auto& [option, pattern] : {std::pair{"--floor", &params.room.floor}, std::pair{"--scene", &params.room.scene}}) {
+    if (pattern->empty()) continue;
+    if (Status t = check_frame_template(*pattern); !t.ok()) return Error::usage(option, t.error().message);
+  }
+  auto first = [](const std::string& pattern) { return pattern.empty() ? pattern : expand_frame_template(pattern, 0); };
+  VT_TRY(check_room_paths(params, first(params.room.floor), first(params.room.scene)));
+  if (params.model.model == "physical" && params.sequence.sun_color == "off" && params.light.spectrum == "sun")
+    return Error::usage("--light-spectrum", "sun follows the sun's elevation, which --sun-color off turns off; "
+                                            "choose a fixed spectrum");
   return {};
 }
 
@@ -151,7 +186,14 @@ Result<Json> run_sequence(const MapSource& map, const std::string& input_name, c
   const MapSettings settings = resolve_map_settings(params, map);
   const FrameGeometry geom{map.width(), map.height(), settings.window_width_m,
                            settings.window_width_m * map.height() / map.width()};
-  const PreparedMap prepared = prepare_map(map, settings.ref_thickness_mm, settings.window_width_m, threads);
+  VT_TRY(check_room_outputs(params, params.room.floor.empty() ? "" : expand_frame_template(params.room.floor, 0),
+                            params.room.scene.empty() ? "" : expand_frame_template(params.room.scene, 0),
+                            geom.width_m, geom.height_m));
+  auto prepared_or = prepare_for_model(params, map, settings.ref_thickness_mm, settings.window_width_m, threads);
+  if (!prepared_or) return prepared_or.error();
+  const PreparedMap& prepared = *prepared_or;
+  const bool physical = prepared.model == ModelKind::physical;
+  const bool sun_spectrum = physical && params.sequence.sun_color != "off";
   auto choice = select_backend(params.run.backend, threads, log);
   if (!choice) return choice.error();
   Backend& backend = *choice->backend;
@@ -213,25 +255,52 @@ Result<Json> run_sequence(const MapSource& map, const std::string& input_name, c
     // The direct sun's colour and strength, and nothing when it cannot reach the outer face
     // (below the horizon, or behind the window): such frames are rendered, honestly dark.
     const double k = f->lit ? 1.0 : 0.0;
-    p.light.color = {params.light.color.x * f->light.color.x * k, params.light.color.y * f->light.color.y * k,
-                     params.light.color.z * f->light.color.z * k};
+    // The physical model takes the sun's colour and strength from its spectrum instead.
+    const Vec3 sun = sun_spectrum ? Vec3{1, 1, 1} : f->light.color;
+    p.light.color = {params.light.color.x * sun.x * k, params.light.color.y * sun.y * k,
+                     params.light.color.z * sun.z * k};
     // The sky behind the window brightens from civil twilight to full day (whatever side
     // the sun is on: a north window is lit by the sky all day).
     const double day = daylight_fraction(f->sun.apparent_elevation_deg);
     p.light.sky = {params.light.sky.x * day, params.light.sky.y * day, params.light.sky.z * day};
-    auto frame = make_frame(p, geom);
-    if (!frame) return frame.error();
+    std::optional<spectral::LightSpectrum> spectrum;
+    if (sun_spectrum) {
+      spectral::LightSpectrum sun_light_spectrum;
+      sun_light_spectrum.kind = spectral::LightSpectrum::sun;
+      sun_light_spectrum.elevation_deg = f->sun.apparent_elevation_deg;
+      sun_light_spectrum.turbidity = params.sequence.turbidity;
+      spectrum = sun_light_spectrum;
+    }
+    auto model_frame = make_model_frame(p, geom, spectrum);
+    if (!model_frame) return model_frame.error();
+    const FrameConstants* frame = &model_frame->frame;
     WriteJob job;
     job.frame = f;
     job.started = Clock::now();
     const auto t0 = Clock::now();
-    if (Status s = backend.render(*frame, job.image); !s.ok()) {
+    if (Status s = render_model(backend, *model_frame, job.image); !s.ok()) {
       failure = s.error();
       break;
+    }
+    if (wants_room(params)) {
+      auto room = render_room(p, prepared, *model_frame, backend, threads);
+      if (!room) {
+        failure = room.error();
+        break;
+      }
+      if (!params.room.floor.empty())
+        job.extras.push_back({expand_frame_template(params.room.floor, f->index), std::move(room->floor)});
+      if (!params.room.scene.empty())
+        job.extras.push_back({expand_frame_template(params.room.scene, f->index), std::move(room->scene)});
     }
     render_ms += ms_since(t0);
     Json info = frame_json(*frame);
     info.set("ref_thickness_mm", settings.ref_thickness_mm);
+    {
+      const Json model_info = model_json(*model_frame, params);
+      for (const auto& [key, v] : model_info.members()) info.set(key, v);
+      if (sun_spectrum) info.set("light_spectrum", "sun");
+    }
     info.set("sun", planned_frame_json(*f));
     info.set("frame_key", frame_key(base_key, *f));
     job.metadata = output_metadata("sequence", backend.name(), params, cmd_sequence, info, input_name);

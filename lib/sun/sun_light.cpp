@@ -38,15 +38,19 @@ struct XYZ {
   double X = 0, Y = 0, Z = 0;
 };
 
-XYZ beam_xyz(double air_mass, double turbidity) {
+double beam_spectrum(double nm, double m, double turbidity) {
   const double beta = 0.04608 * turbidity - 0.04586; // Angstrom turbidity (Preetham 1999)
   const double alpha = 1.3;
+  const double um = nm / 1000.0;
+  const double tau_rayleigh = 0.008735 * std::pow(um, -4.08);
+  const double tau_aerosol = beta * std::pow(um, -alpha);
+  return extraterrestrial(nm) * std::exp(-m * (tau_rayleigh + tau_aerosol + ozone_optical_depth(nm)));
+}
+
+XYZ beam_xyz(double m, double turbidity) {
   XYZ out;
   for (double nm = 380; nm <= 780; nm += 5) {
-    const double um = nm / 1000.0;
-    const double tau_rayleigh = 0.008735 * std::pow(um, -4.08);
-    const double tau_aerosol = beta * std::pow(um, -alpha);
-    const double e = extraterrestrial(nm) * std::exp(-air_mass * (tau_rayleigh + tau_aerosol + ozone_optical_depth(nm)));
+    const double e = beam_spectrum(nm, m, turbidity);
     out.X += e * xbar(nm);
     out.Y += e * ybar(nm);
     out.Z += e * zbar(nm);
@@ -66,6 +70,13 @@ double kasten_young(double elevation_deg) {
 }
 
 } // namespace
+
+double sun_beam_spectrum(double nm, double m, double turbidity) { return beam_spectrum(nm, m, turbidity); }
+
+double air_mass(double apparent_elevation_deg) {
+  if (!(apparent_elevation_deg > 0)) return std::numeric_limits<double>::infinity();
+  return kasten_young(apparent_elevation_deg);
+}
 
 Vec3 sun_vector_enu(double az, double el) {
   return {std::sin(rad(az)) * std::cos(rad(el)), std::cos(rad(az)) * std::cos(rad(el)), std::sin(rad(el))};

@@ -27,6 +27,15 @@ struct SunLight {
 // analytic fit).  apparent_elevation_deg <= 0: no direct sun.
 SunLight sun_light(double apparent_elevation_deg, double turbidity = 3.0);
 
+// The direct sun's spectral irradiance at `nm` after `air_mass` atmospheres of the given
+// turbidity (relative units: a 5900 K black body above the atmosphere, Rayleigh, aerosol
+// and ozone attenuation as in sun_light()).  The physical model's light in sequences.
+double sun_beam_spectrum(double nm, double air_mass, double turbidity = 3.0);
+
+// Relative optical air mass at an apparent elevation (Kasten & Young 1989); infinite at and
+// below the horizon.
+double air_mass(double apparent_elevation_deg);
+
 // How much of its daytime brightness the clear sky has: 0 at the end of civil twilight
 // (elevation -6 degrees), 1 from 20 degrees up, smooth in between (a smoothstep; sky
 // brightness follows the sun's elevation roughly so, not a sky model).

@@ -9,10 +9,8 @@
 namespace vitrail::bench {
 
 // A window-like map: 64 px tiles of one glass colour each, lead between, rippled normals.
-const PreparedMap& window_like_map(int W, int H) {
-  static std::map<std::pair<int, int>, std::unique_ptr<PreparedMap>> cache;
-  auto& slot = cache[{W, H}];
-  if (!slot) {
+MapSource window_like_source(int W, int H) {
+  {
     MapSource m = make_blank_map(W, H);
     std::mt19937 rng(1);
     std::uniform_real_distribution<float> u(0.05f, 0.95f);
@@ -31,8 +29,21 @@ const PreparedMap& window_like_map(int W, int H) {
         m.planes.at(ch_ny, x, y) = ny / n;
         m.planes.at(ch_nz, x, y) = 1 / n;
       }
-    slot = std::make_unique<PreparedMap>(prepare_map(m, 3.0, 1.0, 0));
+    return m;
   }
+}
+
+const PreparedMap& window_like_map(int W, int H) {
+  static std::map<std::pair<int, int>, std::unique_ptr<PreparedMap>> cache;
+  auto& slot = cache[{W, H}];
+  if (!slot) slot = std::make_unique<PreparedMap>(prepare_map(window_like_source(W, H), 3.0, 1.0, 0));
+  return *slot;
+}
+
+const PreparedMap& window_like_physical_map(int W, int H) {
+  static std::map<std::pair<int, int>, std::unique_ptr<PreparedMap>> cache;
+  auto& slot = cache[{W, H}];
+  if (!slot) slot = std::make_unique<PreparedMap>(*prepare_physical_map(window_like_source(W, H), 3.0, 1.0, 0));
   return *slot;
 }
 

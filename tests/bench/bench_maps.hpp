@@ -6,7 +6,9 @@
 
 namespace vitrail::bench {
 
-// Built once per size and kept for the process.
+MapSource window_like_source(int width, int height);
+// Built once per size and kept for the process (paper and physical preparation).
 const PreparedMap& window_like_map(int width, int height);
+const PreparedMap& window_like_physical_map(int width, int height);
 
 } // namespace vitrail::bench

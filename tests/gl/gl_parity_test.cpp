@@ -2,6 +2,7 @@
 // on every pixel, over random maps (every channel, partial coverage, tilted normals), point
 // and directional lights, perspective and distant eyes, thick and thin glass.
 #include "gl/gl_test_support.hpp"
+#include "relight/model_frame.hpp"
 #include "support/test_support.hpp"
 
 #include <vector>
@@ -83,6 +84,35 @@ TEST(GlParity, RandomMapsAgreeWithTheCpuOnEveryPixel) {
       const LinearRGB b = test::render_with(*cpu, pm, pc.scene);
       EXPECT_GT(test::lit_fraction(b), 0.5) << pc.what << ": the scene must light the glass";
       EXPECT_TRUE(test::agree(a, b, 1e-3)) << pc.what << " on " << w << "x" << h;
+    }
+}
+
+// --model physical: the same shared source (physical_model.glsl), per-pixel band loop on GL
+// and band-by-band on the CPU, over the same random maps and scenes, under two lights.
+TEST(GlParity, PhysicalModelAgreesWithTheCpuOnEveryPixel) {
+  VT_GL_OR_SKIP(gl, test::make_test_gl());
+  auto cpu = make_cpu_backend(2);
+  unsigned seed = 211;
+  for (const ParityCase& pc : parity_cases())
+    for (const char* spectrum : {"d65", "blackbody"}) {
+      MapSource map = test::random_map(45, 38, seed++);
+      for (std::size_t i = 0; i < map.planes.pixels(); ++i)
+        map.planes.plane(ch_thickness)[i] *= pc.thickness_scale;
+      Params p = test::scene_params(pc.scene);
+      p.model.model = "physical";
+      p.light.spectrum = spectrum;
+      p.light.cct_kelvin = 2700;
+      auto pm = prepare_physical_map(map, pc.scene.ref_thickness, pc.scene.window_width, 2);
+      ASSERT_TRUE(pm.ok()) << pm.error().what();
+      auto mf = make_model_frame(p, FrameGeometry{map.width(), map.height(), pm->window_width_m, pm->window_height_m});
+      ASSERT_TRUE(mf.ok()) << mf.error().what();
+      LinearRGB a, b;
+      ASSERT_TRUE(gl.load(*pm).ok());
+      ASSERT_TRUE(render_model(gl, *mf, a).ok());
+      ASSERT_TRUE(cpu->load(*pm).ok());
+      ASSERT_TRUE(render_model(*cpu, *mf, b).ok());
+      EXPECT_GT(test::lit_fraction(b), 0.5) << pc.what << ": the scene must light the glass";
+      EXPECT_TRUE(test::agree(a, b, 1e-3)) << pc.what << " under " << spectrum;
     }
 }
 

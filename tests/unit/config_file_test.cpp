@@ -325,7 +325,9 @@ std::string sample_text(const ParamDef& d) {
   case ParamType::real: return format_number(d.bounded() ? d.lo + (d.hi - d.lo) * 0.37 : 1.25);
   case ParamType::integer:
     return std::to_string(d.bounded() ? static_cast<long long>(std::round(d.lo + (d.hi - d.lo) * 0.37)) : 7);
-  case ParamType::vec3: return "0.25,0.5,2"; // non-zero, in the room, a colour
+  case ParamType::vec3:
+    // Non-zero, in the room, a colour; reflectances must stay within [0, 1].
+    return d.check && d.check(*parse_vec3("0.25,0.5,2")) ? "0.25,0.5,0.75" : "0.25,0.5,2";
   case ParamType::choice: return d.choice_list().back();
   case ParamType::flag: return "true";
   case ParamType::text:

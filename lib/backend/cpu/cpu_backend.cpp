@@ -1,5 +1,6 @@
 #include "backend/backend.hpp"
 #include "backend/cpu/paper_kernel.hpp"
+#include "backend/cpu/physical_kernel.hpp"
 #include "core/parallel.hpp"
 
 namespace vitrail {
@@ -21,6 +22,8 @@ public:
 
   Status render(const FrameConstants& frame, LinearRGB& out) override {
     if (!map_) return Error::runtime("cpu back end", "render() before load()");
+    if (map_->model != ModelKind::paper)
+      return Error::runtime("cpu back end", "the map was prepared for the physical model");
     const int W = map_->width(), H = map_->height();
     if (out.width() != W || out.height() != H || out.channels() != 3) out = LinearRGB(W, H, 3);
     const Planes& in = map_->planes;
@@ -30,6 +33,25 @@ public:
         for (int c = 0; c < prepared_channel_count; ++c) rin.p[c] = in.row(c, y);
         const RowOut rout{out.row(0, y), out.row(1, y), out.row(2, y)};
         paper_kernel_row(rin, rout, 0, W, y, frame);
+      }
+    });
+    return {};
+  }
+
+  Status render_physical(const FrameConstants& frame, const PhysicalConstants& constants,
+                         LinearRGB& out) override {
+    if (!map_) return Error::runtime("cpu back end", "render() before load()");
+    if (map_->model != ModelKind::physical)
+      return Error::runtime("cpu back end", "the map was prepared for the paper model");
+    const int W = map_->width(), H = map_->height();
+    if (out.width() != W || out.height() != H || out.channels() != 3) out = LinearRGB(W, H, 3);
+    const Planes& in = map_->planes;
+    parallel_rows(H, threads_, [&](int y0, int y1) {
+      for (int y = y0; y < y1; ++y) {
+        RowIn rin{};
+        for (int c = 0; c < prepared_channel_count; ++c) rin.p[c] = in.row(c, y);
+        const RowOut rout{out.row(0, y), out.row(1, y), out.row(2, y)};
+        physical_kernel_row(rin, rout, 0, W, y, frame, constants);
       }
     });
     return {};

@@ -33,6 +33,18 @@ public:
     return fallback_->render(frame, out); // overwrites whatever the failed pass left in out
   }
 
+  Status render_physical(const FrameConstants& frame, const PhysicalConstants& constants,
+                         LinearRGB& out) override {
+    if (primary_) {
+      Status s = primary_->render_physical(frame, constants, out);
+      if (s.ok()) return s;
+      give_up(s.error(), "rendering");
+      if (!map_) return Error::runtime("back end", "render() before load()");
+      VT_TRY(fallback_->load(*map_));
+    }
+    return fallback_->render_physical(frame, constants, out);
+  }
+
 private:
   const Backend& active() const { return primary_ ? *primary_ : *fallback_; }
 

@@ -27,6 +27,17 @@ constexpr const char* frame_uniform_names[fu_count] = {
     "u_frame.radiance", "u_frame.eta",         "u_frame.highlight_n",   "u_frame.window_size_m",
     "u_frame.image_size_px", "u_frame.sky"};
 
+// PhysicalConstants, likewise member by member (arrays element by element).
+static_assert(sizeof(PhysicalConstants) == (7 * glsl::VT_BANDS + 2) * sizeof(float),
+              "PhysicalConstants changed: update GlPass::set_physical()");
+
+struct PhysicalLocations {
+  GLint light_weight[glsl::VT_BANDS];
+  GLint sky_weight[glsl::VT_BANDS];
+  GLint lambda[glsl::VT_BANDS];
+  GLint diffusion, lobe_n;
+};
+
 bool is_software_renderer(const std::string& renderer) {
   for (const char* name : {"llvmpipe", "softpipe", "swrast", "Software Rasterizer"})
     if (renderer.find(name) != std::string::npos) return true;
@@ -87,6 +98,15 @@ public:
     program_ = *program;
     for (int u = 0; u < fu_count; ++u)
       frame_loc_[u] = gl_.GetUniformLocation(program_, frame_uniform_names[u]);
+    for (int i = 0; i < glsl::VT_BANDS; ++i) {
+      const std::string k = "[" + std::to_string(i) + "]";
+      physical_loc_.light_weight[i] = gl_.GetUniformLocation(program_, ("u_physical.light_weight" + k).c_str());
+      physical_loc_.sky_weight[i] = gl_.GetUniformLocation(program_, ("u_physical.sky_weight" + k).c_str());
+      physical_loc_.lambda[i] = gl_.GetUniformLocation(program_, ("u_physical.lambda" + k).c_str());
+    }
+    physical_loc_.diffusion = gl_.GetUniformLocation(program_, "u_physical.diffusion");
+    physical_loc_.lobe_n = gl_.GetUniformLocation(program_, "u_physical.lobe_n");
+    model_loc_ = gl_.GetUniformLocation(program_, "u_model");
     origin_loc_ = gl_.GetUniformLocation(program_, "u_tile_origin");
     if (origin_loc_ < 0)
       return Error::runtime("GL program", "has no uniform u_tile_origin (paper_main.frag.glsl)");
@@ -134,7 +154,26 @@ public:
 
   Status render(const FrameConstants& frame, LinearRGB& out) override {
     if (!map_) return Error::runtime("gl back end", "render() before a successful load()");
+    if (map_->model != ModelKind::paper)
+      return Error::runtime("gl back end", "the map was prepared for the physical model");
     VT_TRY(context_->make_current());
+    gl_.ProgramUniform1i(program_, model_loc_, 0);
+    return draw(frame, out);
+  }
+
+  Status render_physical(const FrameConstants& frame, const PhysicalConstants& constants,
+                         LinearRGB& out) override {
+    if (!map_) return Error::runtime("gl back end", "render() before a successful load()");
+    if (map_->model != ModelKind::physical)
+      return Error::runtime("gl back end", "the map was prepared for the paper model");
+    VT_TRY(context_->make_current());
+    gl_.ProgramUniform1i(program_, model_loc_, 1);
+    set_physical(constants);
+    return draw(frame, out);
+  }
+
+private:
+  Status draw(const FrameConstants& frame, LinearRGB& out) {
     const int W = map_->width(), H = map_->height();
     if (out.width() != W || out.height() != H || out.channels() != 3) out = LinearRGB(W, H, 3);
     if (plan_.tiles.empty()) return {};
@@ -174,7 +213,18 @@ public:
     return s;
   }
 
-private:
+  void set_physical(const PhysicalConstants& c) {
+    for (int i = 0; i < glsl::VT_BANDS; ++i) {
+      const glsl::vec3& w = c.light_weight[i];
+      const glsl::vec3& k = c.sky_weight[i];
+      gl_.ProgramUniform3f(program_, physical_loc_.light_weight[i], w.x, w.y, w.z);
+      gl_.ProgramUniform3f(program_, physical_loc_.sky_weight[i], k.x, k.y, k.z);
+      gl_.ProgramUniform1f(program_, physical_loc_.lambda[i], c.lambda[i]);
+    }
+    gl_.ProgramUniform1f(program_, physical_loc_.diffusion, c.diffusion);
+    gl_.ProgramUniform1f(program_, physical_loc_.lobe_n, c.lobe_n);
+  }
+
   void set_frame(const FrameConstants& f) {
     auto v3 = [&](int u, const glsl::vec3& v) { gl_.ProgramUniform3f(program_, frame_loc_[u], v.x, v.y, v.z); };
     auto v2 = [&](int u, const glsl::vec2& v) { gl_.ProgramUniform2f(program_, frame_loc_[u], v.x, v.y); };
@@ -330,6 +380,8 @@ private:
   GLuint program_ = 0, vao_ = 0, fbo_ = 0, target_ = 0;
   GLint frame_loc_[fu_count] = {};
   GLint origin_loc_ = -1;
+  GLint model_loc_ = -1;
+  PhysicalLocations physical_loc_{};
   TilePlan plan_;
   std::vector<TileTextures> slots_;
   std::vector<float> staging_, readback_;

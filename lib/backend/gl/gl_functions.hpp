@@ -33,6 +33,7 @@ namespace vitrail::gl {
   X(PFNGLUSEPROGRAMPROC, UseProgram)                                                           \
   X(PFNGLGETUNIFORMLOCATIONPROC, GetUniformLocation)                                           \
   X(PFNGLPROGRAMUNIFORM1FPROC, ProgramUniform1f)                                               \
+  X(PFNGLPROGRAMUNIFORM1IPROC, ProgramUniform1i)                                               \
   X(PFNGLPROGRAMUNIFORM2FPROC, ProgramUniform2f)                                               \
   X(PFNGLPROGRAMUNIFORM3FPROC, ProgramUniform3f)                                               \
   X(PFNGLCREATEVERTEXARRAYSPROC, CreateVertexArrays)                                           \

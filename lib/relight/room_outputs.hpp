@@ -1,0 +1,37 @@
+// The room behind the lit window (issue 7): the light pool on the floor (--floor) and the
+// room seen from an eye (--scene), computed from the same frame as the window and written
+// with the same output options.  relight, render and sequence all call this.
+#pragma once
+
+#include "backend/backend.hpp"
+#include "core/atomic_file.hpp"
+#include "core/json.hpp"
+#include "core/result.hpp"
+#include "params/params.hpp"
+#include "relight/model_frame.hpp"
+#include "relight/prepared_map.hpp"
+
+#include <string>
+
+namespace vitrail {
+
+bool wants_room(const Params& params);
+
+// Before any work: the paths can be written, in a format that is known.  Errors name the
+// option or the file.
+Status check_room_paths(const Params& params, const std::string& floor_path, const std::string& scene_path);
+// Once the window's size is known: the room and the camera resolve too.
+Status check_room_outputs(const Params& params, const std::string& floor_path, const std::string& scene_path,
+                          double window_w_m, double window_h_m);
+
+struct RoomImages {
+  LinearRGB floor, scene; // empty when not asked for
+  Json info = Json::object(); // pool statistics, room and camera, timings
+};
+
+// `backend` holds the map already: the scene's window is the model rendered again with the
+// camera as the eye (so it is what that eye sees).
+Result<RoomImages> render_room(const Params& params, const PreparedMap& map, const ModelFrame& frame,
+                               Backend& backend, int threads);
+
+} // namespace vitrail
