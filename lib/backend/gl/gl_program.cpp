@@ -47,7 +47,7 @@ Result<GLuint> build_program(const GlFunctions& gl, const char* vertex_source,
   auto vs = compile(gl, GL_VERTEX_SHADER, vertex_source, "GL vertex shader");
   if (!vs) return vs.error();
   auto fs = compile(gl, GL_FRAGMENT_SHADER, fragment_source,
-                    "GL fragment shader (1: lib/model/paper_model.glsl, 2: paper_main.frag.glsl)");
+                    "GL fragment shader (1: lib/model/paper_model.glsl, 2: lib/model/physical_model.glsl, 3: paper_main.frag.glsl)");
   if (!fs) {
     gl.DeleteShader(*vs);
     return fs.error();
