@@ -32,6 +32,22 @@ VT_FN vec3 window_point(vec2 pixel_centre, FrameConstants f) {
               (0.5f - pixel_centre.y / f.image_size_px.y) * f.window_size_m.y, 0.0f);
 }
 
+// The light at a window point p: the unit vector towards it, and the point light's
+// inverse-square falloff (1 for a directional light), chosen without branching.
+struct Incidence {
+  vec3 L;
+  float falloff;
+};
+
+VT_FN Incidence incidence(vec3 p, FrameConstants f) {
+  vec3 to_light = f.light - p * f.light_is_point;
+  float r2 = dot(to_light, to_light);
+  Incidence i;
+  i.L = to_light * inversesqrt(r2);
+  i.falloff = 1.0f / mix(1.0f, r2, f.light_is_point);
+  return i;
+}
+
 // Cosine of the refraction angle inside the glass (Snell: sin t2 = sin t1 / eta).
 VT_FN float refracted_cos(float cos1, float eta) {
   float sin2sq = (1.0f - cos1 * cos1) / (eta * eta);
@@ -80,13 +96,10 @@ VT_FN vec3 paper_transmitted(vec3 coverage_colour, vec3 depth, vec3 N, vec3 L, v
 VT_FN vec3 paper_pixel(vec2 pixel_centre, vec3 coverage_colour, vec3 depth, vec3 N,
                        FrameConstants f) {
   vec3 p = window_point(pixel_centre, f);
-  vec3 to_light = f.light - p * f.light_is_point;
-  float r2 = dot(to_light, to_light);
-  vec3 L = to_light * inversesqrt(r2);
+  Incidence in_ = incidence(p, f);
   vec3 V = normalize(f.eye - p * f.eye_is_point);
-  float falloff = 1.0f / mix(1.0f, r2, f.light_is_point);
-  return f.radiance * falloff *
-         paper_transmitted(coverage_colour, depth, N, L, V, f.eta, f.highlight_n);
+  return f.radiance * in_.falloff *
+         paper_transmitted(coverage_colour, depth, N, in_.L, V, f.eta, f.highlight_n);
 }
 
 // Skylight, an extension outside the paper (off unless --sky is given): the diffuse sky
@@ -121,16 +134,12 @@ VT_FN vec3 paper_pixel_with_sky(vec2 pixel_centre, vec3 coverage_colour, vec3 de
 // the lobe C_d + C_h, which says how the lit glass looks from the eye, left out), so that a
 // pool has the colour the paper gives the glass.
 VT_FN vec3 paper_beam(vec2 pixel_centre, vec3 coverage_colour, vec3 depth, vec3 N, FrameConstants f) {
-  vec3 p = window_point(pixel_centre, f);
-  vec3 to_light = f.light - p * f.light_is_point;
-  float r2 = dot(to_light, to_light);
-  vec3 L = to_light * inversesqrt(r2);
-  float falloff = 1.0f / mix(1.0f, r2, f.light_is_point);
-  float cos1 = max(0.0f, -dot(L, N));
+  Incidence in_ = incidence(window_point(pixel_centre, f), f);
+  float cos1 = max(0.0f, -dot(in_.L, N));
   float F = fresnel_reflectance(cos1, f.eta);
   float cos2 = refracted_cos(cos1, f.eta);
   vec3 T = exp2(depth * (-1.0f / max(cos2, 1e-6f)));
-  return f.radiance * coverage_colour * (falloff * (1.0f - F) * step(1e-7f, cos1)) * T;
+  return f.radiance * coverage_colour * (in_.falloff * (1.0f - F) * step(1e-7f, cos1)) * T;
 }
 
 #endif

@@ -91,14 +91,11 @@ struct SlabGeometry {
 VT_FN SlabGeometry physical_geometry(vec2 pixel_centre, float coverage, float thickness_ratio, vec3 N,
                                      FrameConstants f, float diffusion, float lobe_n) {
   vec3 p = window_point(pixel_centre, f);
-  vec3 to_light = f.light - p * f.light_is_point;
-  float r2 = dot(to_light, to_light);
-  vec3 L = to_light * inversesqrt(r2);
+  Incidence in_ = incidence(p, f);
   vec3 V = normalize(f.eye - p * f.eye_is_point);
-  float falloff = 1.0f / mix(1.0f, r2, f.light_is_point);
-  float cos1 = max(0.0f, -dot(L, N));
+  float cos1 = max(0.0f, -dot(in_.L, N));
   SlabGeometry g;
-  g.scale = coverage * cos1 * transmission_lobe(V, L, diffusion, lobe_n) * falloff;
+  g.scale = coverage * cos1 * transmission_lobe(V, in_.L, diffusion, lobe_n) * in_.falloff;
   g.k = thickness_ratio / max(refracted_cos(cos1, f.eta), 1e-6f);
   g.R = fresnel_sp(cos1, f.eta);
   return g;
@@ -118,6 +115,15 @@ VT_FN SlabGeometry sky_geometry(vec2 pixel_centre, float coverage, float thickne
   return g;
 }
 
+// The spectral sum of one pixel: every band's slab transmittance times the band's weight.
+// (The CPU kernel runs the same sum with the bands outside the pixel loop.)
+VT_FN vec3 band_sum(vec3 weight[VT_BANDS], float lambda[VT_BANDS], vec3 coeffs, float k, vec2 R) {
+  vec3 sum = vec3(0.0f);
+  for (int i = 0; i < VT_BANDS; ++i)
+    sum = sum + weight[i] * band_transmittance(coeffs, lambda[i], k, R);
+  return sum;
+}
+
 // The whole physical model at one pixel (the GL pass evaluates exactly this; the CPU kernel
 // evaluates the same three functions band by band).  coeffs: the glass colour's sigmoid
 // coefficients; coverage A; thickness_ratio d / d_ref.  A spectrum whose colour lies outside
@@ -125,18 +131,14 @@ VT_FN SlabGeometry sky_geometry(vec2 pixel_centre, float coverage, float thickne
 VT_FN vec3 physical_pixel(vec2 pixel_centre, vec3 coeffs, float coverage, float thickness_ratio, vec3 N,
                           FrameConstants f, PhysicalConstants pc) {
   SlabGeometry g = physical_geometry(pixel_centre, coverage, thickness_ratio, N, f, pc.diffusion, pc.lobe_n);
-  vec3 sum = vec3(0.0f);
-  for (int i = 0; i < VT_BANDS; ++i)
-    sum = sum + pc.light_weight[i] * band_transmittance(coeffs, pc.lambda[i], g.k, g.R);
+  vec3 sum = band_sum(pc.light_weight, pc.lambda, coeffs, g.k, g.R);
   return f.radiance * (g.scale * max(sum, 0.0f));
 }
 
 VT_FN vec3 physical_sky_pixel(vec2 pixel_centre, vec3 coeffs, float coverage, float thickness_ratio, vec3 N,
                               FrameConstants f, PhysicalConstants pc) {
   SlabGeometry g = sky_geometry(pixel_centre, coverage, thickness_ratio, N, f);
-  vec3 sum = vec3(0.0f);
-  for (int i = 0; i < VT_BANDS; ++i)
-    sum = sum + pc.sky_weight[i] * band_transmittance(coeffs, pc.lambda[i], g.k, g.R);
+  vec3 sum = band_sum(pc.sky_weight, pc.lambda, coeffs, g.k, g.R);
   return f.sky * (g.scale * max(sum, 0.0f));
 }
 
@@ -145,18 +147,11 @@ VT_FN vec3 physical_sky_pixel(vec2 pixel_centre, vec3 coeffs, float coverage, fl
 // (a diffusing glass still sends its direct beam on; the pool shows where it lands).
 VT_FN vec3 physical_beam(vec2 pixel_centre, vec3 coeffs, float coverage, float thickness_ratio, vec3 N,
                          FrameConstants f, PhysicalConstants pc) {
-  vec3 p = window_point(pixel_centre, f);
-  vec3 to_light = f.light - p * f.light_is_point;
-  float r2 = dot(to_light, to_light);
-  vec3 L = to_light * inversesqrt(r2);
-  float falloff = 1.0f / mix(1.0f, r2, f.light_is_point);
-  float cos1 = max(0.0f, -dot(L, N));
+  Incidence in_ = incidence(window_point(pixel_centre, f), f);
+  float cos1 = max(0.0f, -dot(in_.L, N));
   float k = thickness_ratio / max(refracted_cos(cos1, f.eta), 1e-6f);
-  vec2 R = fresnel_sp(cos1, f.eta);
-  vec3 sum = vec3(0.0f);
-  for (int i = 0; i < VT_BANDS; ++i)
-    sum = sum + pc.light_weight[i] * band_transmittance(coeffs, pc.lambda[i], k, R);
-  return f.radiance * (coverage * falloff * step(1e-7f, cos1) * max(sum, 0.0f));
+  vec3 sum = band_sum(pc.light_weight, pc.lambda, coeffs, k, fresnel_sp(cos1, f.eta));
+  return f.radiance * (coverage * in_.falloff * step(1e-7f, cos1) * max(sum, 0.0f));
 }
 
 #endif

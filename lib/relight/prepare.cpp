@@ -4,7 +4,21 @@
 #include "model/paper_model.hpp"
 #include "spectral/glass_spectra.hpp"
 
+#include <algorithm>
+
 namespace vitrail {
+namespace {
+
+// The normal, unchanged: both models read it per pixel.
+void copy_normals(const Planes& in, Planes& out, int y) {
+  for (int c = 0; c < 3; ++c) {
+    const float* n = in.row(ch_nx + c, y);
+    float* o = out.row(pc_nx + c, y);
+    std::copy(n, n + in.width(), o);
+  }
+}
+
+} // namespace
 
 PreparedMap prepare_map(const MapSource& map, double ref_thickness_mm, double window_width_m,
                         int threads) {
@@ -30,11 +44,7 @@ PreparedMap prepare_map(const MapSource& map, double ref_thickness_mm, double wi
           depth[x] = glsl::optical_depth(g[x], d[x], dref);
         }
       }
-      for (int c = 0; c < 3; ++c) {
-        const float* n = in.row(ch_nx + c, y);
-        float* o = out.row(pc_nx + c, y);
-        for (int x = 0; x < W; ++x) o[x] = n[x];
-      }
+      copy_normals(in, out, y);
     }
   });
   return pm;
@@ -66,11 +76,7 @@ Result<PreparedMap> prepare_physical_map(const MapSource& map, double ref_thickn
         cov[x] = a[x];
         ratio[x] = d[x] * inv_dref;
       }
-      for (int c = 0; c < 3; ++c) {
-        const float* n = in.row(ch_nx + c, y);
-        float* o = out.row(pc_nx + c, y);
-        for (int x = 0; x < W; ++x) o[x] = n[x];
-      }
+      copy_normals(in, out, y);
     }
   });
   return pm;

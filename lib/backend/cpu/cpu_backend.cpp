@@ -24,16 +24,8 @@ public:
     if (!map_) return Error::runtime("cpu back end", "render() before load()");
     if (map_->model != ModelKind::paper)
       return Error::runtime("cpu back end", "the map was prepared for the physical model");
-    const int W = map_->width(), H = map_->height();
-    if (out.width() != W || out.height() != H || out.channels() != 3) out = LinearRGB(W, H, 3);
-    const Planes& in = map_->planes;
-    parallel_rows(H, threads_, [&](int y0, int y1) {
-      for (int y = y0; y < y1; ++y) {
-        RowIn rin{};
-        for (int c = 0; c < prepared_channel_count; ++c) rin.p[c] = in.row(c, y);
-        const RowOut rout{out.row(0, y), out.row(1, y), out.row(2, y)};
-        paper_kernel_row(rin, rout, 0, W, y, frame);
-      }
+    for_each_row(out, [&](const RowIn& rin, const RowOut& rout, int W, int y) {
+      paper_kernel_row(rin, rout, 0, W, y, frame);
     });
     return {};
   }
@@ -43,6 +35,16 @@ public:
     if (!map_) return Error::runtime("cpu back end", "render() before load()");
     if (map_->model != ModelKind::physical)
       return Error::runtime("cpu back end", "the map was prepared for the paper model");
+    for_each_row(out, [&](const RowIn& rin, const RowOut& rout, int W, int y) {
+      physical_kernel_row(rin, rout, 0, W, y, frame, constants);
+    });
+    return {};
+  }
+
+private:
+  // The schedule of both kernels: whole rows in blocks over the threads (core/parallel),
+  // each row handed to the kernel as pointers into the prepared planes and the output.
+  template <class Kernel> void for_each_row(LinearRGB& out, const Kernel& kernel) {
     const int W = map_->width(), H = map_->height();
     if (out.width() != W || out.height() != H || out.channels() != 3) out = LinearRGB(W, H, 3);
     const Planes& in = map_->planes;
@@ -50,14 +52,11 @@ public:
       for (int y = y0; y < y1; ++y) {
         RowIn rin{};
         for (int c = 0; c < prepared_channel_count; ++c) rin.p[c] = in.row(c, y);
-        const RowOut rout{out.row(0, y), out.row(1, y), out.row(2, y)};
-        physical_kernel_row(rin, rout, 0, W, y, frame, constants);
+        kernel(rin, RowOut{out.row(0, y), out.row(1, y), out.row(2, y)}, W, y);
       }
     });
-    return {};
   }
 
-private:
   int threads_;
   const PreparedMap* map_ = nullptr;
 };
