@@ -24,6 +24,7 @@ add_library(vitrail_fuzz_lib STATIC
   ${_vt_lib}/params/param_table.cpp
   ${_vt_lib}/params/segment_params.cpp
   ${_vt_lib}/params/sequence_params.cpp
+  ${_vt_lib}/params/room_params.cpp
   ${_vt_lib}/params/config_file.cpp
   ${_vt_lib}/mapsource/read_map.cpp
   ${_vt_lib}/sun/solar_position.cpp)
