@@ -115,30 +115,27 @@ VT_FN SlabGeometry sky_geometry(vec2 pixel_centre, float coverage, float thickne
   return g;
 }
 
-// The spectral sum of one pixel: every band's slab transmittance times the band's weight.
-// (The CPU kernel runs the same sum with the bands outside the pixel loop.)
-VT_FN vec3 band_sum(vec3 weight[VT_BANDS], float lambda[VT_BANDS], vec3 coeffs, float k, vec2 R) {
-  vec3 sum = vec3(0.0f);
-  for (int i = 0; i < VT_BANDS; ++i)
-    sum = sum + weight[i] * band_transmittance(coeffs, lambda[i], k, R);
-  return sum;
-}
-
 // The whole physical model at one pixel (the GL pass evaluates exactly this; the CPU kernel
-// evaluates the same three functions band by band).  coeffs: the glass colour's sigmoid
+// evaluates the same three functions band by band).  The band loops index the constants in
+// place on purpose: a helper taking the weight array as a parameter copies it in GLSL, and
+// llvmpipe then spends seconds more compiling the shader.  coeffs: the glass colour's sigmoid
 // coefficients; coverage A; thickness_ratio d / d_ref.  A spectrum whose colour lies outside
 // the sRGB gamut has a negative component: it is clipped to 0 (no negative radiance).
 VT_FN vec3 physical_pixel(vec2 pixel_centre, vec3 coeffs, float coverage, float thickness_ratio, vec3 N,
                           FrameConstants f, PhysicalConstants pc) {
   SlabGeometry g = physical_geometry(pixel_centre, coverage, thickness_ratio, N, f, pc.diffusion, pc.lobe_n);
-  vec3 sum = band_sum(pc.light_weight, pc.lambda, coeffs, g.k, g.R);
+  vec3 sum = vec3(0.0f);
+  for (int i = 0; i < VT_BANDS; ++i)
+    sum = sum + pc.light_weight[i] * band_transmittance(coeffs, pc.lambda[i], g.k, g.R);
   return f.radiance * (g.scale * max(sum, 0.0f));
 }
 
 VT_FN vec3 physical_sky_pixel(vec2 pixel_centre, vec3 coeffs, float coverage, float thickness_ratio, vec3 N,
                               FrameConstants f, PhysicalConstants pc) {
   SlabGeometry g = sky_geometry(pixel_centre, coverage, thickness_ratio, N, f);
-  vec3 sum = band_sum(pc.sky_weight, pc.lambda, coeffs, g.k, g.R);
+  vec3 sum = vec3(0.0f);
+  for (int i = 0; i < VT_BANDS; ++i)
+    sum = sum + pc.sky_weight[i] * band_transmittance(coeffs, pc.lambda[i], g.k, g.R);
   return f.sky * (g.scale * max(sum, 0.0f));
 }
 
@@ -150,7 +147,10 @@ VT_FN vec3 physical_beam(vec2 pixel_centre, vec3 coeffs, float coverage, float t
   Incidence in_ = incidence(window_point(pixel_centre, f), f);
   float cos1 = max(0.0f, -dot(in_.L, N));
   float k = thickness_ratio / max(refracted_cos(cos1, f.eta), 1e-6f);
-  vec3 sum = band_sum(pc.light_weight, pc.lambda, coeffs, k, fresnel_sp(cos1, f.eta));
+  vec2 R = fresnel_sp(cos1, f.eta);
+  vec3 sum = vec3(0.0f);
+  for (int i = 0; i < VT_BANDS; ++i)
+    sum = sum + pc.light_weight[i] * band_transmittance(coeffs, pc.lambda[i], k, R);
   return f.radiance * (coverage * in_.falloff * step(1e-7f, cos1) * max(sum, 0.0f));
 }
 

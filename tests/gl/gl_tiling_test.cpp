@@ -2,6 +2,7 @@
 // global pixel centres, so a tiled frame is the untiled frame exactly: no seams.
 #include "backend/gl/gl_tiling.hpp"
 #include "gl/gl_test_support.hpp"
+#include "relight/model_frame.hpp"
 #include "support/test_support.hpp"
 
 #include <vector>
@@ -76,6 +77,35 @@ TEST(GlTiling, ForcedSmallTilesGiveTheUntiledFrameExactly) {
   EXPECT_EQ(whole.tile_count(), 1);
   EXPECT_EQ(tiled.tile_count(), 8 * 5);
   EXPECT_TRUE(tiled.resident());
+  EXPECT_TRUE(test::identical(a, b));
+}
+
+// The physical model reads the same planes through the same tiles (PhysicalChannel): small
+// tiles give the untiled frame exactly for it too.
+TEST(GlTiling, PhysicalModelTilesGiveTheUntiledFrameExactly) {
+  VT_GL_OR_SKIP(whole, test::make_test_gl());
+  gl::GlOptions small;
+  small.forced_tile_edge = 15;
+  VT_GL_OR_SKIP(tiled, test::make_test_gl(small));
+  const MapSource map = test::random_map(40, 29, 24);
+  test::RefScene s;
+  s.point_light = true;
+  s.light = {0.1, 0.3, -0.7};
+  s.eye = {-0.1, 0.05, 0.6};
+  s.sky = {0.2, 0.3, 0.5};
+  Params p = test::scene_params(s);
+  p.model.model = "physical";
+  auto pm = prepare_physical_map(map, s.ref_thickness, s.window_width, 2);
+  ASSERT_TRUE(pm.ok()) << pm.error().what();
+  auto mf = make_model_frame(p, FrameGeometry{map.width(), map.height(), pm->window_width_m, pm->window_height_m});
+  ASSERT_TRUE(mf.ok()) << mf.error().what();
+  LinearRGB a, b;
+  ASSERT_TRUE(whole.load(*pm).ok());
+  ASSERT_TRUE(tiled.load(*pm).ok());
+  ASSERT_TRUE(render_model(whole, *mf, a).ok());
+  ASSERT_TRUE(render_model(tiled, *mf, b).ok());
+  EXPECT_EQ(tiled.tile_count(), 3 * 2);
+  EXPECT_GT(test::lit_fraction(a), 0.5);
   EXPECT_TRUE(test::identical(a, b));
 }
 
