@@ -52,7 +52,8 @@ void add_room_params(std::vector<ParamDef>& t) {
        unbounded_hi, nullptr, reflectance, +[](Params& p) -> Vec3& { return p.room.wall_albedo; }});
   add({"scene-eye", ParamType::vec3, cmd_lighting, "Room", nullptr,
        "camera position of --scene in metres (window centre at the origin, z into the room); "
-       "default 1.6 m above the floor, 0.8 of the room's depth back, a little to the side",
+       "default --eye if given, else 1.6 m above the floor, 0.8 of the room's depth back, a "
+       "little to the side",
        unbounded_lo, unbounded_hi, nullptr, inside_room,
        +[](Params& p) -> std::optional<Vec3>& { return p.room.scene_eye; }});
   add({"scene-target", ParamType::vec3, cmd_lighting, "Room", nullptr,

@@ -25,6 +25,14 @@ PoolLight pool_light(const FrameConstants& f) {
 
 Json vec_json(const Vec3& v) { return Json::vec3(v.x, v.y, v.z); }
 
+// The scene is seen from --scene-eye, else from --eye (the viewer the window is lit for),
+// else from the room's default camera.
+RoomParams scene_room_params(const Params& params) {
+  RoomParams r = params.room;
+  if (!r.scene_eye && params.view.eye) r.scene_eye = params.view.eye;
+  return r;
+}
+
 } // namespace
 
 bool wants_room(const Params& params) { return !params.room.floor.empty() || !params.room.scene.empty(); }
@@ -35,8 +43,12 @@ Status check_room_outputs(const Params& params, const std::string& floor_path, c
   auto room = resolve_room(params.room, window_w_m, window_h_m);
   if (!room) return room.error();
   if (!params.room.scene.empty()) {
-    auto camera = resolve_scene_camera(params.room, *room);
-    if (!camera) return camera.error();
+    auto camera = resolve_scene_camera(scene_room_params(params), *room);
+    if (!camera) {
+      Error e = camera.error();
+      if (!params.room.scene_eye && params.view.eye && e.subject == "--scene-eye") e.subject = "--eye";
+      return e;
+    }
   }
   return check_room_paths(params, floor_path, scene_path);
 }
@@ -85,7 +97,7 @@ Result<RoomImages> render_room(const Params& params, const PreparedMap& map, con
   }
 
   if (!params.room.scene.empty()) {
-    auto camera = resolve_scene_camera(params.room, *room);
+    auto camera = resolve_scene_camera(scene_room_params(params), *room);
     if (!camera) return camera.error();
     // The window as the camera sees it: the same frame with the camera as the eye.
     ModelFrame seen = mf;

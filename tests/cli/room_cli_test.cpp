@@ -54,6 +54,21 @@ TEST(RoomCli, ErrorsNameTheOptionOrFileAndWriteNothing) {
   EXPECT_TRUE(dir.entries().empty());
 }
 
+// Without --scene-eye the scene is seen from --eye, the viewer the window is lit for.
+TEST(RoomCli, TheSceneIsSeenFromTheEye) {
+  test::TempDir dir;
+  const auto r = run_vitrail({"relight", rose, "-o", dir.file("w.png"), "--scene", dir.file("s.png"), "--eye",
+                              "0.5,-0.2,3", "--backend", "cpu", "--json", "--scene-width", "64", "--scene-height",
+                              "48"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("\"eye\":[0.5,-0.2,3]"), std::string::npos) << r.out;
+  const auto bad = run_vitrail({"relight", rose, "-o", dir.file("w2.png"), "--scene", dir.file("s2.png"), "--eye",
+                                "0,0,50"});
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("--eye"), std::string::npos) << bad.err;
+  EXPECT_FALSE(test::file_exists(dir.file("w2.png")));
+}
+
 TEST(RoomCli, BatchesExpandTheSideOutputs) {
   test::TempDir dir;
   const auto r = run_vitrail({"relight", rose, rose, "-o", dir.file("w{index}.png"), "--floor", dir.file("f{index}.png"),
