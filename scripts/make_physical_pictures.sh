@@ -49,7 +49,7 @@ echo docs/images/glass_character.png
 # degrees) 1.6 m above the floor, 14:00 to 19:00 every hour, the sun's spectrum per frame.
 "$vitrail" sequence "$rose" -o "$work/w_%02d.png" --scene "$work/s_%02d.png" --lat 48.85 --lon 2.35 \
   --date 2026-06-21 --from 14:00 --to 19:00 --every 60m --utc-offset +02:00 --facing 225 --model physical \
-  --window-width 1.6 --sill-height 1.6 --room 5,8,4 --sky 0.25,0.35,0.55 --tonemap aces --exposure 3.5 \
+  --window-width 1.6 --sill-height 1.6 --room 5,8,4 --sky 0.25,0.35,0.55 --tonemap aces --exposure 3 \
   --scene-width 640 --scene-height 420 --backend cpu --quiet
 oiiotool "$work"/s_0[0-5].png --mosaic 3x2 --resize 960x0 -d uint8 -o docs/images/day_light_pools.png
 echo docs/images/day_light_pools.png

@@ -68,14 +68,15 @@ VT_FN float band_transmittance(vec3 coeffs, float lambda, float k, vec2 R) {
 }
 
 // The diffusing surface: a fraction `diffusion` of the transmitted light leaves as a
-// Lambertian, the rest in a lobe (n + 1) / 2 cos^n around the straight-through direction -L.
+// Lambertian, the rest in a lobe (n + 2) / 2 cos^n around the straight-through direction -L.
 // Radiances are in the paper's unit, where E is what a white diffuser facing the light shows
-// (pi times the normalised lobes 1/pi and (n + 1) / (2 pi) cos^n, whose cosine-weighted
-// integrals over the room-side hemisphere are at most 1): the glass never sends out more
-// than it lets through (tests/spectral integrates it over the hemisphere).  Replaces the
-// paper's unnormalised sum cos t1 + cos^n.
+// (pi times the normalised lobes 1/pi and (n + 2) / (2 pi) cos^n, whose cosine-weighted
+// integrals over the room-side hemisphere are exactly 1 when the light arrives along the
+// normal and less when it is tilted): the glass sends out what it lets through, never more
+// (tests/spectral integrates it over the hemisphere).  Replaces the paper's unnormalised sum
+// cos t1 + cos^n.
 VT_FN float transmission_lobe(vec3 V, vec3 L, float diffusion, float n) {
-  return diffusion + (1.0f - diffusion) * (0.5f * (n + 1.0f)) * highlight(V, L, n);
+  return diffusion + (1.0f - diffusion) * (0.5f * (n + 2.0f)) * highlight(V, L, n);
 }
 
 // What a pixel needs besides its spectrum, for light arriving along L and leaving along V:

@@ -112,6 +112,7 @@ Result<Json> relight(const MapSource& map, MapSource* owned, const std::string& 
   FrameGeometry geom{map.width(), map.height(), settings.window_width_m,
                      settings.window_width_m * map.height() / map.width()};
   VT_TRY(check_room_outputs(params, params.room.floor, params.room.scene, geom.width_m, geom.height_m));
+  VT_TRY(check_room_paths(params, params.room.floor, params.room.scene, out_path));
   auto model_frame = make_model_frame(params, geom);
   if (!model_frame) return model_frame.error();
   const FrameConstants* frame = &model_frame->frame;
@@ -160,11 +161,13 @@ Result<Json> relight(const MapSource& map, MapSource* owned, const std::string& 
                                                                       {&params.room.scene, &room->scene}};
     for (const auto& [path, img] : extra) {
       if (path->empty()) continue;
-      auto wo = output_options(params, *path);
-      if (!wo) return wo.error();
-      wo->metadata = output_metadata(command, backend.name(), params, command_bit, meta_frame, input_name);
-      wo->defer_commit = &pending;
-      VT_TRY(write_output(*img, *path, *wo));
+      auto format = room_output_format(params, *path);
+      if (!format) return format.error();
+      WriteOptions wo = *wopt;
+      wo.format = *format;
+      wo.metadata = output_metadata(command, backend.name(), params, command_bit, meta_frame, input_name);
+      wo.defer_commit = &pending;
+      VT_TRY(write_output(*img, *path, wo));
     }
   }
 
@@ -226,7 +229,7 @@ Result<Json> relight_file(const std::string& map_path, const std::string& out_pa
   // Fail on the output before spending time on the input.
   auto wopt = output_options(params, out_path);
   if (!wopt) return wopt.error();
-  VT_TRY(check_room_paths(params, params.room.floor, params.room.scene));
+  VT_TRY(check_room_paths(params, params.room.floor, params.room.scene, out_path));
   const auto t0 = Clock::now();
   auto map = read_map_source(map_path, map_read_options(params));
   if (!map) return map.error();

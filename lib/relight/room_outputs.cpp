@@ -53,15 +53,23 @@ Status check_room_outputs(const Params& params, const std::string& floor_path, c
   return check_room_paths(params, floor_path, scene_path);
 }
 
-Status check_room_paths(const Params& params, const std::string& floor_path, const std::string& scene_path) {
+Result<OutputFormat> room_output_format(const Params& params, const std::string& path) {
+  return resolve_output_format(path, "", params.output.bit_depth);
+}
+
+Status check_room_paths(const Params& params, const std::string& floor_path, const std::string& scene_path,
+                        const std::string& main_path) {
   const std::pair<const char*, const std::string*> outs[] = {{"--floor", &floor_path}, {"--scene", &scene_path}};
   for (const auto& [option, path] : outs) {
     if (path->empty()) continue;
     if (*path == "-") return Error::usage(option, "cannot write to standard output (only -o can)");
-    auto f = resolve_output_format(*path, params.output.format, params.output.bit_depth);
+    if (*path == main_path) return Error::usage(option, "names the same file as -o ('" + *path + "')");
+    auto f = room_output_format(params, *path);
     if (!f) return Error::usage(option, f.error().message);
     VT_TRY(check_destination(*path));
   }
+  if (!floor_path.empty() && floor_path == scene_path)
+    return Error::usage("--scene", "names the same file as --floor ('" + scene_path + "')");
   return {};
 }
 
@@ -110,9 +118,9 @@ Result<RoomImages> render_room(const Params& params, const PreparedMap& map, con
     SceneMaterials materials;
     materials.floor_albedo = params.room.floor_albedo;
     materials.wall_albedo = params.room.wall_albedo;
-    // The sky behind the window also lights the room: its radiance times pi (a uniform sky
-    // over the hemisphere) times the window's area and its mean transmittance at normal
-    // incidence (the beam of a unit light straight through).
+    // The sky behind the window also lights the room: a uniform sky of radiance S (in the
+    // model's unit, pi times a true radiance) sends S times the window's area through it,
+    // times the window's mean transmittance at normal incidence (a unit beam straight through).
     const glsl::vec3 sky = mf.frame.sky;
     if (sky.x > 0 || sky.y > 0 || sky.z > 0) {
       ModelFrame unit = mf;
@@ -125,7 +133,7 @@ Result<RoomImages> render_room(const Params& params, const PreparedMap& map, con
         for (std::size_t i = 0; i < t.pixels(); ++i) mean[c] += t.plane(c)[i];
         mean[c] /= static_cast<double>(std::max<std::size_t>(1, t.pixels()));
       }
-      const double k = 3.14159265358979323846 * room->window_area();
+      const double k = room->window_area();
       materials.sky_flux = {sky.x * k * mean[0], sky.y * k * mean[1], sky.z * k * mean[2]};
     }
     AmbientEstimate ambient;

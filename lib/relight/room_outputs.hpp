@@ -7,6 +7,7 @@
 #include "core/atomic_file.hpp"
 #include "core/json.hpp"
 #include "core/result.hpp"
+#include "output/output_format.hpp"
 #include "params/params.hpp"
 #include "relight/model_frame.hpp"
 #include "relight/prepared_map.hpp"
@@ -17,9 +18,13 @@ namespace vitrail {
 
 bool wants_room(const Params& params);
 
-// Before any work: the paths can be written, in a format that is known.  Errors name the
-// option or the file.
-Status check_room_paths(const Params& params, const std::string& floor_path, const std::string& scene_path);
+// Before any work: the paths can be written, in a format that is known, and no two outputs
+// (the window's -o included, when given) are the same file.  Errors name the option or the
+// file.  The pool and the scene take their format from their own extension (--format is
+// -o's) and the other output options (--bit-depth, --exposure, --tonemap) from the window's.
+Status check_room_paths(const Params& params, const std::string& floor_path, const std::string& scene_path,
+                        const std::string& main_path = "");
+Result<OutputFormat> room_output_format(const Params& params, const std::string& path);
 // Once the window's size is known: the room and the camera resolve too.
 Status check_room_outputs(const Params& params, const std::string& floor_path, const std::string& scene_path,
                           double window_w_m, double window_h_m);

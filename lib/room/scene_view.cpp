@@ -229,7 +229,9 @@ LinearRGB render_scene(const LinearRGB& window_radiance, const LinearRGB& beam,
   double win_density = 0;
   if (!window_radiance.empty())
     win_density = std::max(window_radiance.width() / w, window_radiance.height() / h);
-  const Vec3 frame_rad = rm::scale(rm::mul(m.frame_albedo, amb.irradiance), 1 / pi);
+  // Radiances in the model's unit, where a white diffuser facing the light shows E (the
+  // window is rendered in it): a Lambertian of albedo a under irradiance e shows a * e.
+  const Vec3 frame_rad = rm::mul(m.frame_albedo, amb.irradiance);
 
   auto radiance = [&](const Vec3& d) -> Vec3 {
     const Hit hit = hit_box(room, camera.eye, d);
@@ -241,7 +243,7 @@ LinearRGB render_scene(const LinearRGB& window_radiance, const LinearRGB& beam,
     }
     const Vec3 albedo = hit.face == face_floor ? m.floor_albedo : m.wall_albedo;
     const Vec3 e = rm::add(direct.irradiance(hit.p, hit.n), amb.irradiance);
-    return rm::scale(rm::mul(albedo, e), 1 / pi);
+    return rm::mul(albedo, e);
   };
   // Where the centre ray meets the plane z = 0 (for the footprint on the window).
   auto on_window_plane = [&](double px, double py, Vec3* p) {

@@ -2,7 +2,7 @@
 // from a pinhole camera inside the room box.  A ray through the window rectangle sees the
 // lit window (the caller's window radiance, rendered by the model with the camera as the
 // eye); a thin dark frame surrounds it; every other surface is Lambertian and shows
-// albedo / pi * (the beam's direct irradiance, the very function the floor pool uses, so
+// albedo * (the beam's direct irradiance, the very function the floor pool uses, so
 // light that lands on a side or the far wall shows there too, + the ambient estimate).
 #pragma once
 

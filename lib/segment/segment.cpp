@@ -272,7 +272,7 @@ Result<Json> render_file(const std::string& photo_path, const std::string& out_p
                          const Params& params, const Log& log) {
   auto wopt = output_options(params, out_path);
   if (!wopt) return wopt.error();
-  VT_TRY(check_room_paths(params, params.room.floor, params.room.scene));
+  VT_TRY(check_room_paths(params, params.room.floor, params.room.scene, out_path));
   VT_TRY(check_optional_destination(params.segment.save_map));
   VT_TRY(check_optional_destination(params.segment.preview));
   auto r = segment_photo_file(photo_path, params, log, params.run.json);

@@ -31,6 +31,7 @@ double ms_since(Clock::time_point t0) { return std::chrono::duration<double, std
 // A frame's other outputs (--floor, --scene), written and committed with it.
 struct ExtraImage {
   std::string path;
+  OutputFormat format; // from the path's own extension (room_output_format)
   LinearRGB image;
 };
 
@@ -109,9 +110,7 @@ private:
       Status s;
       for (const ExtraImage& e : job.extras) {
         WriteOptions eo = o;
-        auto format = resolve_output_format(e.path, "", "auto");
-        if (!format) { s = format.error(); break; }
-        eo.format = *format;
+        eo.format = e.format;
         eo.defer_commit = &pending;
         s = write_output(e.image, e.path, eo);
         if (!s.ok()) break;
@@ -160,7 +159,7 @@ Status check_sequence(const Params& params, const std::string& out_pattern) {
     if (Status t = check_frame_template(*pattern); !t.ok()) return Error::usage(option, t.error().message);
   }
   auto first = [](const std::string& pattern) { return pattern.empty() ? pattern : expand_frame_template(pattern, 0); };
-  VT_TRY(check_room_paths(params, first(params.room.floor), first(params.room.scene)));
+  VT_TRY(check_room_paths(params, first(params.room.floor), first(params.room.scene), first(out_pattern)));
   if (params.model.model == "physical" && params.sequence.sun_color == "off" && params.light.spectrum == "sun")
     return Error::usage("--light-spectrum", "sun follows the sun's elevation, which --sun-color off turns off; "
                                             "choose a fixed spectrum");
@@ -194,6 +193,10 @@ Result<Json> run_sequence(const MapSource& map, const std::string& input_name, c
   const PreparedMap& prepared = *prepared_or;
   const bool physical = prepared.model == ModelKind::physical;
   const bool sun_spectrum = physical && params.sequence.sun_color != "off";
+  if (sun_spectrum && !params.light.spectrum.empty() && params.light.spectrum != "d65" &&
+      params.light.spectrum != "sun")
+    log.warn("--light-spectrum " + params.light.spectrum +
+             " is not used: a sequence is lit by the sun's spectrum (--sun-color off keeps a fixed one)");
   auto choice = select_backend(params.run.backend, threads, log);
   if (!choice) return choice.error();
   Backend& backend = *choice->backend;
@@ -288,10 +291,19 @@ Result<Json> run_sequence(const MapSource& map, const std::string& input_name, c
         failure = room.error();
         break;
       }
-      if (!params.room.floor.empty())
-        job.extras.push_back({expand_frame_template(params.room.floor, f->index), std::move(room->floor)});
-      if (!params.room.scene.empty())
-        job.extras.push_back({expand_frame_template(params.room.scene, f->index), std::move(room->scene)});
+      const std::pair<const std::string*, LinearRGB*> extra[] = {{&params.room.floor, &room->floor},
+                                                                  {&params.room.scene, &room->scene}};
+      for (const auto& [pattern, img] : extra) {
+        if (pattern->empty()) continue;
+        const std::string path = expand_frame_template(*pattern, f->index);
+        auto format = room_output_format(params, path); // checked before the first frame
+        if (!format) {
+          failure = format.error();
+          break;
+        }
+        job.extras.push_back({path, *format, std::move(*img)});
+      }
+      if (failure) break;
     }
     render_ms += ms_since(t0);
     Json info = frame_json(*frame);

@@ -180,8 +180,9 @@ TEST(SceneView, TheFloorUnderThePoolIsBrighterAndShowsTheBeam) {
   EXPECT_GT(in_pool.x, 20 * nearer.x);
   EXPECT_GT(in_pool.x, in_pool.z) << "the pool has the beam's colour";
   const double E = std::sin(30 * kPi / 180) * 0.9;
-  EXPECT_NEAR(in_pool.x, m.floor_albedo.x / kPi * (E + amb.irradiance.x), 0.02 * in_pool.x);
-  EXPECT_NEAR(beside.x, m.floor_albedo.x / kPi * amb.irradiance.x, 1e-6);
+  // The model's unit: a white diffuser facing the light shows E, so the floor shows a * E.
+  EXPECT_NEAR(in_pool.x, m.floor_albedo.x * (E + amb.irradiance.x), 0.02 * in_pool.x);
+  EXPECT_NEAR(beside.x, m.floor_albedo.x * amb.irradiance.x, 1e-6);
   // The window itself is what the caller rendered.
   const Vec3 w = pixel_at(img, cam, {0.1, 0.1, 0});
   EXPECT_FLOAT_EQ(static_cast<float>(w.y), 2.0f);

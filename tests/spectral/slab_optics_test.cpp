@@ -89,9 +89,10 @@ TEST(SlabOptics, NoEnergyIsCreatedAtAnyAngle) {
       }
 }
 
-// The diffusing surface's lobe, integrated over the room-side hemisphere with the cosine,
-// never exceeds pi (the unit in which a white diffuser shows E): the glass sends out at most
-// what it lets through, whatever the light's direction, the diffusion and the exponent.
+// The diffusing surface's lobe, integrated over the room-side hemisphere with the cosine, is
+// pi (the unit in which a white diffuser shows E) for light along the normal and never more:
+// the glass sends out what it lets through, whatever the light's direction, the diffusion
+// and the exponent.
 TEST(SlabOptics, TransmissionLobeIsEnergyConserving) {
   const int n_theta = 400, n_phi = 400;
   for (double n : {1.0, 20.0, 200.0})
@@ -111,9 +112,10 @@ TEST(SlabOptics, TransmissionLobeIsEnergyConserving) {
           }
         }
         EXPECT_LE(sum / pi, 1.0 + 2e-3) << "n " << n << ", diffusion " << diffusion << ", light " << light_deg;
-        // Light arriving along the normal with a pure Lambertian: exactly all of it.
-        if (diffusion == 1.0 && light_deg == 0.0) {
-          EXPECT_NEAR(sum / pi, 1.0, 2e-3);
+        // Light arriving along the normal: exactly all of it, whatever the lobe (n = 200 is
+        // too narrow for this grid to integrate to 2e-3).
+        if (light_deg == 0.0 && (n < 100 || diffusion == 1.0)) {
+          EXPECT_NEAR(sum / pi, 1.0, 2e-3) << "n " << n << ", diffusion " << diffusion;
         }
       }
 }
