@@ -12,6 +12,7 @@ add_library(vitrail_lib STATIC
   params/room_params.cpp
   params/config_file.cpp
   mapsource/read_map.cpp
+  mapsource/exr_header_guard.cpp
   mapsource/write_map.cpp
   relight/prepare.cpp
   relight/frame.cpp

@@ -27,6 +27,7 @@ add_library(vitrail_fuzz_lib STATIC
   ${_vt_lib}/params/room_params.cpp
   ${_vt_lib}/params/config_file.cpp
   ${_vt_lib}/mapsource/read_map.cpp
+  ${_vt_lib}/mapsource/exr_header_guard.cpp
   ${_vt_lib}/sun/solar_position.cpp)
 target_include_directories(vitrail_fuzz_lib PUBLIC ${_vt_lib} ${PROJECT_BINARY_DIR}/lib/generated)
 target_compile_options(vitrail_fuzz_lib PRIVATE -fsanitize=fuzzer-no-link ${_vt_fuzz_sanitize})

@@ -3,12 +3,14 @@
 #include "core/parallel.hpp"
 #include "core/quiet_stderr.hpp"
 #include "core/srgb.hpp"
+#include "mapsource/exr_header_guard.hpp"
 
 #include <OpenImageIO/half.h>
 #include <OpenImageIO/imageio.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <sys/stat.h>
@@ -117,6 +119,16 @@ Result<DecodedFile> decode_file(const std::string& path, const MapReadOptions& o
   if (::stat(path.c_str(), &st) != 0) return Error::input(path, "no such file");
   if (S_ISDIR(st.st_mode)) return Error::input(path, "is a folder, not an image");
   if (st.st_size == 0) return Error::input(path, "is empty (0 bytes)");
+
+  {
+    // OpenEXR believes its headers' sizes: look at them first (mapsource/exr_header_guard).
+    std::string head(static_cast<std::size_t>(std::min<long long>(st.st_size, 1 << 20)), '\0');
+    if (std::FILE* f = std::fopen(path.c_str(), "rb")) {
+      head.resize(std::fread(head.data(), 1, head.size(), f));
+      std::fclose(f);
+      VT_TRY(check_exr_header(head, static_cast<std::uint64_t>(st.st_size), path, options.max_pixels));
+    }
+  }
 
   // Keep alpha as stored: coverage is not premultiplied colour (see shared/notes.md).
   OIIO::ImageSpec config;

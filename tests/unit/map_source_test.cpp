@@ -2,6 +2,7 @@
 // name, painted maps (sRGB 8/16-bit, linear float, alpha as coverage, not premultiplied),
 // header attributes, --lead-threshold, and every malformed input refused with its reason.
 #include "core/srgb.hpp"
+#include "mapsource/exr_header_guard.hpp"
 #include "mapsource/map_source.hpp"
 #include "support/test_support.hpp"
 
@@ -199,6 +200,45 @@ TEST(MapSource, MaxPixelsIsCheckedBeforeDecoding) {
   auto m = read_map_source(test::data_path("rose_window.exr"), o);
   ASSERT_FALSE(m.ok());
   EXPECT_NE(m.error().message.find("more than --max-pixels"), std::string::npos) << m.error().what();
+}
+
+} // namespace
+} // namespace vitrail
+
+// ---- the OpenEXR header guard (mapsource/exr_header_guard) -----------------------------------
+namespace vitrail {
+namespace {
+
+std::string le32(std::uint32_t v) {
+  std::string s(4, '\0');
+  for (int k = 0; k < 4; ++k) s[static_cast<std::size_t>(k)] = static_cast<char>((v >> (8 * k)) & 0xff);
+  return s;
+}
+std::string attribute(const std::string& name, const std::string& type, const std::string& value,
+                      std::int64_t claimed = -1) {
+  return name + '\0' + type + '\0' + le32(static_cast<std::uint32_t>(claimed < 0 ? value.size() : claimed)) + value;
+}
+std::string box2i(int x0, int y0, int x1, int y1) {
+  return le32(static_cast<std::uint32_t>(x0)) + le32(static_cast<std::uint32_t>(y0)) +
+         le32(static_cast<std::uint32_t>(x1)) + le32(static_cast<std::uint32_t>(y1));
+}
+const std::string exr_magic = le32(20000630u) + le32(2u);
+
+TEST(ExrHeaderGuard, AttributesClaimingMoreThanTheFileAreRejectedBeforeOpenExrSeesThem) {
+  const std::string ok = exr_magic + attribute("dataWindow", "box2i", box2i(0, 0, 63, 31)) + '\0';
+  EXPECT_TRUE(check_exr_header(ok, ok.size() + 1000, "a.exr", 1 << 20).ok());
+  const std::string lying = exr_magic + attribute("channels", "chlist", "R", 1644167187) + '\0';
+  const Status s = check_exr_header(lying, lying.size(), "b.exr", 1 << 20);
+  ASSERT_FALSE(s.ok());
+  EXPECT_EQ(s.error().subject, "b.exr");
+  EXPECT_NE(s.error().message.find("'channels' claims 1644167187 bytes"), std::string::npos) << s.error().message;
+  const std::string huge = exr_magic + attribute("dataWindow", "box2i", box2i(0, 0, 99999, 99999)) + '\0';
+  const Status h = check_exr_header(huge, huge.size(), "c.exr", 1 << 20);
+  ASSERT_FALSE(h.ok());
+  EXPECT_NE(h.error().message.find("100000x100000"), std::string::npos) << h.error().message;
+  // Not OpenEXR, or a header longer than what was read: left to the decoders.
+  EXPECT_TRUE(check_exr_header("\x89PNG\r\n\x1a\n", 100, "d.png", 1 << 20).ok());
+  EXPECT_TRUE(check_exr_header(exr_magic + "dataWin", 1 << 20, "e.exr", 1 << 20).ok());
 }
 
 } // namespace
