@@ -24,7 +24,15 @@ Status check_exr_header(const std::string& head, std::uint64_t file_size, const 
   if (head.size() < 8 || u32(head, 0) != 20000630u) return {}; // not OpenEXR: its magic number
   const std::uint32_t flags = u32(head, 4);
   const bool multipart = (flags & 0x1000u) != 0;
-  auto damaged = [&](const std::string& why) { return Error::input(path, "is a damaged OpenEXR file: " + why); };
+  // "cannot read: ", as for every file the decoders refuse.
+  auto damaged = [&](const std::string& why) { return Error::input(path, "cannot read: a damaged OpenEXR header: " + why); };
+  // An attribute's name as text, only when it is one (a damaged header's bytes are not).
+  auto shown = [](const std::string& name) {
+    if (name.empty() || name.size() > 31) return std::string("an attribute");
+    for (char c : name)
+      if (c < 0x21 || c > 0x7e) return std::string("an attribute");
+    return "attribute '" + name + "'";
+  };
   std::size_t at = 8;
   for (int part = 0;; ++part) {
     if (at >= head.size()) return {}; // longer than what was read: OpenEXR's to judge
@@ -44,7 +52,7 @@ Status check_exr_header(const std::string& head, std::uint64_t file_size, const 
       const std::int32_t size = i32(head, type_end + 1);
       const std::uint64_t value_at = type_end + 5;
       if (size < 0 || value_at + static_cast<std::uint64_t>(size) > file_size)
-        return damaged("attribute '" + name + "' claims " + std::to_string(size) + " bytes, more than the file's " +
+        return damaged(shown(name) + " claims " + std::to_string(size) + " bytes, more than the file's " +
                        std::to_string(file_size));
       if (name == "dataWindow" && type == "box2i" && size == 16 && value_at + 16 <= head.size()) {
         const std::int64_t x0 = i32(head, value_at), y0 = i32(head, value_at + 4);
