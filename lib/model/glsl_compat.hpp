@@ -16,8 +16,18 @@
 
 namespace vitrail::glsl {
 
-// In the .glsl files, VT_FN marks a function: 'inline' in C++, nothing in GLSL.
-#define VT_FN inline
+// Every function here and every VT_FN function of the model is forced inline.  'inline' alone
+// is only a hint: once paper_model.glsl grew a helper (incidence()), GCC stopped inlining
+// paper_pixel() and the `omp simd` loops of lib/backend/cpu made one scalar out-of-line call
+// per pixel, 25-30x slower, with no warning (issue 16).  The guard that fails when that
+// happens again is tests/bench/kernel_speed_test (ctest label `speed`).
+#if defined(__GNUC__) || defined(__clang__)
+#define VT_INLINE inline __attribute__((always_inline))
+#else
+#define VT_INLINE inline
+#endif
+// In the .glsl files, VT_FN marks a function: forced inline in C++, nothing in GLSL.
+#define VT_FN VT_INLINE
 
 struct vec2 {
   float x, y;
@@ -34,37 +44,37 @@ struct vec3 {
 };
 
 // ---- vec3 arithmetic -------------------------------------------------------------------
-inline vec3 operator+(vec3 a, vec3 b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
-inline vec3 operator-(vec3 a, vec3 b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
-inline vec3 operator*(vec3 a, vec3 b) { return {a.x * b.x, a.y * b.y, a.z * b.z}; }
-inline vec3 operator/(vec3 a, vec3 b) { return {a.x / b.x, a.y / b.y, a.z / b.z}; }
-inline vec3 operator*(vec3 a, float s) { return {a.x * s, a.y * s, a.z * s}; }
-inline vec3 operator*(float s, vec3 a) { return {a.x * s, a.y * s, a.z * s}; }
-inline vec3 operator/(vec3 a, float s) { return {a.x / s, a.y / s, a.z / s}; }
-inline vec3 operator-(vec3 a) { return {-a.x, -a.y, -a.z}; }
-inline vec2 operator+(vec2 a, vec2 b) { return {a.x + b.x, a.y + b.y}; }
-inline vec2 operator-(vec2 a, vec2 b) { return {a.x - b.x, a.y - b.y}; }
-inline vec2 operator*(vec2 a, vec2 b) { return {a.x * b.x, a.y * b.y}; }
-inline vec2 operator/(vec2 a, vec2 b) { return {a.x / b.x, a.y / b.y}; }
-inline vec2 operator*(vec2 a, float s) { return {a.x * s, a.y * s}; }
+VT_INLINE vec3 operator+(vec3 a, vec3 b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
+VT_INLINE vec3 operator-(vec3 a, vec3 b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+VT_INLINE vec3 operator*(vec3 a, vec3 b) { return {a.x * b.x, a.y * b.y, a.z * b.z}; }
+VT_INLINE vec3 operator/(vec3 a, vec3 b) { return {a.x / b.x, a.y / b.y, a.z / b.z}; }
+VT_INLINE vec3 operator*(vec3 a, float s) { return {a.x * s, a.y * s, a.z * s}; }
+VT_INLINE vec3 operator*(float s, vec3 a) { return {a.x * s, a.y * s, a.z * s}; }
+VT_INLINE vec3 operator/(vec3 a, float s) { return {a.x / s, a.y / s, a.z / s}; }
+VT_INLINE vec3 operator-(vec3 a) { return {-a.x, -a.y, -a.z}; }
+VT_INLINE vec2 operator+(vec2 a, vec2 b) { return {a.x + b.x, a.y + b.y}; }
+VT_INLINE vec2 operator-(vec2 a, vec2 b) { return {a.x - b.x, a.y - b.y}; }
+VT_INLINE vec2 operator*(vec2 a, vec2 b) { return {a.x * b.x, a.y * b.y}; }
+VT_INLINE vec2 operator/(vec2 a, vec2 b) { return {a.x / b.x, a.y / b.y}; }
+VT_INLINE vec2 operator*(vec2 a, float s) { return {a.x * s, a.y * s}; }
 
 // ---- scalar built-ins ------------------------------------------------------------------
-inline float max(float a, float b) { return a > b ? a : b; }
-inline float min(float a, float b) { return a < b ? a : b; }
-inline float clamp(float x, float lo, float hi) { return min(max(x, lo), hi); }
-inline float mix(float a, float b, float t) { return a + (b - a) * t; }
-inline float sqrt(float x) { return std::sqrt(x); }
-inline float inversesqrt(float x) { return 1.0f / std::sqrt(x); }
-inline float abs(float x) { return std::fabs(x); }
-inline float floor(float x) { return std::floor(x); }
-inline float step(float edge, float x) { return x < edge ? 0.0f : 1.0f; }
+VT_INLINE float max(float a, float b) { return a > b ? a : b; }
+VT_INLINE float min(float a, float b) { return a < b ? a : b; }
+VT_INLINE float clamp(float x, float lo, float hi) { return min(max(x, lo), hi); }
+VT_INLINE float mix(float a, float b, float t) { return a + (b - a) * t; }
+VT_INLINE float sqrt(float x) { return std::sqrt(x); }
+VT_INLINE float inversesqrt(float x) { return 1.0f / std::sqrt(x); }
+VT_INLINE float abs(float x) { return std::fabs(x); }
+VT_INLINE float floor(float x) { return std::floor(x); }
+VT_INLINE float step(float edge, float x) { return x < edge ? 0.0f : 1.0f; }
 
-inline float bits_to_float(std::int32_t i) {
+VT_INLINE float bits_to_float(std::int32_t i) {
   float f;
   std::memcpy(&f, &i, sizeof f);
   return f;
 }
-inline std::int32_t float_to_bits(float f) {
+VT_INLINE std::int32_t float_to_bits(float f) {
   std::int32_t i;
   std::memcpy(&i, &f, sizeof i);
   return i;
@@ -73,7 +83,7 @@ inline std::int32_t float_to_bits(float f) {
 // 2^x: 2^n from the exponent bits (n = x rounded) times the degree-7 Taylor polynomial of
 // 2^f for f in [-1/2, 1/2] (truncation error < 6e-9 relative).  Below -126 the result is
 // 0, the limit that the model needs (very dark glass, highlight falloff).
-inline float exp2(float x) {
+VT_INLINE float exp2(float x) {
   const float xc = clamp(x, -126.0f, 127.0f);
   const float n = std::floor(xc + 0.5f);
   const float f = xc - n;
@@ -91,7 +101,7 @@ inline float exp2(float x) {
 
 // log2(x) for normal x > 0: exponent bits plus a polynomial in s = (m-1)/(m+1) for the
 // mantissa m in [sqrt(1/2), sqrt(2)) (absolute error < 3e-7).  Callers keep x positive.
-inline float log2(float x) {
+VT_INLINE float log2(float x) {
   std::int32_t i = float_to_bits(x);
   // Shift the mantissa range to [0.7071, 1.4142) so the series converges fast.
   const std::int32_t off = float_to_bits(0.70710678f);
@@ -112,20 +122,20 @@ inline float log2(float x) {
 
 // GLSL's pow is undefined for x < 0 and for x = 0 with y <= 0; the model only calls it on
 // positive arguments.
-inline float pow(float x, float y) { return exp2(y * log2(x)); }
+VT_INLINE float pow(float x, float y) { return exp2(y * log2(x)); }
 
 // ---- vec3 built-ins --------------------------------------------------------------------
-inline float dot(vec3 a, vec3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
-inline float length(vec3 a) { return sqrt(dot(a, a)); }
-inline vec3 normalize(vec3 a) { return a * inversesqrt(dot(a, a)); }
-inline vec3 max(vec3 a, float b) { return {max(a.x, b), max(a.y, b), max(a.z, b)}; }
-inline vec3 min(vec3 a, float b) { return {min(a.x, b), min(a.y, b), min(a.z, b)}; }
-inline vec3 exp2(vec3 a) { return {exp2(a.x), exp2(a.y), exp2(a.z)}; }
-inline vec3 log2(vec3 a) { return {log2(a.x), log2(a.y), log2(a.z)}; }
-inline vec3 clamp(vec3 a, float lo, float hi) {
+VT_INLINE float dot(vec3 a, vec3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+VT_INLINE float length(vec3 a) { return sqrt(dot(a, a)); }
+VT_INLINE vec3 normalize(vec3 a) { return a * inversesqrt(dot(a, a)); }
+VT_INLINE vec3 max(vec3 a, float b) { return {max(a.x, b), max(a.y, b), max(a.z, b)}; }
+VT_INLINE vec3 min(vec3 a, float b) { return {min(a.x, b), min(a.y, b), min(a.z, b)}; }
+VT_INLINE vec3 exp2(vec3 a) { return {exp2(a.x), exp2(a.y), exp2(a.z)}; }
+VT_INLINE vec3 log2(vec3 a) { return {log2(a.x), log2(a.y), log2(a.z)}; }
+VT_INLINE vec3 clamp(vec3 a, float lo, float hi) {
   return {clamp(a.x, lo, hi), clamp(a.y, lo, hi), clamp(a.z, lo, hi)};
 }
-inline vec3 mix(vec3 a, vec3 b, float t) { return a + (b - a) * t; }
-inline vec2 mix(vec2 a, vec2 b, float t) { return a + (b - a) * t; }
+VT_INLINE vec3 mix(vec3 a, vec3 b, float t) { return a + (b - a) * t; }
+VT_INLINE vec2 mix(vec2 a, vec2 b, float t) { return a + (b - a) * t; }
 
 } // namespace vitrail::glsl

@@ -27,9 +27,12 @@ struct FrameConstants {
 
 // Centre of the pixel at column i, row j (counted from the top) on the window plane z = 0,
 // given pixel_centre = (i + 0.5, j + 0.5).  x right, y up, origin at the window's centre.
+// (Per-pixel divisions by frame constants are written as products with their reciprocals,
+// which the CPU loops hoist out: a division costs the vectorised kernel several times a
+// multiplication, and the paper model's pixel is bound by its divisions.)
 VT_FN vec3 window_point(vec2 pixel_centre, FrameConstants f) {
-  return vec3((pixel_centre.x / f.image_size_px.x - 0.5f) * f.window_size_m.x,
-              (0.5f - pixel_centre.y / f.image_size_px.y) * f.window_size_m.y, 0.0f);
+  return vec3((pixel_centre.x * (1.0f / f.image_size_px.x) - 0.5f) * f.window_size_m.x,
+              (0.5f - pixel_centre.y * (1.0f / f.image_size_px.y)) * f.window_size_m.y, 0.0f);
 }
 
 // The light at a window point p: the unit vector towards it, and the point light's
@@ -41,16 +44,16 @@ struct Incidence {
 
 VT_FN Incidence incidence(vec3 p, FrameConstants f) {
   vec3 to_light = f.light - p * f.light_is_point;
-  float r2 = dot(to_light, to_light);
+  float inv_r = inversesqrt(dot(to_light, to_light));
   Incidence i;
-  i.L = to_light * inversesqrt(r2);
-  i.falloff = 1.0f / mix(1.0f, r2, f.light_is_point);
+  i.L = to_light * inv_r;
+  i.falloff = mix(1.0f, inv_r * inv_r, f.light_is_point); // 1 / r^2 for a point light
   return i;
 }
 
 // Cosine of the refraction angle inside the glass (Snell: sin t2 = sin t1 / eta).
 VT_FN float refracted_cos(float cos1, float eta) {
-  float sin2sq = (1.0f - cos1 * cos1) / (eta * eta);
+  float sin2sq = (1.0f - cos1 * cos1) * (1.0f / (eta * eta));
   return sqrt(max(0.0f, 1.0f - sin2sq));
 }
 

@@ -2,7 +2,7 @@ find_package(benchmark REQUIRED)
 
 # Relight throughput of the CPU back end against the memory-bandwidth floor (a pass that
 # reads and writes the same bytes).  Run: build/tests/bench/relight_bench
-add_executable(relight_bench relight_bench.cpp bench_ratio_reporter.cpp bench_maps.cpp)
+add_executable(relight_bench relight_bench.cpp bench_ratio_reporter.cpp bench_maps.cpp bench_floor.cpp)
 target_include_directories(relight_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(relight_bench PRIVATE vitrail_lib benchmark::benchmark vitrail_warnings vitrail_simd)
 
@@ -18,3 +18,20 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/map_io_bench.cmake)
 add_executable(physical_bench physical_bench.cpp bench_ratio_reporter.cpp bench_maps.cpp)
 target_include_directories(physical_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(physical_bench PRIVATE vitrail_lib benchmark::benchmark vitrail_warnings)
+
+# The guards on the kernels' speed (issue 16), run by ctest in optimised builds only (label
+# `speed`; the sanitizer and fuzz builds have no benchmarks):
+#  - check_kernels_inline.sh: the kernels' loops call no per-pixel function (no timing);
+#  - kernel_speed_check: the paper kernel within 6x of the bandwidth floor and the physical
+#    kernel within 40x of the paper kernel, at 1920x1080, measured in the same process.
+add_executable(kernel_speed_check kernel_speed_check.cpp bench_maps.cpp bench_floor.cpp)
+target_include_directories(kernel_speed_check PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(kernel_speed_check PRIVATE vitrail_lib vitrail_warnings vitrail_simd)
+if(CMAKE_BUILD_TYPE MATCHES "^(Release|RelWithDebInfo)$")
+  add_test(NAME Speed.KernelsAreInlined
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_kernels_inline.sh $<TARGET_FILE:vitrail_lib>)
+  add_test(NAME Speed.KernelsAgainstTheirBaselines COMMAND kernel_speed_check)
+  # Alone on the machine: a timing shares no core with other tests.
+  set_tests_properties(Speed.KernelsAreInlined Speed.KernelsAgainstTheirBaselines PROPERTIES LABELS speed)
+  set_tests_properties(Speed.KernelsAgainstTheirBaselines PROPERTIES RUN_SERIAL TRUE)
+endif()

@@ -2,11 +2,11 @@
 // in the same run the memory-bandwidth floor: a pass over the same 9 prepared planes that
 // reads every byte the kernel reads and writes every byte it writes, with no arithmetic.
 //   build/tests/bench/relight_bench [--benchmark_repetitions=5]
+#include "bench_floor.hpp"
 #include "bench_maps.hpp"
 #include "bench_ratio_reporter.hpp"
 
 #include "backend/backend.hpp"
-#include "core/parallel.hpp"
 #include "params/param_table.hpp"
 #include "relight/frame.hpp"
 #include "relight/prepared_map.hpp"
@@ -14,15 +14,11 @@
 #include <benchmark/benchmark.h>
 
 #include <cstdio>
-#include <memory>
-#include <cmath>
-#include <map>
-#include <random>
+#include <string>
 
 namespace {
 
 using namespace vitrail;
-
 
 FrameConstants frame_for(const PreparedMap& pm) {
   Params p = default_params();
@@ -52,20 +48,7 @@ void BM_BandwidthFloor(benchmark::State& state) {
   const PreparedMap& pm = bench::window_like_map(W, H);
   LinearRGB out(W, H, 3);
   for (auto _ : state) {
-    parallel_rows(H, 0, [&](int y0, int y1) {
-      for (int y = y0; y < y1; ++y) {
-        const float* in[prepared_channel_count];
-        for (int c = 0; c < prepared_channel_count; ++c) in[c] = pm.planes.row(c, y);
-        float* o0 = out.row(0, y);
-        float* o1 = out.row(1, y);
-        float* o2 = out.row(2, y);
-        for (int x = 0; x < W; ++x) {
-          o0[x] = in[0][x] + in[3][x] + in[6][x];
-          o1[x] = in[1][x] + in[4][x] + in[7][x];
-          o2[x] = in[2][x] + in[5][x] + in[8][x];
-        }
-      }
-    });
+    bench::bandwidth_floor(pm, out, 0);
     benchmark::DoNotOptimize(out.plane(0));
     benchmark::ClobberMemory();
   }
@@ -83,12 +66,12 @@ int main(int argc, char** argv) {
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   vitrail::bench::RatioReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
-  std::printf("\nrelight vs bandwidth floor (target <= 3x):\n");
+  std::printf("\nrelight vs bandwidth floor (CI fails above 6x at 1920x1080: tests/bench/kernel_speed_check):\n");
   for (const char* size : {"1920/1080", "3840/2160"})
     reporter.print_ratio(std::string("  ") + size, std::string("BM_RelightPaperCpu/") + size,
                          std::string("BM_BandwidthFloor/") + size);
   const double t4k = reporter.seconds("BM_RelightPaperCpu/3840/2160");
-  if (t4k > 0) std::printf("paper model at 3840x2160: %.0f Mpixel/s (target >= 300)\n", 3840.0 * 2160.0 / t4k / 1e6);
+  if (t4k > 0) std::printf("paper model at 3840x2160: %.0f Mpixel/s\n", 3840.0 * 2160.0 / t4k / 1e6);
   benchmark::Shutdown();
   return 0;
 }
