@@ -9,11 +9,13 @@
 #include "backend/gl/gl_backend.hpp"
 #include "params/param_table.hpp"
 #include "relight/model_frame.hpp"
+#include "spectral/glass_spectra.hpp"
 
 #include <benchmark/benchmark.h>
 
 #include <cstdio>
 #include <memory>
+#include <string>
 
 namespace {
 
@@ -59,14 +61,23 @@ void BM_PhysicalCpu(benchmark::State& s) { frames(s, false, true); }
 void BM_PaperGl(benchmark::State& s) { frames(s, true, false); }
 void BM_PhysicalGl(benchmark::State& s) { frames(s, true, true); }
 
-// The spectral fit, once per map: 4096 distinct glass colours (the benchmark map's).
+// The spectral fit alone (spectral::fit_glass_spectra, once per map) of a map holding 4096
+// distinct glass colours: 1024x1024 in tiles of 16 px.  The count is checked, not assumed.
 void BM_FitGlassSpectra(benchmark::State& state) {
-  const MapSource m = bench::window_like_source(1024, 1024);
+  const MapSource m = bench::window_like_source(1024, 1024, 16);
+  auto cs = spectral::colour_system();
+  if (!cs) return state.SkipWithError(cs.error().what().c_str());
+  Planes coeffs(m.width(), m.height(), 3);
+  std::size_t colours = 0;
   for (auto _ : state) {
-    auto pm = prepare_physical_map(m, 3.0, 1.0, 0);
-    benchmark::DoNotOptimize(pm);
+    const spectral::GlassSpectraStats s = spectral::fit_glass_spectra(**cs, m, coeffs, 0, 0);
+    colours = s.distinct_colours;
+    benchmark::DoNotOptimize(coeffs.plane(0));
   }
-  state.counters["colours/s"] = benchmark::Counter(4096.0 * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  if (colours < 4000) return state.SkipWithError(("the map holds only " + std::to_string(colours) + " colours").c_str());
+  state.counters["colours"] = static_cast<double>(colours);
+  state.counters["colours/s"] =
+      benchmark::Counter(static_cast<double>(colours) * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 
 BENCHMARK(BM_PaperCpu)->Args({1920, 1080})->Args({3840, 2160})->Unit(benchmark::kMillisecond)->UseRealTime();
