@@ -1,10 +1,51 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# One test binary for the library's contracts and one for the command line (which runs the
-# real `vitrail` executable and checks exit codes, messages and files).  Areas (segment, gl,
-# sun) add their sources through tests/<area>.cmake.
-add_executable(vitrail_unit_tests
+# What every test binary shares (tests/support): the one runner of vitrail (in-process forks
+# of the CLI's entry point, or the executable), temporary folders and image comparison, the
+# independent double-precision references of the models, a JSON reader, the measures of a
+# window against its photo, and main().  Built once, linked by all.
+add_library(vitrail_test_support STATIC
+  support/test_main.cpp
+  support/vitrail_runner.cpp
+  support/test_support.cpp
+  support/reference_model.cpp
+  support/physical_reference.cpp
+  support/json_reader.cpp
+)
+target_include_directories(vitrail_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(vitrail_test_support PUBLIC vitrail_lib vitrail_cli GTest::gtest PRIVATE vitrail_warnings)
+target_compile_definitions(vitrail_test_support PUBLIC
+  VITRAIL_EXE="$<TARGET_FILE:vitrail>"
+  VITRAIL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  VITRAIL_MAKE_WINDOW_EXE="$<TARGET_FILE:vitrail-make-window>")
+
+# vitrail_add_test_binary(NAME SOURCES... [LABELS l] [TIMEOUT s] [ENVIRONMENT e]): a GoogleTest
+# binary over the support library, one ctest test per gtest test (so that ctest -j spreads
+# them over the cores).  Binaries that run vitrail depend on the executable: the runner
+# compares with it and falls back to it.
+function(vitrail_add_test_binary name)
+  cmake_parse_arguments(T "" "LABELS;TIMEOUT;ENVIRONMENT" "SOURCES" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE vitrail_test_support vitrail_warnings)
+  add_dependencies(${name} vitrail vitrail-make-window)
+  set(props)
+  if(T_LABELS)
+    list(APPEND props LABELS ${T_LABELS})
+  endif()
+  if(T_TIMEOUT)
+    list(APPEND props TIMEOUT ${T_TIMEOUT})
+  endif()
+  if(T_ENVIRONMENT)
+    list(APPEND props ENVIRONMENT ${T_ENVIRONMENT})
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ${props})
+endfunction()
+
+# The library's contracts (the models, parameters, encoding, map sources, configs, the
+# spectral model, the room, the sun) and the command line (the real program's behaviour:
+# exit codes, messages, files).  Areas add their binaries or sources in tests/<area>.cmake.
+vitrail_add_test_binary(vitrail_unit_tests SOURCES
   unit/fresnel_test.cpp
   unit/model_test.cpp
   unit/param_table_test.cpp
@@ -12,36 +53,21 @@ add_executable(vitrail_unit_tests
   unit/map_source_test.cpp
   unit/config_file_test.cpp
   unit/fuzz_regressions_test.cpp
-  support/reference_model.cpp
-  support/test_support.cpp
 )
-add_executable(vitrail_cli_tests
+vitrail_add_test_binary(vitrail_cli_tests SOURCES
+  cli/runner_test.cpp
   cli/relight_cli_test.cpp
   cli/sequence_cli_test.cpp
   cli/batch_cli_test.cpp
   cli/determinism_test.cpp
   cli/room_cli_test.cpp
-  support/reference_model.cpp
-  support/test_support.cpp
 )
-foreach(t vitrail_unit_tests vitrail_cli_tests)
-  target_include_directories(${t} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(${t} PRIVATE vitrail_lib GTest::gtest_main vitrail_warnings)
-  target_compile_definitions(${t} PRIVATE
-    VITRAIL_EXE="$<TARGET_FILE:vitrail>"
-    VITRAIL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    VITRAIL_MAKE_WINDOW_EXE="$<TARGET_FILE:vitrail-make-window>")
-endforeach()
-add_dependencies(vitrail_cli_tests vitrail vitrail-make-window)
 
 foreach(area segment gl sun hardening fuzz spectral room)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}.cmake)
     include(${CMAKE_CURRENT_SOURCE_DIR}/${area}.cmake)
   endif()
 endforeach()
-
-gtest_discover_tests(vitrail_unit_tests DISCOVERY_TIMEOUT 60)
-gtest_discover_tests(vitrail_cli_tests DISCOVERY_TIMEOUT 60)
 
 if(VITRAIL_BUILD_BENCH)
   add_subdirectory(bench)

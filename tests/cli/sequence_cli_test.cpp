@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <csignal>
 #include <fcntl.h>
 #include <sstream>
@@ -143,27 +144,15 @@ TEST(SequenceCli, FramesAreByteIdenticalAcrossThreadCounts) {
   for (const auto& f : a.entries()) EXPECT_TRUE(test::read_file(a.file(f)) == test::read_file(b.file(f))) << f;
 }
 
-// Starts vitrail, interrupts it with SIGINT once `min_files` frames exist.
-int run_and_interrupt(const std::vector<std::string>& args, const test::TempDir& dir, std::size_t min_files) {
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    const int null_fd = ::open("/dev/null", O_WRONLY);
-    ::dup2(null_fd, 1);
-    ::dup2(null_fd, 2);
-    std::vector<std::string> copy = args;
-    std::string exe = VITRAIL_EXE;
-    std::vector<char*> argv{exe.data()};
-    for (auto& a : copy) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    ::execv(exe.c_str(), argv.data());
-    ::_exit(127);
-  }
-  for (int k = 0; k < 3000 && dir.entries().size() < min_files; ++k)
-    std::this_thread::sleep_for(std::chrono::milliseconds(2));
-  ::kill(pid, SIGINT);
-  int status = 0;
-  ::waitpid(pid, &status, 0);
-  return status;
+// Runs vitrail and interrupts it with SIGINT once `min_files` frames exist (or after 6 s).
+test::RunResult run_and_interrupt(const std::vector<std::string>& args, const test::TempDir& dir, std::size_t min_files) {
+  test::RunOptions o;
+  const auto t0 = std::chrono::steady_clock::now();
+  o.send_signal_when = [&] {
+    const bool late = std::chrono::steady_clock::now() - t0 > std::chrono::seconds(6);
+    return late || dir.entries().size() >= min_files ? SIGINT : 0;
+  };
+  return test::run_vitrail(args, o);
 }
 
 TEST(SequenceCli, InterruptedThenResumedEqualsUninterrupted) {
@@ -175,9 +164,9 @@ TEST(SequenceCli, InterruptedThenResumedEqualsUninterrupted) {
   const auto all = full.entries();
   ASSERT_EQ(all.size(), 145u);
 
-  const int status = run_and_interrupt(args_cut, cut, 5);
+  const test::RunResult stopped = run_and_interrupt(args_cut, cut, 5);
   const auto partial = cut.entries();
-  ASSERT_TRUE(WIFSIGNALED(status) || WEXITSTATUS(status) != 0) << "the run was interrupted";
+  ASSERT_TRUE(stopped.signal != 0 || stopped.exit_code != 0) << "the run was interrupted";
   ASSERT_LT(partial.size(), all.size()) << "interrupted before the end";
   for (const auto& f : partial) EXPECT_EQ(f.find(".tmp"), std::string::npos) << "temporary file left: " << f;
   for (const auto& f : partial) EXPECT_TRUE(test::read_file(cut.file(f)) == test::read_file(full.file(f))) << f;

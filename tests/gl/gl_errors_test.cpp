@@ -20,7 +20,7 @@ Result<std::unique_ptr<gl::GlBackend>> build_with(const char* fragment) {
 bool has_context() { return gl::make_osmesa_context().ok(); }
 
 TEST(GlErrors, ShaderCompileErrorCarriesTheDriversLog) {
-  if (!has_context()) GTEST_SKIP() << "no OpenGL context";
+  if (!has_context()) VT_SKIP_WITHOUT_GL(false, "no OpenGL context");
   const std::string broken = std::string(gl::fragment_shader_source()) +
                              "\nvoid broken() { undeclared_name = 1.0; }\n";
   auto b = build_with(broken.c_str());
@@ -33,7 +33,7 @@ TEST(GlErrors, ShaderCompileErrorCarriesTheDriversLog) {
 }
 
 TEST(GlErrors, LinkErrorCarriesTheDriversLog) {
-  if (!has_context()) GTEST_SKIP() << "no OpenGL context";
+  if (!has_context()) VT_SKIP_WITHOUT_GL(false, "no OpenGL context");
   // Compiles, but the vertex stage writes nothing that this fragment stage has no main for.
   auto b = build_with("#version 450 core\nout vec4 c;\nvoid not_main() { c = vec4(1.0); }\n");
   ASSERT_FALSE(b.ok());

@@ -6,7 +6,7 @@ namespace vitrail {
 namespace {
 
 TEST(GlSelect, ExplicitGlRunsTheGlPass) {
-  if (!gl::make_osmesa_context().ok()) GTEST_SKIP() << "no OpenGL context";
+  if (!gl::make_osmesa_context().ok()) VT_SKIP_WITHOUT_GL(false, "no OpenGL context");
   auto c = select_backend("gl", 2);
   ASSERT_TRUE(c.ok()) << c.error().what();
   EXPECT_EQ(c->backend->name(), "gl");
@@ -23,7 +23,7 @@ TEST(GlSelect, ExplicitGlRunsTheGlPass) {
 }
 
 TEST(GlSelect, AutoTakesGlWhenAContextCanBeMadeAndSaysSo) {
-  if (!gl::make_osmesa_context().ok()) GTEST_SKIP() << "no OpenGL context";
+  if (!gl::make_osmesa_context().ok()) VT_SKIP_WITHOUT_GL(false, "no OpenGL context");
   std::vector<std::string> warnings;
   Log log;
   log.warning = [&](const std::string& w) { warnings.push_back(w); };
@@ -64,7 +64,7 @@ TEST(GlSelect, ExplicitEglRunsTheGlPassOrSaysWhyNot) {
     // Not a skip of the check: the refusal must name the option and give the reason.
     EXPECT_EQ(c.error().subject, "--backend egl");
     EXPECT_NE(c.error().message.find("cannot run the OpenGL pass"), std::string::npos);
-    GTEST_SKIP() << "no EGL context here: " << c.error().what();
+    VT_SKIP_WITHOUT_GL(true, "no EGL context here: " << c.error().what());
   }
   EXPECT_EQ(c->backend->name(), "egl");
 }

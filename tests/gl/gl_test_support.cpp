@@ -4,12 +4,21 @@
 #include "relight/frame.hpp"
 #include "support/test_support.hpp"
 
+#include <cstdlib>
 #include <sstream>
+#include <string>
 
 namespace vitrail::test {
 
+bool gl_required(bool egl) {
+  const char* v = std::getenv("VITRAIL_REQUIRE_GL");
+  if (!v || !*v || std::string(v) == "0") return false;
+  return egl ? std::string(v) == "egl" : true;
+}
+
 GlOrReason make_test_gl(const gl::GlOptions& options, bool egl) {
   GlOrReason r;
+  r.egl = egl;
   auto context = egl ? gl::make_egl_context() : gl::make_osmesa_context();
   if (!context) {
     r.no_context = true;

@@ -11,27 +11,15 @@
 
 namespace vitrail::hardening {
 
-struct BoundedRun {
-  int exit_code = -1; // -1 when killed by a signal
-  int signal = 0;     // the signal that ended it, 0 if none
-  bool timed_out = false;
-  double seconds = 0;
-  std::string out, err;
-  std::vector<std::string> err_lines() const;
+// Runs go through the tests' one runner (tests/support/vitrail_runner.hpp), here with a time
+// bound of 20 s by default.
+using BoundedRun = test::RunResult;
+struct RunLimits : test::RunOptions {
+  RunLimits() { timeout_s = 20; }
 };
-
-struct RunLimits {
-  double timeout_s = 20;       // killed (SIGKILL) after this; the run then counts as timed out
-  long long max_file_bytes = -1; // RLIMIT_FSIZE for the child (writes beyond fail with EFBIG), -1: none
-  std::string stdin_data;
-  std::vector<std::string> env; // NAME=VALUE, set in the child
-  // Called every millisecond while the child runs; returning a signal number sends it once.
-  std::function<int()> send_signal_when;
-};
-
-// Runs the vitrail executable with `args` (no shell).  SIGXFSZ is ignored in the child, so a
-// write beyond max_file_bytes fails with EFBIG instead of killing it.
-BoundedRun run_bounded(const std::vector<std::string>& args, const RunLimits& limits = {});
+inline BoundedRun run_bounded(const std::vector<std::string>& args, const RunLimits& limits = {}) {
+  return test::run_vitrail(args, limits);
+}
 
 // FNV-1a of the file's bytes, or of a folder's listing; "missing" when absent.
 std::string fingerprint(const std::string& path);

@@ -3,12 +3,16 @@
 #include "backend/backend.hpp"
 #include "relight/model_frame.hpp"
 #include "spectral/colour_system.hpp"
+#include "support/physical_reference.hpp"
 #include "support/reference_model.hpp"
 #include "support/test_support.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <random>
 
 namespace vitrail {
 namespace {
@@ -149,6 +153,72 @@ TEST(PhysicalModel, LeadIsOpaqueAndSunBelowTheHorizonIsAnError) {
   ASSERT_FALSE(mf.ok());
   EXPECT_EQ(mf.error().subject, "--light-spectrum");
   EXPECT_EQ(mf.error().kind, ErrorKind::usage);
+}
+
+// The whole physical pixel (coverage, cos(theta1), the lobe, the point light's falloff, the
+// slab, the spectrum under the light) against the double-precision reference of
+// tests/support/physical_reference, which shares no formula with physical_model.glsl: random
+// maps, lights, eyes, indices, diffusions, exponents and light spectra.  The tolerance is
+// that of the renderer's 32 bands against the 5 nm integral: 4% of the pixel's brightest
+// channel plus 2e-3 of the light (measured: up to 5% of one channel, under a 2500 K black
+// body, whose band centroids are D65's), well inside what a wrong term would cost (the lobe's
+// (n+2)/2, a cos(theta1), a polarisation: 10% to several times).
+TEST(PhysicalModel, WholePixelMatchesTheDoublePrecisionReference) {
+  const spectral::ColourSystem& cs = **spectral::colour_system();
+  std::mt19937 rng(2024);
+  std::uniform_real_distribution<double> u(0, 1);
+  const char* spectra[] = {"d65", "a", "blackbody", "d50"};
+  double worst = 0;
+  for (int scene = 0; scene < 12; ++scene) {
+    test::RefScene s;
+    s.point_light = scene % 3 == 1;
+    s.light = s.point_light ? std::array<double, 3>{u(rng) - 0.5, u(rng) - 0.5, -0.3 - u(rng)}
+                            : std::array<double, 3>{u(rng) - 0.5, u(rng) - 0.5, -0.2 - u(rng)};
+    s.perspective = scene % 2 == 0;
+    s.eye = {0.6 * (u(rng) - 0.5), 0.6 * (u(rng) - 0.5), 0.5 + u(rng)};
+    s.eta = 1.2 + 0.7 * u(rng);
+    s.n = scene % 4 == 3 ? 200 : 1 + 40 * u(rng);
+    s.intensity = 0.5 + 2 * u(rng);
+    s.light_color = {0.5 + 0.5 * u(rng), 0.5 + 0.5 * u(rng), 0.5 + 0.5 * u(rng)};
+    s.ref_thickness = 2 + 2 * u(rng);
+    if (scene % 5 == 4) s.sky = {0.3, 0.5, 0.9};
+    const double diffusion = scene % 6 == 5 ? 1.0 : u(rng);
+    const std::string spectrum = spectra[scene % 4];
+    const double cct = 2500 + 6000 * u(rng);
+
+    Params p = test::scene_params(s);
+    p.model.model = "physical";
+    p.model.diffusion = diffusion;
+    p.light.spectrum = spectrum;
+    p.light.cct_kelvin = cct;
+    const MapSource map = test::random_map(23, 17, 300 + static_cast<unsigned>(scene));
+    auto pm = prepare_physical_map(map, s.ref_thickness, s.window_width, 1);
+    ASSERT_TRUE(pm.ok());
+    auto mf = make_model_frame(p, FrameGeometry{map.width(), map.height(), pm->window_width_m, pm->window_height_m});
+    ASSERT_TRUE(mf.ok()) << mf.error().what();
+    auto cpu = make_cpu_backend(1);
+    ASSERT_TRUE(cpu->load(*pm).ok());
+    LinearRGB img;
+    ASSERT_TRUE(render_model(*cpu, *mf, img).ok());
+
+    const test::PhysicalRefLight light = test::physical_ref_light(cs, spectrum, cct, diffusion);
+    int lit = 0;
+    for (int y = 0; y < map.height(); ++y)
+      for (int x = 0; x < map.width(); ++x) {
+        const auto want = test::reference_physical_pixel(cs, map, *pm, x, y, s, light);
+        const double brightest = std::max({want[0], want[1], want[2]});
+        for (int c = 0; c < 3; ++c) {
+          const double got = img.at(c, x, y);
+          const double tol = 0.04 * brightest + 2e-3 * s.intensity;
+          ASSERT_NEAR(got, want[c], tol) << "scene " << scene << " (" << spectrum << ", eta " << s.eta << ", n " << s.n
+                                         << ", diffusion " << diffusion << ") pixel " << x << "," << y << " channel " << c;
+          worst = std::max(worst, std::fabs(got - want[c]) / tol);
+          lit += want[c] > 1e-3;
+        }
+      }
+    EXPECT_GT(lit, 200) << "scene " << scene << " is mostly dark: the comparison would prove little";
+  }
+  std::printf("worst error: %.2f of the tolerance\n", worst);
 }
 
 } // namespace

@@ -1,9 +1,10 @@
-// Helpers shared by the tests: temporary folders, running the vitrail executable, reading
-// images back, and OIIO idiff-style image comparison.
+// Helpers shared by the tests: temporary folders, reading images back, OIIO idiff-style image
+// comparison, random maps.  Running vitrail: support/vitrail_runner.hpp.
 #pragma once
 
 #include "core/planes.hpp"
 #include "mapsource/map_source.hpp"
+#include "support/vitrail_runner.hpp" // run_vitrail
 
 #include <string>
 #include <vector>
@@ -23,16 +24,6 @@ public:
 private:
   std::string path_;
 };
-
-struct RunResult {
-  int exit_code = -1; // -1: killed by a signal
-  int signal = 0;
-  std::string out, err;
-  std::vector<std::string> err_lines() const;
-};
-
-// Runs the vitrail executable with `args` (no shell), capturing stdout and stderr.
-RunResult run_vitrail(const std::vector<std::string>& args, const std::string& stdin_data = "");
 
 // Names in a folder, sorted, without . and .. (empty if it cannot be read).
 std::vector<std::string> list_folder(const std::string& path);
