@@ -7,6 +7,8 @@ add_library(vitrail_lib STATIC
   core/atomic_file.cpp
   core/quiet_stderr.cpp
   params/param_table.cpp
+  params/param_values.cpp
+  params/param_report.cpp
   params/segment_params.cpp
   params/sequence_params.cpp
   params/room_params.cpp

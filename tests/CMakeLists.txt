@@ -12,9 +12,12 @@ add_library(vitrail_test_support STATIC
   support/reference_model.cpp
   support/physical_reference.cpp
   support/json_reader.cpp
+  support/window_measures.cpp
+  support/param_text.cpp
 )
 target_include_directories(vitrail_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(vitrail_test_support PUBLIC vitrail_lib vitrail_cli GTest::gtest PRIVATE vitrail_warnings)
+target_link_libraries(vitrail_test_support PUBLIC vitrail_lib vitrail_cli GTest::gtest opencv_core opencv_imgproc
+  PRIVATE vitrail_warnings)
 target_compile_definitions(vitrail_test_support PUBLIC
   VITRAIL_EXE="$<TARGET_FILE:vitrail>"
   VITRAIL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -22,6 +22,8 @@ add_library(vitrail_fuzz_lib STATIC
   ${_vt_lib}/core/parallel.cpp
   ${_vt_lib}/core/quiet_stderr.cpp
   ${_vt_lib}/params/param_table.cpp
+  ${_vt_lib}/params/param_values.cpp
+  ${_vt_lib}/params/param_report.cpp
   ${_vt_lib}/params/segment_params.cpp
   ${_vt_lib}/params/sequence_params.cpp
   ${_vt_lib}/params/room_params.cpp
@@ -36,7 +38,8 @@ target_link_libraries(vitrail_fuzz_lib PUBLIC OpenImageIO::OpenImageIO Threads::
 
 add_custom_target(vitrail_fuzzers)
 foreach(target map_source params)
-  add_executable(${target}_fuzzer ${CMAKE_CURRENT_LIST_DIR}/fuzz/${target}_fuzzer.cpp)
+  add_executable(${target}_fuzzer ${CMAKE_CURRENT_LIST_DIR}/fuzz/${target}_fuzzer.cpp
+                                 ${CMAKE_CURRENT_LIST_DIR}/support/param_text.cpp)
   target_include_directories(${target}_fuzzer PRIVATE ${CMAKE_CURRENT_LIST_DIR})
   target_compile_options(${target}_fuzzer PRIVATE -fsanitize=fuzzer ${_vt_fuzz_sanitize})
   target_link_options(${target}_fuzzer PRIVATE -fsanitize=fuzzer ${_vt_fuzz_sanitize})

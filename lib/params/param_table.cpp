@@ -1,10 +1,10 @@
+// The parameter table itself: the light, view, model, map, output and run sections, the
+// table assembled from every section (segment_params.cpp, sequence_params.cpp and
+// room_params.cpp hold theirs), lookup and defaults.  Parsing and validating values:
+// param_values.cpp; help text and JSON: param_report.cpp.
 #include "params/param_table.hpp"
 
-#include <cerrno>
-#include <cmath>
-#include <cstdio>
-#include <cstdlib>
-#include <sstream>
+#include <variant>
 
 namespace vitrail {
 namespace {
@@ -177,60 +177,6 @@ std::vector<ParamDef> make_table() {
   return t;
 }
 
-template <class... F> struct overloaded : F... { using F::operator()...; };
-template <class... F> overloaded(F...) -> overloaded<F...>;
-
-// A plain decimal number: [+-] digits [. digits] [e [+-] digits].  strtod alone would also
-// take leading spaces, hexadecimal ("0x10") and "infinity", none of which a user means.
-bool is_decimal(std::string_view s) {
-  std::size_t i = 0, digits = 0;
-  auto skip_digits = [&] {
-    std::size_t n = 0;
-    while (i < s.size() && s[i] >= '0' && s[i] <= '9') ++i, ++n;
-    return n;
-  };
-  if (i < s.size() && (s[i] == '+' || s[i] == '-')) ++i;
-  digits += skip_digits();
-  if (i < s.size() && s[i] == '.') {
-    ++i;
-    digits += skip_digits();
-  }
-  if (digits == 0) return false;
-  if (i < s.size() && (s[i] == 'e' || s[i] == 'E')) {
-    ++i;
-    if (i < s.size() && (s[i] == '+' || s[i] == '-')) ++i;
-    if (skip_digits() == 0) return false;
-  }
-  return i == s.size();
-}
-
-std::optional<double> parse_real(std::string_view text) {
-  std::string s(text);
-  if (s.empty() || !is_decimal(s)) return std::nullopt;
-  char* end = nullptr;
-  errno = 0;
-  const double v = std::strtod(s.c_str(), &end);
-  if (end != s.c_str() + s.size() || errno == ERANGE || !std::isfinite(v)) return std::nullopt;
-  return v;
-}
-
-std::optional<std::int64_t> parse_integer(std::string_view text) {
-  std::string s(text);
-  if (s.empty() || !is_decimal(s)) return std::nullopt;
-  char* end = nullptr;
-  errno = 0;
-  const long long v = std::strtoll(s.c_str(), &end, 10);
-  if (end == s.c_str() + s.size() && errno != ERANGE) return v;
-  // Accept integral values written in exponent form (1e8): convenient for pixel counts.
-  const auto d = parse_real(text);
-  if (d && std::floor(*d) == *d && std::fabs(*d) < 9e18) return static_cast<std::int64_t>(*d);
-  return std::nullopt;
-}
-
-std::string range_text(const ParamDef& def) {
-  return "[" + format_number(def.lo) + ", " + format_number(def.hi) + "]";
-}
-
 } // namespace
 
 std::vector<std::string> ParamDef::choice_list() const {
@@ -260,31 +206,6 @@ const ParamDef* find_param(std::string_view name) {
   return nullptr;
 }
 
-std::string format_number(double v) {
-  char buf[32];
-  // Whole numbers in full (a seed range reads [0, 4294967295], not 4.2949673e+09).
-  if (std::floor(v) == v && std::fabs(v) < 1e15) std::snprintf(buf, sizeof buf, "%.0f", v);
-  else std::snprintf(buf, sizeof buf, "%.9g", v);
-  return buf;
-}
-
-std::optional<Vec3> parse_vec3(std::string_view text) {
-  Vec3 v;
-  double* out[3] = {&v.x, &v.y, &v.z};
-  std::size_t start = 0;
-  for (int k = 0; k < 3; ++k) {
-    const std::size_t comma = text.find(',', start);
-    const bool last = k == 2;
-    if (last != (comma == std::string_view::npos)) return std::nullopt;
-    const auto part = text.substr(start, last ? std::string_view::npos : comma - start);
-    const auto d = parse_real(part);
-    if (!d) return std::nullopt;
-    *out[k] = *d;
-    start = comma + 1;
-  }
-  return v;
-}
-
 Params default_params() {
   Params p;
   for (const auto& def : param_table()) {
@@ -296,159 +217,6 @@ Params default_params() {
     }
   }
   return p;
-}
-
-Status set_param(Params& params, const ParamDef& def, std::string_view text) {
-  const std::string opt = std::string("--") + def.name;
-  auto bad = [&](const std::string& why) {
-    return Error::usage(opt, why + " (got '" + std::string(text) + "')");
-  };
-  auto check_range = [&](double v) -> std::optional<Error> {
-    if (def.bounded() && (v < def.lo || v > def.hi))
-      return bad("must be in " + range_text(def));
-    return std::nullopt;
-  };
-
-  std::optional<Error> err;
-  std::visit(
-      overloaded{
-          [&](double& (*f)(Params&)) {
-            const auto v = parse_real(text);
-            if (!v) return void(err = bad("expects a number"));
-            if ((err = check_range(*v))) return;
-            f(params) = *v;
-          },
-          [&](std::optional<double>& (*f)(Params&)) {
-            const auto v = parse_real(text);
-            if (!v) return void(err = bad("expects a number"));
-            if ((err = check_range(*v))) return;
-            f(params) = *v;
-          },
-          [&](std::int64_t& (*f)(Params&)) {
-            const auto v = parse_integer(text);
-            if (!v) return void(err = bad("expects an integer"));
-            if ((err = check_range(static_cast<double>(*v)))) return;
-            f(params) = *v;
-          },
-          [&](Vec3& (*f)(Params&)) {
-            const auto v = parse_vec3(text);
-            if (!v) return void(err = bad("expects three numbers x,y,z"));
-            if (def.check)
-              if (const char* why = def.check(*v)) return void(err = bad(why));
-            f(params) = *v;
-          },
-          [&](std::optional<Vec3>& (*f)(Params&)) {
-            const auto v = parse_vec3(text);
-            if (!v) return void(err = bad("expects three numbers x,y,z"));
-            if (def.check)
-              if (const char* why = def.check(*v)) return void(err = bad(why));
-            f(params) = *v;
-          },
-          [&](std::string& (*f)(Params&)) {
-            if (def.type == ParamType::text) {
-              if (text.empty()) return void(err = bad("expects a value"));
-              if (def.text_check) {
-                const std::string why = def.text_check(std::string(text));
-                if (!why.empty()) return void(err = bad(why));
-              }
-              return void(f(params) = std::string(text));
-            }
-            const auto list = def.choice_list();
-            for (const auto& c : list)
-              if (text == c) return void(f(params) = c);
-            std::string all;
-            for (const auto& c : list) all += (all.empty() ? "" : ", ") + c;
-            err = bad("must be one of " + all);
-          },
-          [&](bool& (*f)(Params&)) {
-            if (text == "true" || text == "1" || text.empty()) f(params) = true;
-            else if (text == "false" || text == "0") f(params) = false;
-            else err = bad("expects true or false");
-          },
-      },
-      def.at);
-  if (err) return *err;
-  return {};
-}
-
-std::optional<std::string> param_text(const Params& params, const ParamDef& def) {
-  Params& p = const_cast<Params&>(params); // accessors only read here
-  auto vec = [](const Vec3& v) {
-    return format_number(v.x) + "," + format_number(v.y) + "," + format_number(v.z);
-  };
-  return std::visit(
-      overloaded{
-          [&](double& (*f)(Params&)) -> std::optional<std::string> { return format_number(f(p)); },
-          [&](std::optional<double>& (*f)(Params&)) -> std::optional<std::string> {
-            if (!f(p)) return std::nullopt;
-            return format_number(*f(p));
-          },
-          [&](std::int64_t& (*f)(Params&)) -> std::optional<std::string> {
-            return std::to_string(f(p));
-          },
-          [&](Vec3& (*f)(Params&)) -> std::optional<std::string> { return vec(f(p)); },
-          [&](std::optional<Vec3>& (*f)(Params&)) -> std::optional<std::string> {
-            if (!f(p)) return std::nullopt;
-            return vec(*f(p));
-          },
-          [&](std::string& (*f)(Params&)) -> std::optional<std::string> {
-            if (f(p).empty()) return std::nullopt;
-            return f(p);
-          },
-          [&](bool& (*f)(Params&)) -> std::optional<std::string> {
-            return std::string(f(p) ? "true" : "false");
-          },
-      },
-      def.at);
-}
-
-Json param_json(const Params& params, const ParamDef& def) {
-  Params& p = const_cast<Params&>(params); // accessors only read here
-  return std::visit(
-      overloaded{
-          [&](double& (*f)(Params&)) -> Json { return f(p); },
-          [&](std::optional<double>& (*f)(Params&)) -> Json {
-            return f(p) ? Json(*f(p)) : Json();
-          },
-          [&](std::int64_t& (*f)(Params&)) -> Json { return static_cast<long long>(f(p)); },
-          [&](Vec3& (*f)(Params&)) -> Json {
-            const Vec3 v = f(p);
-            return Json::vec3(v.x, v.y, v.z);
-          },
-          [&](std::optional<Vec3>& (*f)(Params&)) -> Json {
-            if (!f(p)) return Json();
-            return Json::vec3(f(p)->x, f(p)->y, f(p)->z);
-          },
-          [&](std::string& (*f)(Params&)) -> Json {
-            return f(p).empty() ? Json() : Json(f(p));
-          },
-          [&](bool& (*f)(Params&)) -> Json { return f(p); },
-      },
-      def.at);
-}
-
-std::string help_text(const ParamDef& def) {
-  std::string h = def.help;
-  if (def.type == ParamType::choice) {
-    std::string all;
-    for (const auto& c : def.choice_list()) all += (all.empty() ? "" : "|") + c;
-    h += " {" + all + "}";
-  } else if (def.bounded() && def.type != ParamType::flag) {
-    h += " " + range_text(def);
-  }
-  if (def.default_text && def.type != ParamType::flag) h += std::string(" (default ") + def.default_text + ")";
-  return h;
-}
-
-Json params_json(const Params& params, unsigned command) {
-  Json obj = Json::object();
-  for (const auto& def : param_table()) {
-    if (!(def.commands & command) || def.type == ParamType::flag || !def.recorded) continue;
-    Json v = param_json(params, def);
-    if (v.type() == Json::Type::null) continue;
-    obj.set(def.name, std::move(v));
-  }
-  return obj;
 }
 
 } // namespace vitrail

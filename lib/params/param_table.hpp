@@ -75,16 +75,14 @@ const ParamDef* find_param(std::string_view name);
 Params default_params();
 
 // Parses `text` as the parameter's value, validates it against the table and stores it.
-// Errors are usage errors naming the option ('--ior: ...').
+// Errors are usage errors naming the option ('--ior: ...').  (lib/params/param_values.cpp)
 Status set_param(Params& params, const ParamDef& def, std::string_view text);
-
-// The current value as text, in the syntax set_param accepts; nullopt for an unset optional.
-std::optional<std::string> param_text(const Params& params, const ParamDef& def);
 
 // The current value as JSON (null for an unset optional).
 Json param_json(const Params& params, const ParamDef& def);
 
 // Help text for --help: the entry's help with its default, range or choices appended.
+// (This and the JSON below: lib/params/param_report.cpp.)
 std::string help_text(const ParamDef& def);
 
 // The parameters of a command as a JSON object (for --json and metadata), unset optionals

@@ -2,38 +2,53 @@
 // inputs of the model, computed once per map and shared by every frame and every back end.
 #pragma once
 
+#include <cassert>
+
 #include "core/planes.hpp"
 #include "core/result.hpp"
 #include "mapsource/map_source.hpp"
 
 namespace vitrail {
 
-// Plane order of PreparedMap::planes (the GL back end uploads them in this order too).
-enum PreparedChannel : int {
+// A prepared map has nine planes.  The last three are the unit normal for both models; the
+// first six hold what the map's model reads, and so mean different things for each (both
+// models share the GL pass's upload and tiling that way).  Each model names them with its own
+// enum, and PreparedMap's typed rows check that the names fit the map.
+enum PaperPlane : int {
   pc_cov_r, pc_cov_g, pc_cov_b,       // A * C_g: coverage times glass colour
   pc_depth_r, pc_depth_g, pc_depth_b, // optical_depth(C_g, d, d_ref): T = 2^(-depth / cos t2)
-  pc_nx, pc_ny, pc_nz,                // unit normal
 };
-// The physical model reads the same nine planes with other meanings in the first six, so
-// that both models share the GL pass's upload and tiling.
-enum PhysicalChannel : int {
+enum PhysicalPlane : int {
   pc_coeff0, pc_coeff1, pc_coeff2, // sigmoid-polynomial coefficients of the glass colour
   pc_coverage,                     // A
   pc_thickness_ratio,              // d / d_ref
   pc_unused,                       // 0
 };
+enum NormalPlane : int { pc_nx = 6, pc_ny, pc_nz }; // the unit normal, for both models
 constexpr int prepared_channel_count = 9;
 
 enum class ModelKind { paper, physical };
 
 struct PreparedMap {
   ModelKind model = ModelKind::paper;
-  Planes planes;
+  Planes planes; // all nine, in plane order (what the back ends upload and stream)
   double window_width_m = 1, window_height_m = 1;
   double ref_thickness_mm = 3;
 
   int width() const { return planes.width(); }
   int height() const { return planes.height(); }
+  // A row of one plane by its model's name; a paper name on a physical map (or the reverse)
+  // is a programming error.
+  const float* row(PaperPlane p, int y) const {
+    assert(model == ModelKind::paper);
+    return planes.row(p, y);
+  }
+  const float* row(PhysicalPlane p, int y) const {
+    assert(model == ModelKind::physical);
+    return planes.row(p, y);
+  }
+  const float* row(NormalPlane p, int y) const { return planes.row(p, y); }
+  template <class Plane> float at(Plane p, int x, int y) const { return row(p, y)[x]; }
 };
 
 // Uses the shared model's optical_depth(), so the precomputation is part of the one model.

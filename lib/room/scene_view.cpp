@@ -142,17 +142,6 @@ Vec3 camera_ray(const SceneCamera& camera, double px, double py) {
   return ray_of(camera_basis(camera), camera, px, py);
 }
 
-bool project_to_pixel(const SceneCamera& camera, const Vec3& point, double* px, double* py) {
-  const Basis b = camera_basis(camera);
-  const Vec3 d = rm::sub(point, camera.eye);
-  const double zc = rm::dot(d, b.f);
-  if (!(zc > 0)) return false;
-  const double sx = rm::dot(d, b.r) / zc, sy = rm::dot(d, b.u) / zc;
-  *px = (sx / b.tan_h + 1) * 0.5 * camera.width;
-  *py = (1 - sy / b.tan_v) * 0.5 * camera.height;
-  return true;
-}
-
 RoomFlux direct_flux(const LinearRGB& beam, const RoomGeometry& room, const PoolLight& light) {
   RoomFlux f;
   if (beam.empty() || beam.channels() < 3) return f;

@@ -36,8 +36,6 @@ Result<SceneCamera> resolve_scene_camera(const RoomParams& params, const RoomGeo
 // The unit ray direction through continuous pixel coordinates (px, py) in [0, width] x
 // [0, height] (a pixel's centre is at i + 0.5, j + 0.5; row 0 at the top).
 Vec3 camera_ray(const SceneCamera& camera, double px, double py);
-// The continuous pixel coordinates of a world point; false when it is behind the camera.
-bool project_to_pixel(const SceneCamera& camera, const Vec3& point, double* px, double* py);
 
 enum RoomFace : int {
   face_floor,

@@ -151,7 +151,8 @@ Json tiling_metrics(const Photo& photo, const TilingView& v, double lead_width,
   j.set("lead_fraction", lead);
   j.set("lead_width_px", lead_width);
   j.set("strong_edge_px", static_cast<long long>(strong));
-  j.set("edge_on_lead_fraction", strong > 0 ? near / strong : 1.0);
+  // null, not a perfect score, when the photo has no strong edge to follow.
+  j.set("edge_on_lead_fraction", strong > 0 ? Json(near / strong) : Json());
   j.set("disconnected_tiles", count_disconnected(v, n));
   return j;
 }

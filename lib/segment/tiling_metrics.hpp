@@ -4,7 +4,9 @@
 //   the pixel squares), mean_delta_e (CIELAB Delta E76 between the photo and each piece's
 //   mean photo colour), lead_fraction (mean of 1 - coverage), disconnected_tiles, and
 //   edge_on_lead_fraction: the share of the strong Canny edges of the simplified photo that
-//   lie within 1.5 lead widths of lead.
+//   lie within 1.5 lead widths of lead (null when there is none).  The tests measure the
+//   same qualities against the photo itself with code of their own
+//   (tests/support/window_measures.hpp).
 #pragma once
 
 #include "core/json.hpp"

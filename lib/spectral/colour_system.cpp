@@ -97,9 +97,4 @@ Result<const ColourSystem*> colour_system() {
   return &*cs;
 }
 
-double lab_hue_deg(const Vec3d& lab) {
-  double h = std::atan2(lab[2], lab[1]) * 180.0 / 3.14159265358979323846;
-  return h < 0 ? h + 360.0 : h;
-}
-
 } // namespace vitrail::spectral

@@ -35,7 +35,4 @@ struct ColourSystem {
 // Reads the tables on first use (errors name the file); the same object afterwards.
 Result<const ColourSystem*> colour_system();
 
-// CIELAB hue angle h_ab in degrees [0, 360).
-double lab_hue_deg(const Vec3d& lab);
-
 } // namespace vitrail::spectral

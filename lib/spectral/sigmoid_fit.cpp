@@ -136,10 +136,4 @@ SigmoidFit fit_sigmoid(const ColourSystem& cs, const Vec3d& rgb_in, const Vec3d*
   return out;
 }
 
-Vec3d sigmoid_rgb(const ColourSystem& cs, const Vec3d& c, double k) {
-  std::vector<double> T(cs.nm.size());
-  for (std::size_t i = 0; i < T.size(); ++i) T[i] = std::pow(sigmoid_spectrum(c, cs.nm[i]), k);
-  return cs.rgb(cs.xyz_under(T, cs.d65));
-}
-
 } // namespace vitrail::spectral

@@ -24,8 +24,5 @@ double sigmoid_spectrum(const Vec3d& c, double nm);
 // on it beyond the fit's tolerance).
 SigmoidFit fit_sigmoid(const ColourSystem& cs, const Vec3d& rgb, const Vec3d* start = nullptr);
 
-// Linear sRGB of the spectrum T(l)^k under D65 on the 5 nm grid: the reference that the
-// per-band integration of the renderer is tested against.
-Vec3d sigmoid_rgb(const ColourSystem& cs, const Vec3d& c, double k = 1.0);
 
 } // namespace vitrail::spectral

@@ -2,6 +2,7 @@
 // errors, its outputs (compared with the independent reference), metadata and atomicity.
 #include "mapsource/map_source.hpp"
 #include "support/reference_model.hpp"
+#include "support/json_reader.hpp"
 #include "support/test_support.hpp"
 
 #include <OpenImageIO/imageio.h>
@@ -249,11 +250,27 @@ TEST_F(RelightErrors, AFailedRunLeavesAnExistingOutputUntouched) {
   EXPECT_EQ(test::read_file(out), "precious");
 }
 
+// '-0.3,0.5,-0.8' is a value, not a short option: the frame that was rendered is lit from
+// that direction (normalised) and seen from that eye, as --json reports it.
 TEST_F(RelightErrors, NegativeVectorValuesParseAsValues) {
   const std::string out = dir.file("neg.png");
-  const auto r = run_vitrail({"relight", rose, "-o", out, "--light-dir", "-0.3,0.5,-0.8", "--eye", "-0.2,-0.1,2", "--quiet"});
-  EXPECT_EQ(r.exit_code, 0) << r.err;
+  const auto r = run_vitrail({"relight", rose, "-o", out, "--light-dir", "-0.3,0.5,-0.8", "--eye", "-0.2,-0.1,2",
+                              "--backend", "cpu", "--quiet", "--json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(test::file_exists(out));
+  std::string why;
+  const auto lines = test::parse_json_lines(r.out, &why);
+  ASSERT_TRUE(lines && lines->size() == 1) << why << r.out;
+  const std::vector<double> L = (*lines)[0].nums("frame.light_dir"), eye = (*lines)[0].nums("frame.eye");
+  ASSERT_EQ(L.size(), 3u) << r.out;
+  ASSERT_EQ(eye.size(), 3u) << r.out;
+  const double n = std::sqrt(0.3 * 0.3 + 0.5 * 0.5 + 0.8 * 0.8);
+  EXPECT_NEAR(L[0], -0.3 / n, 1e-6);
+  EXPECT_NEAR(L[1], 0.5 / n, 1e-6);
+  EXPECT_NEAR(L[2], -0.8 / n, 1e-6);
+  EXPECT_NEAR(eye[0], -0.2, 1e-6);
+  EXPECT_NEAR(eye[1], -0.1, 1e-6);
+  EXPECT_NEAR(eye[2], 2.0, 1e-6);
 }
 
 } // namespace

@@ -1,8 +1,13 @@
 // --floor and --scene from the command line: the light pool and the room written with the
 // lit window (and committed with it), their errors, batches and sequences.
+#include "mapsource/map_source.hpp"
+#include "support/json_reader.hpp"
+#include "support/reference_model.hpp"
 #include "support/test_support.hpp"
 
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 namespace vitrail {
 namespace {
@@ -18,10 +23,43 @@ TEST(RoomCli, RelightWritesTheWindowItsPoolAndTheRoom) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(dir.entries(), (std::vector<std::string>{"floor.exr", "scene.png", "w.png"}));
   // The sun 30 degrees up, straight in front: the whole pool lands on the floor, with the
-  // power that came through the window.
-  EXPECT_NE(r.out.find("\"lit\":true"), std::string::npos) << r.out;
+  // power that came through the window.  That power is computed here from the map with the
+  // reference formulas (the beam E A C_g (1 - F) T on each pixel of the window, times the
+  // window's irradiance cosine and the pixel's area); the floor image, integrated over the
+  // 4 x 6 m floor, holds it; and the report says the same.
+  std::string why;
+  const auto json = test::parse_json_lines(r.out, &why);
+  ASSERT_TRUE(json && json->size() == 1) << why;
+  const test::JsonValue& j = (*json)[0];
+  EXPECT_EQ(j.at("room.pool.lit") ? j.at("room.pool.lit")->boolean : false, true) << r.out;
+  auto map = read_map_source(rose, MapReadOptions{});
+  ASSERT_TRUE(map.ok());
+  test::RefScene sun;
+  sun.light = {0, 0.5, -0.866};
+  const double cz = 0.866 / std::sqrt(0.25 + 0.866 * 0.866), pixel_m2 = 1.0 / (map->width() * map->height());
+  double through[3] = {0, 0, 0};
+  for (int y = 0; y < map->height(); ++y)
+    for (int x = 0; x < map->width(); ++x) {
+      const auto b = test::reference_beam(*map, x, y, sun);
+      for (int c = 0; c < 3; ++c) through[c] += b[c] * cz * pixel_m2;
+    }
   const auto floor = test::read_image(dir.file("floor.exr"));
   EXPECT_EQ(std::max(floor.width, floor.height), 256);
+  ASSERT_EQ(floor.channels, 3);
+  const double floor_px_m2 = (4.0 / floor.width) * (6.0 / floor.height); // --room's default 4 x 6 m
+  const std::vector<double> reported_window = j.nums("room.pool.power_through_window"),
+                            reported_floor = j.nums("room.pool.power_on_floor");
+  ASSERT_EQ(reported_window.size(), 3u) << r.out;
+  ASSERT_EQ(reported_floor.size(), 3u) << r.out;
+  for (int c = 0; c < 3; ++c) {
+    double on_floor = 0;
+    for (int y = 0; y < floor.height; ++y)
+      for (int x = 0; x < floor.width; ++x) on_floor += floor.at(x, y, c) * floor_px_m2;
+    EXPECT_GT(through[c], 0.02) << c;
+    EXPECT_NEAR(reported_window[c], through[c], 0.005 * through[c]) << "channel " << c;
+    EXPECT_NEAR(on_floor, through[c], 0.01 * through[c]) << "channel " << c << ": the floor gets what came through";
+    EXPECT_NEAR(reported_floor[c], on_floor, 0.002 * on_floor) << "channel " << c;
+  }
   EXPECT_NE(test::read_attribute(dir.file("floor.exr"), "vitrail:params").find("\"floor-px\":256"), std::string::npos);
   const auto scene = test::read_image(dir.file("scene.png"));
   EXPECT_EQ(scene.width, 240);

@@ -11,6 +11,7 @@
 #include "mapsource/map_source.hpp"
 #include "params/config_file.hpp"
 #include "params/param_table.hpp"
+#include "support/param_text.hpp"
 
 #include <cmath>
 #include <cstdint>
@@ -83,7 +84,7 @@ inline std::string check_option_text(std::string_view text) {
       if (!bad.empty()) return bad;
       continue;
     }
-    const auto printed = param_text(p, def);
+    const auto printed = test::param_text(p, def);
     if (!printed) {
       if (def.type == ParamType::flag) return name + ": a flag has no text";
       continue; // an optional left unset cannot come from a successful set (checked below)
@@ -91,7 +92,7 @@ inline std::string check_option_text(std::string_view text) {
     Params q = defaults();
     const Status again = set_param(q, def, *printed);
     if (!again) return name + ": accepted '" + std::string(text) + "' but not its own text '" + *printed + "'";
-    if (param_text(q, def) != printed) return name + ": text does not round-trip: " + *printed;
+    if (test::param_text(q, def) != printed) return name + ": text does not round-trip: " + *printed;
     (void)param_json(p, def).dump();
   }
   if (const auto v = parse_vec3(text))

@@ -21,7 +21,7 @@ bool has_context() { return gl::make_osmesa_context().ok(); }
 
 TEST(GlErrors, ShaderCompileErrorCarriesTheDriversLog) {
   if (!has_context()) VT_SKIP_WITHOUT_GL(false, "no OpenGL context");
-  const std::string broken = std::string(gl::fragment_shader_source()) +
+  const std::string broken = std::string(gl::paper_fragment_shader_source()) +
                              "\nvoid broken() { undeclared_name = 1.0; }\n";
   auto b = build_with(broken.c_str());
   ASSERT_FALSE(b.ok());
@@ -42,16 +42,25 @@ TEST(GlErrors, LinkErrorCarriesTheDriversLog) {
   EXPECT_NE(m.find("main"), std::string::npos) << "the driver's log: " << m;
 }
 
-TEST(GlErrors, TheShaderIsTheModelFileVerbatim) {
-  // One source of the formulas: the fragment shader embeds lib/model/paper_model.glsl as it
-  // is on disk, so an edit there changes the GL pass as it changes the CPU kernel.
-  const std::string model = test::read_file(std::string(VITRAIL_SOURCE_DIR) +
-                                            "/lib/model/paper_model.glsl");
-  ASSERT_FALSE(model.empty());
-  const std::string shader = gl::fragment_shader_source();
-  EXPECT_EQ(shader.rfind("#version 450 core\n#define VT_FN\n", 0), 0u);
-  EXPECT_NE(shader.find(model), std::string::npos);
-  EXPECT_NE(shader.find("paper_pixel(centre"), std::string::npos);
+TEST(GlErrors, TheShadersAreTheModelFilesVerbatim) {
+  // One source of the formulas: each fragment shader embeds the lib/model/*.glsl files as they
+  // are on disk, so an edit there changes the GL pass as it changes the CPU kernel; and each
+  // model's shader holds only what that model needs.
+  auto source = [](const char* path) { return test::read_file(std::string(VITRAIL_SOURCE_DIR) + "/" + path); };
+  const std::string paper_model = source("lib/model/paper_model.glsl"),
+                    physical_model = source("lib/model/physical_model.glsl"),
+                    inputs = source("lib/backend/gl/shaders/relight_inputs.glsl");
+  ASSERT_FALSE(paper_model.empty() || physical_model.empty() || inputs.empty());
+  const std::string paper = gl::paper_fragment_shader_source(), physical = gl::physical_fragment_shader_source();
+  for (const std::string* shader : {&paper, &physical}) {
+    EXPECT_EQ(shader->rfind("#version 450 core\n#define VT_FN\n", 0), 0u);
+    EXPECT_NE(shader->find(paper_model), std::string::npos);
+    EXPECT_NE(shader->find(inputs), std::string::npos);
+  }
+  EXPECT_NE(paper.find(source("lib/backend/gl/shaders/paper_main.frag.glsl")), std::string::npos);
+  EXPECT_NE(physical.find(source("lib/backend/gl/shaders/physical_main.frag.glsl")), std::string::npos);
+  EXPECT_NE(physical.find(physical_model), std::string::npos);
+  EXPECT_EQ(paper.find("physical_pixel("), std::string::npos) << "the paper shader compiles no physical model";
 }
 
 // A map wider than the texture limit with tiles forced to its full width: GL itself refuses

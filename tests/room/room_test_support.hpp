@@ -4,6 +4,9 @@
 #include "core/planes.hpp"
 #include "params/vec3.hpp"
 #include "room/room_geometry.hpp"
+#include "room/scene_view.hpp"
+
+#include <algorithm>
 
 #include <cmath>
 #include <functional>
@@ -34,6 +37,32 @@ inline LinearRGB make_beam(int width, int height, double w, double h,
       b.at(2, i, j) = static_cast<float>(v * colour.z);
     }
   return b;
+}
+
+// Where a world point lands in the scene camera's picture (continuous pixel coordinates, row
+// 0 at the top), by a pinhole projection written here from SceneCamera's definition: it
+// looks from `eye` towards `target`, world up +y (straight up or down: the picture's up is
+// -z), `fov_deg` across.  False when the point is behind the camera.
+inline bool project_to_pixel(const SceneCamera& c, const Vec3& point, double* px, double* py) {
+  auto sub = [](Vec3 a, Vec3 b) { return Vec3{a.x - b.x, a.y - b.y, a.z - b.z}; };
+  auto dot = [](Vec3 a, Vec3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; };
+  auto cross = [](Vec3 a, Vec3 b) { return Vec3{a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x}; };
+  auto unit = [&](Vec3 a) {
+    const double l = std::sqrt(dot(a, a));
+    return Vec3{a.x / l, a.y / l, a.z / l};
+  };
+  const Vec3 f = unit(sub(c.target, c.eye));
+  Vec3 r = cross(f, {0, 1, 0});
+  if (std::sqrt(dot(r, r)) < 1e-9) r = cross(f, {0, 0, -1});
+  r = unit(r);
+  const Vec3 u = cross(r, f);
+  const Vec3 d = sub(point, c.eye);
+  const double depth = dot(d, f);
+  if (!(depth > 0)) return false;
+  const double tan_h = std::tan(0.5 * c.fov_deg * kPi / 180), tan_v = tan_h * c.height / std::max(1, c.width);
+  *px = (dot(d, r) / depth / tan_h + 1) * 0.5 * c.width;
+  *py = (1 - dot(d, u) / depth / tan_v) * 0.5 * c.height;
+  return true;
 }
 
 inline RoomGeometry room_of(double w, double h, double sill, double W, double D, double H) {

@@ -14,6 +14,7 @@ namespace {
 
 using test::kPi;
 using test::make_beam;
+using test::project_to_pixel;
 using test::room_of;
 using test::sun_dir;
 

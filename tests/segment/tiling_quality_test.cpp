@@ -1,14 +1,18 @@
-// The tiling's contract on the shipped photos and on synthetic photos never seen before:
-// every pixel is lead or in exactly one connected piece, no piece under the minimum area,
-// 40-3000 pieces, 5th-percentile solidity >= 0.6, lead <= 15%, >= 60% of the strong edges
-// within 1.5 lead widths of lead; and the same map at any thread count.
+// The tiling's contract on the shipped photos and on synthetic photos never seen before,
+// measured against the photo with the tests' own code (support/window_measures): every pixel
+// is lead or in exactly one connected piece, no piece under the minimum area, 40-3000 pieces,
+// 5th-percentile solidity >= 0.6, lead <= 15%, >= 60% of the photo's strong edges within 1.5
+// lead widths of lead, pieces close in colour to the photo under them; and the same map at
+// any thread count.
 #include "params/param_table.hpp"
 #include "segment/segment.hpp"
 #include "support/test_support.hpp"
+#include "support/window_measures.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <random>
 #include <string>
 
@@ -71,17 +75,39 @@ void expect_pixel_contract(const MapSource& m, double min_area, const std::strin
   for (int x = 0; x < W; ++x) EXPECT_EQ(a[x], 0.0f) << what << ": no lead on the top frame";
 }
 
-void expect_quality(const SegmentResult& r, const std::string& what) {
+test::RgbImage as_rgb(const Photo& p) {
+  test::RgbImage img;
+  img.width = p.width, img.height = p.height;
+  img.rgb = p.rgb;
+  return img;
+}
+
+// The contract, measured against the photo by the tests' own code (support/window_measures),
+// and the figures that `segment --json` reports held to the same measurements.
+void expect_quality(const SegmentResult& r, const test::RgbImage& photo_any_size, const std::string& what) {
   const Json& s = r.stats;
-  const double tiles = json_number(s, "tile_count");
-  EXPECT_GE(tiles, 40) << what;
-  EXPECT_LE(tiles, 3000) << what;
+  const test::RgbImage photo = test::resized(photo_any_size, r.map.width(), r.map.height());
+  const double lead_width = json_number(s, "lead_width_px");
+  ASSERT_GT(lead_width, 0) << what;
+  const test::WindowMeasures m = test::measure_window(photo, r.map, 1.5 * lead_width);
+  EXPECT_GE(m.pieces, 40) << what;
+  EXPECT_LE(m.pieces, 3000) << what;
+  EXPECT_GE(m.solidity_p05, 0.6) << what;
+  EXPECT_LE(m.lead_fraction, 0.15) << what;
+  // Lead along the photo's own strong contours (which every test photo has).
+  ASSERT_GT(m.strong_edge_px, 200) << what << ": no strong edges in the photo, nothing to measure";
+  EXPECT_GE(m.edge_on_lead, 0.6) << what << " (" << m.strong_edge_px << " strong edge pixels)";
+  // Each piece one colour close to the photo's under it.
+  EXPECT_LE(m.piece_delta_e, 14) << what;
+  std::printf("%s: %d pieces, solidity p05 %.3f, lead %.3f, strong edges %lld px, on lead %.3f, piece dE %.2f\n",
+              what.c_str(), m.pieces, m.solidity_p05, m.lead_fraction, m.strong_edge_px, m.edge_on_lead,
+              m.piece_delta_e);
+  // What --json says is what is measured here.
+  EXPECT_EQ(json_number(s, "tile_count"), m.pieces) << what;
+  EXPECT_NEAR(json_number(s, "p05"), m.solidity_p05, 0.03) << what;
+  EXPECT_NEAR(json_number(s, "lead_fraction"), m.lead_fraction, 1e-4) << what;
   EXPECT_EQ(json_number(s, "disconnected_tiles"), 0) << what;
-  EXPECT_GE(json_number(s, "p05"), 0.6) << what << " " << s.dump();
-  EXPECT_LE(json_number(s, "lead_fraction"), 0.15) << what << " " << s.dump();
-  EXPECT_GE(json_number(s, "edge_on_lead_fraction"), 0.6) << what << " " << s.dump();
   EXPECT_GE(json_number(s, "min"), r.targets.min_area) << what; // tile_area_px.min comes first
-  EXPECT_GT(json_number(s, "mean_delta_e"), 0) << what;
   expect_pixel_contract(r.map, r.targets.min_area, what);
 }
 
@@ -122,7 +148,9 @@ TEST_P(ShippedPhoto, TilingMeetsTheQualityContract) {
   const std::string path = test::data_path(std::string("photos/") + GetParam());
   auto r = segment_photo_file(path, quiet_defaults(), Log{}, true);
   ASSERT_TRUE(r.ok()) << r.error().what();
-  expect_quality(*r, GetParam());
+  const test::RgbImage photo = test::read_rgb(path);
+  ASSERT_GT(photo.width, 0) << path;
+  expect_quality(*r, photo, GetParam());
 }
 
 INSTANTIATE_TEST_SUITE_P(Segment, ShippedPhoto,
@@ -134,7 +162,7 @@ TEST(Segment, GeneralisesToUnseenPhotos) {
     const Photo photo = synthetic_photo(seed, sizes[seed - 1][0], sizes[seed - 1][1]);
     auto r = segment_photo(photo, quiet_defaults(), Log{}, true);
     ASSERT_TRUE(r.ok()) << r.error().what();
-    expect_quality(*r, "synthetic photo " + std::to_string(seed));
+    expect_quality(*r, as_rgb(photo), "synthetic photo " + std::to_string(seed));
   }
 }
 

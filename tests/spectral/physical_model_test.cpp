@@ -77,7 +77,7 @@ TEST(PhysicalModel, CpuKernelEqualsTheSharedPerPixelFunction) {
     std::vector<float> got, want;
     for (int y = 0; y < map.height(); ++y)
       for (int x = 0; x < map.width(); ++x) {
-        const Planes& p = r.map.planes;
+        const PreparedMap& p = r.map;
         const glsl::vec2 c(static_cast<float>(x) + 0.5f, static_cast<float>(y) + 0.5f);
         const glsl::vec3 coeffs(p.at(pc_coeff0, x, y), p.at(pc_coeff1, x, y), p.at(pc_coeff2, x, y));
         const glsl::vec3 N(p.at(pc_nx, x, y), p.at(pc_ny, x, y), p.at(pc_nz, x, y));

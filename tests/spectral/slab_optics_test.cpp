@@ -1,10 +1,12 @@
-// The glass slab of the physical model (lib/model/physical_model.glsl) against the reference
-// values of ../shared/notes.md and a double-precision evaluation in the tangent/sine form.
+// The glass slab of the physical model (lib/model/physical_model.glsl), as the renderer runs
+// it, against reference values (docs/reference-values.md) and double-precision evaluations
+// written here: Fresnel in the tangent/sine form, the slab summed bounce by bounce.
 #include "model/physical_model.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <utility>
 
 namespace vitrail {
 namespace {
@@ -22,8 +24,6 @@ void reference_rs_rp(double t1, double eta, double& rs, double& rp) {
   rs = std::pow(std::sin(t1 - t2) / std::sin(t1 + t2), 2);
   rp = std::pow(std::tan(t1 - t2) / std::tan(t1 + t2), 2);
 }
-
-double reference_slab(double R, double tau) { return (1 - R) * (1 - R) * tau / (1 - R * R * tau * tau); }
 
 TEST(SlabOptics, ClearGlassAtNormalIncidenceTransmits923077) {
   const glsl::vec2 R = glsl::fresnel_sp(1.0f, 1.5f);
@@ -53,38 +53,61 @@ TEST(SlabOptics, PolarisedFresnelMatchesTheTangentSineForm) {
   EXPECT_EQ(G.y, 1.0f);
 }
 
-// notes.md: with the averaged reflectance and tau = 0.5 at normal incidence (so tau =
-// 0.5^(1 / cos t2) along the refracted path): T(0) .46098, T(45) .41126, T(80) .15323.
-TEST(SlabOptics, AveragedReflectanceSlabMatchesTheReferenceValues) {
-  const double expected[][2] = {{0, 0.46098}, {45, 0.41126}, {80, 0.15323}};
-  for (const auto& [deg, want] : expected) {
-    const float cos1 = static_cast<float>(std::cos(rad(deg)));
-    const glsl::vec2 R = glsl::fresnel_sp(cos1, 1.5f);
-    const float cos2 = glsl::refracted_cos(cos1, 1.5f);
-    const float tau = std::pow(0.5f, 1.0f / cos2);
-    EXPECT_NEAR(glsl::slab_transmittance(0.5f * (R.x + R.y), tau), want, 2e-5) << deg << " deg";
+// A slab summed bounce by bounce, in double precision: the light crosses the first face
+// (1 - R), the glass (tau), the second face (1 - R); each further pass through costs two
+// internal reflections and two crossings, (R tau)^2.  What goes back out of the first face:
+// R, plus every pass that returns through it.
+struct BounceSum {
+  double T = 0, R = 0;
+};
+BounceSum slab_by_bounces(double R, double tau) {
+  BounceSum s;
+  s.R = R;
+  double through = (1 - R) * tau * (1 - R), back = (1 - R) * tau * R * tau * (1 - R);
+  for (int k = 0; k < 2000 && (through > 1e-18 || back > 1e-18); ++k) {
+    s.T += through;
+    s.R += back;
+    through *= R * R * tau * tau;
+    back *= R * R * tau * tau;
   }
+  return s;
 }
 
-// No energy is created at any angle: per polarisation, what the slab transmits plus what it
-// reflects (both faces and every inter-reflection) is at most what arrives, with equality
-// for clear glass; and the model's transmittance matches the double-precision sum.
+// No energy is created at any angle, index and absorption, by what the renderer runs: its
+// Fresnel terms (glsl::fresnel_sp, cosine form) and its slab (glsl::slab_transmittance, and
+// band_transmittance, which averages the two polarisations) transmit, per polarisation and
+// for unpolarised light, what the bounce-by-bounce sum transmits; and that plus what the slab
+// reflects is at most what arrives, exactly all of it for clear glass.
 TEST(SlabOptics, NoEnergyIsCreatedAtAnyAngle) {
   for (double eta : {1.05, 1.5, 2.4})
     for (double tau : {1.0, 0.9, 0.5, 0.05})
       for (double deg = 0; deg <= 90.0; deg += 0.5) {
+        const float cos1 = static_cast<float>(std::cos(rad(deg)));
+        const glsl::vec2 R = glsl::fresnel_sp(cos1, static_cast<float>(eta));
         double rs, rp;
         reference_rs_rp(rad(std::min(deg, 89.9999)), eta, rs, rp);
-        for (double R : {rs, rp}) {
-          const double T = reference_slab(R, tau);
-          const double Rslab = R + (1 - R) * (1 - R) * R * tau * tau / (1 - R * R * tau * tau);
-          EXPECT_LE(T + Rslab, 1.0 + 1e-12);
+        double unpolarised_T = 0, unpolarised_R = 0;
+        for (const auto& [mine, ref] : {std::pair<float, double>{R.x, rs}, std::pair<float, double>{R.y, rp}}) {
+          const float got = glsl::slab_transmittance(mine, static_cast<float>(tau));
+          const BounceSum want = slab_by_bounces(mine, tau);
+          EXPECT_NEAR(got, want.T, 2e-6) << deg << " deg, eta " << eta << ", tau " << tau;
+          EXPECT_LE(got + want.R, 1.0 + 2e-6) << deg << " deg, eta " << eta << ", tau " << tau;
           if (tau == 1.0) {
-            EXPECT_NEAR(T + Rslab, 1.0, 1e-9);
+            EXPECT_NEAR(got + want.R, 1.0, 2e-6) << deg << " deg: clear glass loses nothing";
           }
-          const float got = glsl::slab_transmittance(static_cast<float>(R), static_cast<float>(tau));
-          EXPECT_NEAR(got, T, 2e-6) << deg << " deg, eta " << eta << ", tau " << tau;
-          EXPECT_LE(got, 1.0f);
+          if (deg < 89.5) {
+            EXPECT_NEAR(got, slab_by_bounces(ref, tau).T, 5e-6) << deg << " deg against the tangent/sine form";
+          }
+          unpolarised_T += 0.5 * got;
+          unpolarised_R += 0.5 * want.R;
+        }
+        // band_transmittance at k = 1, for a glass whose spectrum is flat at tau: a constant
+        // sigmoid polynomial x with s(x) = tau.
+        if (tau < 1.0) {
+          const double x = (2 * tau - 1) / (2 * std::sqrt(tau * (1 - tau)));
+          const float band = glsl::band_transmittance(glsl::vec3(0.0f, 0.0f, static_cast<float>(x)), 0.5f, 1.0f, R);
+          EXPECT_NEAR(band, unpolarised_T, 2e-5) << deg << " deg, eta " << eta << ", tau " << tau;
+          EXPECT_LE(band + unpolarised_R, 1.0 + 2e-5);
         }
       }
 }

@@ -8,6 +8,8 @@
 #include "spectral/light_spectrum.hpp"
 #include "spectral/sigmoid_fit.hpp"
 
+#include "support/physical_reference.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -21,7 +23,7 @@ const ColourSystem& cs() {
   return **r;
 }
 
-double hue_of_rgb(const Vec3d& rgb) { return lab_hue_deg(cs().lab(cs().xyz(rgb))); }
+double hue_of_rgb(const Vec3d& rgb) { return test::lab_hue_deg(cs().lab(cs().xyz(rgb))); }
 
 Vec3d to3(const glsl::vec3& v) { return {v.x, v.y, v.z}; }
 
@@ -32,7 +34,7 @@ TEST(SpectralFit, ReproducesGlassColoursExactly) {
   for (const Vec3d& c : colours) {
     const SigmoidFit fit = fit_sigmoid(cs(), c);
     EXPECT_LT(fit.delta_e, 1e-3) << c[0] << "," << c[1] << "," << c[2];
-    const Vec3d back = sigmoid_rgb(cs(), fit.c);
+    const Vec3d back = test::reference_sigmoid_rgb(cs(), fit.c);
     for (int i = 0; i < 3; ++i) EXPECT_NEAR(back[i], c[i], 2e-4 + 2e-3 * c[i]) << c[0] << "," << c[1] << "," << c[2];
     for (double nm = 360; nm <= 830; nm += 5) {
       const double T = sigmoid_spectrum(fit.c, nm);
@@ -55,8 +57,8 @@ TEST(SpectralFit, ThickerGlassShiftsInHueAsRealGlassDoes) {
   struct Case { Vec3d rgb; double h1, h4; } cases[] = {{{0.9, 0.6, 0.1}, 88.4, 71.9}, {{0.08, 0.15, 0.7}, 292.0, 317.2}};
   for (const auto& k : cases) {
     const SigmoidFit fit = fit_sigmoid(cs(), k.rgb);
-    EXPECT_NEAR(hue_of_rgb(sigmoid_rgb(cs(), fit.c, 1.0)), k.h1, 0.1);
-    EXPECT_NEAR(hue_of_rgb(sigmoid_rgb(cs(), fit.c, 4.0)), k.h4, 0.15);
+    EXPECT_NEAR(hue_of_rgb(test::reference_sigmoid_rgb(cs(), fit.c, 1.0)), k.h1, 0.1);
+    EXPECT_NEAR(hue_of_rgb(test::reference_sigmoid_rgb(cs(), fit.c, 4.0)), k.h4, 0.15);
   }
 }
 
@@ -74,7 +76,7 @@ TEST(SpectralFit, RendererBandsKeepTheHue) {
       for (int i = 0; i < glsl::VT_BANDS; ++i)
         sum = sum + pc->light_weight[i] *
                         glsl::band_transmittance(c, pc->lambda[i], static_cast<float>(k), glsl::vec2(0.0f));
-      const Vec3d want = sigmoid_rgb(cs(), fit.c, k);
+      const Vec3d want = test::reference_sigmoid_rgb(cs(), fit.c, k);
       EXPECT_NEAR(hue_of_rgb(to3(sum)), hue_of_rgb(want), 0.5) << rgb[0] << "," << rgb[1] << "," << rgb[2] << " x" << k;
       for (int i = 0; i < 3; ++i) EXPECT_NEAR(to3(sum)[i], want[i], 1e-3 + 0.012 * std::fabs(want[i]));
     }

@@ -85,6 +85,18 @@ std::vector<double> slab_spectrum(const spectral::ColourSystem& cs, const V3& co
 
 } // namespace
 
+spectral::Vec3d reference_sigmoid_rgb(const spectral::ColourSystem& cs, const spectral::Vec3d& c, double k) {
+  std::vector<double> T(cs.nm.size());
+  for (std::size_t i = 0; i < T.size(); ++i)
+    T[i] = std::pow(sigmoid(((c[0] * (cs.nm[i] - 360.0) / 470.0) + c[1]) * (cs.nm[i] - 360.0) / 470.0 + c[2]), k);
+  return rgb_under(cs, T, cs.d65);
+}
+
+double lab_hue_deg(const spectral::Vec3d& lab) {
+  const double h = std::atan2(lab[2], lab[1]) * 180.0 / 3.14159265358979323846;
+  return h < 0 ? h + 360.0 : h;
+}
+
 PhysicalRefLight physical_ref_light(const spectral::ColourSystem& cs, const std::string& name, double cct,
                                     double diffusion) {
   spectral::LightSpectrum ls = spectral::light_spectrum_named(name);
@@ -114,8 +126,8 @@ std::array<double, 3> reference_physical_pixel(const spectral::ColourSystem& cs,
   const V3 N{map.planes.at(ch_nx, i, j), map.planes.at(ch_ny, i, j), map.planes.at(ch_nz, i, j)};
   const double A = map.planes.at(ch_a, i, j);
   const double ratio = map.planes.at(ch_thickness, i, j) / s.ref_thickness;
-  const V3 coeffs{prepared.planes.at(pc_coeff0, i, j), prepared.planes.at(pc_coeff1, i, j),
-                  prepared.planes.at(pc_coeff2, i, j)};
+  const V3 coeffs{prepared.at(pc_coeff0, i, j), prepared.at(pc_coeff1, i, j),
+                  prepared.at(pc_coeff2, i, j)};
 
   std::array<double, 3> out{};
   // The sun's side: irradiance E cos(theta1) on the outer face, what the slab lets through,

@@ -25,6 +25,13 @@ struct PhysicalRefLight {
   double diffusion = 0.5;       // --diffusion
 };
 
+// Linear sRGB of the glass spectrum T(lambda)^k (sigmoid coefficients c) under D65 on the
+// 5 nm grid: what the renderer's 32 bands are held to.
+spectral::Vec3d reference_sigmoid_rgb(const spectral::ColourSystem& cs, const spectral::Vec3d& c, double k = 1.0);
+
+// CIELAB hue angle h_ab in degrees, [0, 360).
+double lab_hue_deg(const spectral::Vec3d& lab);
+
 // The light spectrum named as on the command line (d65, d50, a, blackbody at `cct`).
 PhysicalRefLight physical_ref_light(const spectral::ColourSystem& cs, const std::string& name, double cct,
                                     double diffusion);

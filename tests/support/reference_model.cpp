@@ -95,4 +95,22 @@ std::array<double, 3> reference_pixel(const MapSource& map, int i, int j, const 
   return out;
 }
 
+std::array<double, 3> reference_beam(const MapSource& map, int i, int j, const RefScene& s) {
+  const V3 L = normalize(s.light);
+  const V3 N{map.planes.at(ch_nx, i, j), map.planes.at(ch_ny, i, j), map.planes.at(ch_nz, i, j)};
+  const double cos1 = std::max(0.0, -dot(L, N));
+  std::array<double, 3> out{};
+  if (cos1 <= 0) return out;
+  const double t1 = std::acos(std::min(1.0, cos1));
+  const double F = reference_fresnel(t1, s.eta);
+  const double sin2 = std::sin(t1) / s.eta;
+  const double l = map.planes.at(ch_thickness, i, j) / std::sqrt(1 - sin2 * sin2);
+  for (int c = 0; c < 3; ++c) {
+    const double Cg = map.planes.at(ch_r + c, i, j);
+    const double a = -std::log10(std::max(Cg, 1e-4)) / s.ref_thickness;
+    out[c] = map.planes.at(ch_a, i, j) * s.intensity * s.light_color[c] * Cg * (1 - F) * std::pow(10.0, -a * l);
+  }
+  return out;
+}
+
 } // namespace vitrail::test

@@ -31,4 +31,9 @@ double reference_fresnel(double theta1_rad, double eta);
 // C_final at pixel (i, j) of the map, linear.
 std::array<double, 3> reference_pixel(const MapSource& map, int i, int j, const RefScene& s);
 
+// The direct beam behind pixel (i, j) under a directional light, as irradiance normal to the
+// beam: what eq. 6-9 let through, E A C_g (1 - F) T, without the viewing lobe C_d + C_h
+// (the light pools, lib/room).
+std::array<double, 3> reference_beam(const MapSource& map, int i, int j, const RefScene& s);
+
 } // namespace vitrail::test

@@ -1,5 +1,6 @@
 // --config files: the TOML subset, which table applies to which command, and errors that
 // name FILE:LINE and the option; every option of the table survives a trip through a file.
+#include "support/param_text.hpp"
 #include "params/config_file.hpp"
 
 #include "support/test_support.hpp"
@@ -389,12 +390,12 @@ TEST_F(ConfigFile, EveryOptionRoundTripsThroughAFile) {
     // Everything at top level: each command picks its own options.
     std::string top;
     for (const auto& d : options)
-      top += std::string(d.name) + " = " + toml_value(d, *param_text(want, d), typed) + "\n";
+      top += std::string(d.name) + " = " + toml_value(d, *test::param_text(want, d), typed) + "\n";
     for (const auto& c : commands) {
       // And each command's options in its own table, after a table of another command.
       std::string own = "[" + std::string(c.bit == cmd_sun ? "segment" : "sun") + "]\n[" + c.name + "]\n";
       for (const auto& d : options)
-        if (d.commands & c.bit) own += std::string(d.name) + " = " + toml_value(d, *param_text(want, d), typed) + "\n";
+        if (d.commands & c.bit) own += std::string(d.name) + " = " + toml_value(d, *test::param_text(want, d), typed) + "\n";
 
       for (const std::string& toml : {top, own}) {
         SCOPED_TRACE(std::string(c.name) + (typed ? ", typed" : ", as strings") + ":\n" + toml);
@@ -413,7 +414,7 @@ TEST_F(ConfigFile, EveryOptionRoundTripsThroughAFile) {
             continue;
           }
           EXPECT_EQ(seen[d.name], 1) << d.name;
-          EXPECT_EQ(param_text(got, d), param_text(want, d)) << d.name;
+          EXPECT_EQ(test::param_text(got, d), test::param_text(want, d)) << d.name;
         }
       }
     }

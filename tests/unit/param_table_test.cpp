@@ -1,5 +1,6 @@
 // The parameter table: defaults valid, ranges enforced with errors naming the option,
 // vectors parsed (negative components too), and --json/metadata generated from it.
+#include "support/param_text.hpp"
 #include "params/param_table.hpp"
 
 #include <gtest/gtest.h>
@@ -82,11 +83,11 @@ TEST(ParamTable, TextRoundTripsThroughSetParam) {
   ASSERT_TRUE(set_param(p, *find_param("eye"), "0.25,-0.5,2").ok());
   ASSERT_TRUE(set_param(p, *find_param("ior"), "1.33").ok());
   for (const auto& d : param_table()) {
-    const auto text = param_text(p, d);
+    const auto text = test::param_text(p, d);
     if (!text) continue;
     Params q = default_params();
     ASSERT_TRUE(set_param(q, d, *text).ok()) << d.name << " " << *text;
-    EXPECT_EQ(param_text(q, d), text) << d.name;
+    EXPECT_EQ(test::param_text(q, d), text) << d.name;
   }
 }
 

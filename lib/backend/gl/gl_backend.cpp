@@ -38,6 +38,18 @@ struct PhysicalLocations {
   GLint diffusion, lobe_n;
 };
 
+// One linked program per model (shaders/paper_main.frag.glsl, physical_main.frag.glsl), built
+// when a map prepared for that model is first loaded: a paper-model run never compiles the
+// physical model's 32-band shader (seconds on llvmpipe).
+struct ModelProgram {
+  GLuint id = 0;
+  GLint frame_loc[fu_count] = {};
+  GLint origin_loc = -1;
+  PhysicalLocations physical{}; // physical program only
+};
+
+int program_index(ModelKind m) { return m == ModelKind::physical ? 1 : 0; }
+
 bool is_software_renderer(const std::string& renderer) {
   for (const char* name : {"llvmpipe", "softpipe", "swrast", "Software Rasterizer"})
     if (renderer.find(name) != std::string::npos) return true;
@@ -65,12 +77,15 @@ public:
     if (!context_->make_current().ok()) return; // the context goes with its objects
     release_map();
     if (vao_) gl_.DeleteVertexArrays(1, &vao_);
-    if (program_) gl_.DeleteProgram(program_);
+    for (const ModelProgram& p : programs_)
+      if (p.id) gl_.DeleteProgram(p.id);
   }
   GlPass(const GlPass&) = delete;
   GlPass& operator=(const GlPass&) = delete;
 
-  Status init(const char* fragment_source) {
+  // `fragment_override`: one fragment shader for both models, built now (tests of the compile
+  // and link errors); nullptr: each model's own, built on first use.
+  Status init(const char* fragment_override) {
     GLint major = 0, minor = 0;
     gl_.GetIntegerv(GL_MAJOR_VERSION, &major);
     gl_.GetIntegerv(GL_MINOR_VERSION, &minor);
@@ -93,25 +108,8 @@ public:
     VT_TRY(check_gl(gl_, "querying the driver's limits"));
     if (max_edge_ <= 0) return Error::runtime("OpenGL", "the driver reports no usable texture size");
 
-    auto program = build_program(gl_, vertex_shader_source(), fragment_source);
-    if (!program) return program.error();
-    program_ = *program;
-    for (int u = 0; u < fu_count; ++u)
-      frame_loc_[u] = gl_.GetUniformLocation(program_, frame_uniform_names[u]);
-    for (int i = 0; i < glsl::VT_BANDS; ++i) {
-      const std::string k = "[" + std::to_string(i) + "]";
-      physical_loc_.light_weight[i] = gl_.GetUniformLocation(program_, ("u_physical.light_weight" + k).c_str());
-      physical_loc_.sky_weight[i] = gl_.GetUniformLocation(program_, ("u_physical.sky_weight" + k).c_str());
-      physical_loc_.lambda[i] = gl_.GetUniformLocation(program_, ("u_physical.lambda" + k).c_str());
-    }
-    physical_loc_.diffusion = gl_.GetUniformLocation(program_, "u_physical.diffusion");
-    physical_loc_.lobe_n = gl_.GetUniformLocation(program_, "u_physical.lobe_n");
-    model_loc_ = gl_.GetUniformLocation(program_, "u_model");
-    origin_loc_ = gl_.GetUniformLocation(program_, "u_tile_origin");
-    if (origin_loc_ < 0)
-      return Error::runtime("GL program", "has no uniform u_tile_origin (paper_main.frag.glsl)");
-    // A member the compiler dropped (unused by the model) has location -1, which glUniform
-    // ignores: legal, so not an error.
+    fragment_override_ = fragment_override;
+    if (fragment_override) VT_TRY(program_for(ModelKind::paper));
     gl_.CreateVertexArrays(1, &vao_); // core profile: a draw needs a VAO even with no attributes
     return check_gl(gl_, "creating the program's objects");
   }
@@ -148,6 +146,11 @@ public:
       release_map();
       return s;
     }
+    if (s.ok()) s = program_for(map.model);
+    if (!s.ok()) {
+      release_map();
+      return s;
+    }
     map_ = &map;
     return {};
   }
@@ -157,8 +160,7 @@ public:
     if (map_->model != ModelKind::paper)
       return Error::runtime("gl back end", "the map was prepared for the physical model");
     VT_TRY(context_->make_current());
-    gl_.ProgramUniform1i(program_, model_loc_, 0);
-    return draw(frame, out);
+    return draw(programs_[program_index(ModelKind::paper)], frame, out);
   }
 
   Status render_physical(const FrameConstants& frame, const PhysicalConstants& constants,
@@ -167,19 +169,46 @@ public:
     if (map_->model != ModelKind::physical)
       return Error::runtime("gl back end", "the map was prepared for the paper model");
     VT_TRY(context_->make_current());
-    gl_.ProgramUniform1i(program_, model_loc_, 1);
-    set_physical(constants);
-    return draw(frame, out);
+    const ModelProgram& p = programs_[program_index(ModelKind::physical)];
+    set_physical(p, constants);
+    return draw(p, frame, out);
   }
 
 private:
-  Status draw(const FrameConstants& frame, LinearRGB& out) {
+  // The program of `model`, compiled and linked on first use, with its uniforms' locations.
+  Status program_for(ModelKind model) {
+    ModelProgram& p = programs_[program_index(model)];
+    if (p.id) return {};
+    const char* source = fragment_override_ ? fragment_override_
+                         : model == ModelKind::paper ? paper_fragment_shader_source()
+                                                     : physical_fragment_shader_source();
+    auto program = build_program(gl_, vertex_shader_source(), source);
+    if (!program) return program.error();
+    p.id = *program;
+    for (int u = 0; u < fu_count; ++u) p.frame_loc[u] = gl_.GetUniformLocation(p.id, frame_uniform_names[u]);
+    for (int i = 0; i < glsl::VT_BANDS; ++i) {
+      const std::string k = "[" + std::to_string(i) + "]";
+      p.physical.light_weight[i] = gl_.GetUniformLocation(p.id, ("u_physical.light_weight" + k).c_str());
+      p.physical.sky_weight[i] = gl_.GetUniformLocation(p.id, ("u_physical.sky_weight" + k).c_str());
+      p.physical.lambda[i] = gl_.GetUniformLocation(p.id, ("u_physical.lambda" + k).c_str());
+    }
+    p.physical.diffusion = gl_.GetUniformLocation(p.id, "u_physical.diffusion");
+    p.physical.lobe_n = gl_.GetUniformLocation(p.id, "u_physical.lobe_n");
+    p.origin_loc = gl_.GetUniformLocation(p.id, "u_tile_origin");
+    if (p.origin_loc < 0)
+      return Error::runtime("GL program", "has no uniform u_tile_origin (shaders/relight_inputs.glsl)");
+    // A member the compiler dropped (unused by the model) has location -1, which glUniform
+    // ignores: legal, so not an error.
+    return check_gl(gl_, "building the program");
+  }
+
+  Status draw(const ModelProgram& program, const FrameConstants& frame, LinearRGB& out) {
     const int W = map_->width(), H = map_->height();
     if (out.width() != W || out.height() != H || out.channels() != 3) out = LinearRGB(W, H, 3);
     if (plan_.tiles.empty()) return {};
 
-    set_frame(frame);
-    gl_.UseProgram(program_);
+    set_frame(program, frame);
+    gl_.UseProgram(program.id);
     gl_.BindVertexArray(vao_);
     gl_.BindFramebuffer(GL_FRAMEBUFFER, fbo_);
     gl_.PixelStorei(GL_PACK_ALIGNMENT, 4);
@@ -191,13 +220,13 @@ private:
       if (!plan_.resident) s = upload(*map_, t, slot);
       if (!s.ok()) break;
       for (GLuint unit = 0; unit < 3; ++unit) gl_.BindTextureUnit(unit, slots_[slot].tex[unit]);
-      gl_.ProgramUniform2f(program_, origin_loc_, static_cast<float>(tile.x0),
+      gl_.ProgramUniform2f(program.id, program.origin_loc, static_cast<float>(tile.x0),
                            static_cast<float>(tile.y0));
       gl_.Viewport(0, 0, tile.width, tile.height);
       gl_.DrawArrays(GL_TRIANGLES, 0, 3);
       // Read back in bands of rows, so the buffer stays small and in cache while it is
       // scattered.  Rows come bottom-up, i.e. framebuffer row 0 first: that is image row y0
-      // (see paper_main.frag.glsl), so they land in image order with no flip.
+      // (see shaders/relight_inputs.glsl), so they land in image order with no flip.
       for (int k0 = 0; k0 < tile.height; k0 += band_rows_) {
         const int rows = std::min(band_rows_, tile.height - k0);
         gl_.ReadPixels(0, k0, tile.width, rows, GL_RGBA, GL_FLOAT, readback_.data());
@@ -213,22 +242,22 @@ private:
     return s;
   }
 
-  void set_physical(const PhysicalConstants& c) {
+  void set_physical(const ModelProgram& p, const PhysicalConstants& c) {
     for (int i = 0; i < glsl::VT_BANDS; ++i) {
       const glsl::vec3& w = c.light_weight[i];
       const glsl::vec3& k = c.sky_weight[i];
-      gl_.ProgramUniform3f(program_, physical_loc_.light_weight[i], w.x, w.y, w.z);
-      gl_.ProgramUniform3f(program_, physical_loc_.sky_weight[i], k.x, k.y, k.z);
-      gl_.ProgramUniform1f(program_, physical_loc_.lambda[i], c.lambda[i]);
+      gl_.ProgramUniform3f(p.id, p.physical.light_weight[i], w.x, w.y, w.z);
+      gl_.ProgramUniform3f(p.id, p.physical.sky_weight[i], k.x, k.y, k.z);
+      gl_.ProgramUniform1f(p.id, p.physical.lambda[i], c.lambda[i]);
     }
-    gl_.ProgramUniform1f(program_, physical_loc_.diffusion, c.diffusion);
-    gl_.ProgramUniform1f(program_, physical_loc_.lobe_n, c.lobe_n);
+    gl_.ProgramUniform1f(p.id, p.physical.diffusion, c.diffusion);
+    gl_.ProgramUniform1f(p.id, p.physical.lobe_n, c.lobe_n);
   }
 
-  void set_frame(const FrameConstants& f) {
-    auto v3 = [&](int u, const glsl::vec3& v) { gl_.ProgramUniform3f(program_, frame_loc_[u], v.x, v.y, v.z); };
-    auto v2 = [&](int u, const glsl::vec2& v) { gl_.ProgramUniform2f(program_, frame_loc_[u], v.x, v.y); };
-    auto v1 = [&](int u, float v) { gl_.ProgramUniform1f(program_, frame_loc_[u], v); };
+  void set_frame(const ModelProgram& p, const FrameConstants& f) {
+    auto v3 = [&](int u, const glsl::vec3& v) { gl_.ProgramUniform3f(p.id, p.frame_loc[u], v.x, v.y, v.z); };
+    auto v2 = [&](int u, const glsl::vec2& v) { gl_.ProgramUniform2f(p.id, p.frame_loc[u], v.x, v.y); };
+    auto v1 = [&](int u, float v) { gl_.ProgramUniform1f(p.id, p.frame_loc[u], v); };
     v3(fu_light, f.light);
     v1(fu_light_is_point, f.light_is_point);
     v3(fu_eye, f.eye);
@@ -377,11 +406,9 @@ private:
   GlDriverInfo info_;
   int max_edge_ = 0;
   int band_rows_ = 1; // rows per upload/readback band
-  GLuint program_ = 0, vao_ = 0, fbo_ = 0, target_ = 0;
-  GLint frame_loc_[fu_count] = {};
-  GLint origin_loc_ = -1;
-  GLint model_loc_ = -1;
-  PhysicalLocations physical_loc_{};
+  GLuint vao_ = 0, fbo_ = 0, target_ = 0;
+  ModelProgram programs_[2]; // paper, physical
+  const char* fragment_override_ = nullptr;
   TilePlan plan_;
   std::vector<TileTextures> slots_;
   std::vector<float> staging_, readback_;
@@ -405,8 +432,7 @@ Result<std::unique_ptr<GlBackend>> make_gl_backend_with_shader(
 
 Result<std::unique_ptr<GlBackend>> make_gl_backend(std::unique_ptr<GlContext> context,
                                                    const GlOptions& options, int threads) {
-  return make_gl_backend_with_shader(std::move(context), options, threads,
-                                     fragment_shader_source());
+  return make_gl_backend_with_shader(std::move(context), options, threads, nullptr);
 }
 
 } // namespace vitrail::gl

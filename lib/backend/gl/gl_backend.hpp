@@ -1,6 +1,7 @@
-// The paper model as one OpenGL pass: the prepared planes are uploaded once per map as
-// float textures, and each frame is one full-screen triangle per tile into an RGBA32F
-// framebuffer, read back into the planar LinearRGB that the output stage encodes.
+// The models as one OpenGL pass: the prepared planes are uploaded once per map as float
+// textures, and each frame is one full-screen triangle per tile into an RGBA32F framebuffer,
+// read back into the planar LinearRGB that the output stage encodes.  Each model has its own
+// program, built when a map prepared for it is loaded.
 #pragma once
 
 #include "backend/backend.hpp"
@@ -38,12 +39,14 @@ public:
   virtual long long uploads() const = 0;
 };
 
-// Takes the context (current on the calling thread), checks it is OpenGL 4.5, loads the entry
-// points and builds the program.  Every later call must come from one thread at a time.
+// Takes the context (current on the calling thread), checks it is OpenGL 4.5 and loads the
+// entry points; load() builds the program of the map's model.  Every later call must come
+// from one thread at a time.
 Result<std::unique_ptr<GlBackend>> make_gl_backend(std::unique_ptr<GlContext> context,
                                                    const GlOptions& options, int threads);
 
-// The same, with the fragment shader's source given (tests of the compile error path).
+// The same, with one fragment shader's source given for both models, built at once (tests of
+// the compile and link error paths).
 Result<std::unique_ptr<GlBackend>> make_gl_backend_with_shader(
     std::unique_ptr<GlContext> context, const GlOptions& options, int threads,
     const char* fragment_source);

@@ -1,8 +1,8 @@
 # The OpenGL back end (OSMesa, optionally EGL) and the build-time embedding of the model.
 #
-# The fragment shader is not a second copy of the formulas: it is assembled at build time
-# from lib/model/paper_model.glsl and lib/model/physical_model.glsl (the files the CPU back
-# end compiles as C++) and the small main() in shaders/paper_main.frag.glsl.  The generator
+# The fragment shaders are not a second copy of the formulas: each is assembled at build time
+# from lib/model/paper_model.glsl and (for the physical model) lib/model/physical_model.glsl,
+# the files the CPU back end compiles as C++, and a small main() per model in shaders/.  The generator
 # runs again whenever one of them changes, so editing a model changes both back ends with no
 # other edit.
 set(_vt_gl_dir ${CMAKE_CURRENT_LIST_DIR})
@@ -11,19 +11,23 @@ set(_vt_gl_generated ${CMAKE_CURRENT_BINARY_DIR}/generated/backend/gl/gl_shader_
 set(_vt_gl_shader_inputs
   ${_vt_model_dir}/paper_model.glsl
   ${_vt_model_dir}/physical_model.glsl
+  ${_vt_gl_dir}/shaders/relight_inputs.glsl
   ${_vt_gl_dir}/shaders/paper_main.frag.glsl
+  ${_vt_gl_dir}/shaders/physical_main.frag.glsl
   ${_vt_gl_dir}/shaders/fullscreen.vert.glsl)
 add_custom_command(
   OUTPUT ${_vt_gl_generated}
   COMMAND ${CMAKE_COMMAND}
     -DMODEL=${_vt_model_dir}/paper_model.glsl
     -DPHYSICAL=${_vt_model_dir}/physical_model.glsl
-    -DFRAG_MAIN=${_vt_gl_dir}/shaders/paper_main.frag.glsl
+    -DINPUTS=${_vt_gl_dir}/shaders/relight_inputs.glsl
+    -DPAPER_MAIN=${_vt_gl_dir}/shaders/paper_main.frag.glsl
+    -DPHYSICAL_MAIN=${_vt_gl_dir}/shaders/physical_main.frag.glsl
     -DVERT=${_vt_gl_dir}/shaders/fullscreen.vert.glsl
     -DOUT=${_vt_gl_generated}
     -P ${_vt_gl_dir}/embed_shaders.cmake
   DEPENDS ${_vt_gl_shader_inputs} ${_vt_gl_dir}/embed_shaders.cmake
-  COMMENT "Embedding lib/model/*.glsl into the GL fragment shader"
+  COMMENT "Embedding lib/model/*.glsl into the GL fragment shaders"
   VERBATIM)
 
 target_sources(vitrail_lib PRIVATE

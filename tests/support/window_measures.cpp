@@ -1,0 +1,213 @@
+#include "support/window_measures.hpp"
+
+#include <OpenImageIO/imageio.h>
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <numeric>
+
+namespace vitrail::test {
+namespace {
+
+namespace OIIO = OIIO_NAMESPACE;
+
+double srgb_to_linear(double v) { return v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4); }
+
+double lab_f(double t) { return t > 216.0 / 24389.0 ? std::cbrt(t) : (24389.0 / 27.0 * t + 16.0) / 116.0; }
+
+struct Point {
+  long long x, y;
+};
+long long cross(const Point& o, const Point& a, const Point& b) {
+  return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x);
+}
+
+// Twice the area of the convex hull of `p` (Andrew's monotone chain).
+long long hull_area2(std::vector<Point> p) {
+  std::sort(p.begin(), p.end(), [](const Point& a, const Point& b) { return a.x != b.x ? a.x < b.x : a.y < b.y; });
+  p.erase(std::unique(p.begin(), p.end(), [](const Point& a, const Point& b) { return a.x == b.x && a.y == b.y; }),
+          p.end());
+  if (p.size() < 3) return 0;
+  std::vector<Point> h(2 * p.size());
+  std::size_t k = 0;
+  for (const Point& q : p) {
+    while (k >= 2 && cross(h[k - 2], h[k - 1], q) <= 0) --k;
+    h[k++] = q;
+  }
+  for (std::size_t i = p.size() - 1, t = k + 1; i-- > 0;) {
+    while (k >= t && cross(h[k - 2], h[k - 1], p[i]) <= 0) --k;
+    h[k++] = p[i];
+  }
+  h.resize(k - 1);
+  long long a = 0;
+  for (std::size_t i = 0; i < h.size(); ++i) {
+    const Point& u = h[i];
+    const Point& v = h[(i + 1) % h.size()];
+    a += u.x * v.y - v.x * u.y;
+  }
+  return std::llabs(a);
+}
+
+} // namespace
+
+std::array<double, 3> srgb8_to_lab(std::uint8_t r8, std::uint8_t g8, std::uint8_t b8) {
+  const double r = srgb_to_linear(r8 / 255.0), g = srgb_to_linear(g8 / 255.0), b = srgb_to_linear(b8 / 255.0);
+  // IEC 61966-2-1 (sRGB, D65) to XYZ, then CIELAB against D65's white.
+  const double X = 0.4124564 * r + 0.3575761 * g + 0.1804375 * b;
+  const double Y = 0.2126729 * r + 0.7151522 * g + 0.0721750 * b;
+  const double Z = 0.0193339 * r + 0.1191920 * g + 0.9503041 * b;
+  const double fx = lab_f(X / 0.95047), fy = lab_f(Y / 1.0), fz = lab_f(Z / 1.08883);
+  return {116 * fy - 16, 500 * (fx - fy), 200 * (fy - fz)};
+}
+
+RgbImage read_rgb(const std::string& path) {
+  RgbImage img;
+  auto in = OIIO::ImageInput::open(path);
+  if (!in) return img;
+  const OIIO::ImageSpec& spec = in->spec();
+  std::vector<std::uint8_t> px(static_cast<std::size_t>(spec.width) * spec.height * spec.nchannels);
+  if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::UINT8, px.data())) return img;
+  img.width = spec.width, img.height = spec.height;
+  img.rgb.resize(static_cast<std::size_t>(img.width) * img.height * 3);
+  for (std::size_t i = 0; i < static_cast<std::size_t>(img.width) * img.height; ++i)
+    for (int c = 0; c < 3; ++c) img.rgb[3 * i + c] = px[i * spec.nchannels + std::min(c, spec.nchannels - 1)];
+  return img;
+}
+
+RgbImage resized(const RgbImage& photo, int width, int height) {
+  if (photo.width == width && photo.height == height) return photo;
+  const cv::Mat src(photo.height, photo.width, CV_8UC3, const_cast<std::uint8_t*>(photo.rgb.data()));
+  cv::Mat dst;
+  cv::resize(src, dst, cv::Size(width, height), 0, 0, cv::INTER_AREA);
+  RgbImage out;
+  out.width = width, out.height = height;
+  out.rgb.assign(dst.data, dst.data + dst.total() * 3);
+  return out;
+}
+
+WindowMeasures measure_window(const RgbImage& photo, const MapSource& map, double reach) {
+  WindowMeasures m;
+  const int W = map.width(), H = map.height();
+  const float* tile = map.planes.plane(ch_tile);
+  const float* cov = map.planes.plane(ch_a);
+  int n = 0;
+  for (std::size_t i = 0; i < map.planes.pixels(); ++i) n = std::max(n, static_cast<int>(tile[i]));
+
+  // Solidity: per piece and row, the extreme pixels; their squares' corners span the hull.
+  std::vector<std::vector<Point>> corners(static_cast<std::size_t>(n) + 1);
+  std::vector<long long> area(static_cast<std::size_t>(n) + 1, 0);
+  for (int y = 0; y < H; ++y) {
+    std::vector<int> lo(static_cast<std::size_t>(n) + 1, W), hi(static_cast<std::size_t>(n) + 1, -1);
+    std::vector<int> seen;
+    for (int x = 0; x < W; ++x) {
+      const int t = static_cast<int>(tile[static_cast<std::size_t>(y) * W + x]);
+      if (t <= 0) continue;
+      if (hi[t] < 0) seen.push_back(t);
+      lo[t] = std::min(lo[t], x), hi[t] = std::max(hi[t], x);
+      ++area[t];
+    }
+    for (int t : seen)
+      for (long long cx : {static_cast<long long>(lo[t]), static_cast<long long>(hi[t]) + 1})
+        for (long long cy : {static_cast<long long>(y), static_cast<long long>(y) + 1}) corners[t].push_back({cx, cy});
+  }
+  for (int t = 1; t <= n; ++t) {
+    if (!area[t]) continue;
+    ++m.pieces;
+    const long long h2 = hull_area2(corners[t]);
+    m.solidity.push_back(h2 > 0 ? 2.0 * static_cast<double>(area[t]) / static_cast<double>(h2) : 1.0);
+  }
+  std::sort(m.solidity.begin(), m.solidity.end());
+  if (!m.solidity.empty())
+    m.solidity_p05 = m.solidity[static_cast<std::size_t>(0.05 * static_cast<double>(m.solidity.size() - 1))];
+
+  double lead = 0;
+  for (std::size_t i = 0; i < map.planes.pixels(); ++i) lead += 1.0 - cov[i];
+  m.lead_fraction = lead / static_cast<double>(std::max<std::size_t>(1, map.planes.pixels()));
+
+  // The photo's lightness, its smoothed gradient in L* per pixel, and Canny's hysteresis.
+  cv::Mat1f L(H, W);
+  std::vector<std::array<double, 3>> lab(static_cast<std::size_t>(W) * H);
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x) {
+      const std::size_t i = static_cast<std::size_t>(y) * W + x;
+      lab[i] = srgb8_to_lab(photo.rgb[3 * i], photo.rgb[3 * i + 1], photo.rgb[3 * i + 2]);
+      L(y, x) = static_cast<float>(lab[i][0]);
+    }
+  const double sigma = 0.0025 * std::hypot(W, H);
+  cv::GaussianBlur(L, L, cv::Size(0, 0), sigma);
+  cv::Mat1f gx, gy;
+  cv::Sobel(L, gx, CV_32F, 1, 0, 3, 1.0 / 8.0); // 1/8: the 3x3 Sobel of a unit ramp is 8
+  cv::Sobel(L, gy, CV_32F, 0, 1, 3, 1.0 / 8.0);
+  cv::Mat dx, dy, edges;
+  gx.convertTo(dx, CV_16S, 10.0); // tenths of an L* unit per pixel
+  gy.convertTo(dy, CV_16S, 10.0);
+  cv::Canny(dx, dy, edges, 20, 50, true);
+  cv::Mat1b not_lead(H, W);
+  for (std::size_t i = 0; i < map.planes.pixels(); ++i) not_lead.data[i] = cov[i] < 0.5f ? 0 : 255;
+  cv::Mat1f dist;
+  cv::distanceTransform(not_lead, dist, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
+  long long near = 0;
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x) {
+      if (!edges.at<std::uint8_t>(y, x)) continue;
+      ++m.strong_edge_px;
+      near += dist(y, x) <= reach;
+    }
+  m.edge_on_lead = m.strong_edge_px ? static_cast<double>(near) / static_cast<double>(m.strong_edge_px) : NAN;
+
+  // The photo against its pieces' mean colours (in CIELAB).
+  std::vector<std::array<double, 4>> sum(static_cast<std::size_t>(n) + 1, {0, 0, 0, 0});
+  for (std::size_t i = 0; i < lab.size(); ++i) {
+    const int t = static_cast<int>(tile[i]);
+    if (t <= 0) continue;
+    for (int c = 0; c < 3; ++c) sum[t][c] += lab[i][c];
+    sum[t][3] += 1;
+  }
+  double de = 0, count = 0;
+  for (std::size_t i = 0; i < lab.size(); ++i) {
+    const int t = static_cast<int>(tile[i]);
+    if (t <= 0) continue;
+    double d2 = 0;
+    for (int c = 0; c < 3; ++c) d2 += std::pow(lab[i][c] - sum[t][c] / sum[t][3], 2);
+    de += std::sqrt(d2);
+    count += 1;
+  }
+  m.piece_delta_e = count > 0 ? de / count : NAN;
+  return m;
+}
+
+BlockDeltaE block_delta_e(const RgbImage& a, const RgbImage& b, const std::vector<bool>& glass, int blocks) {
+  BlockDeltaE r;
+  const int W = a.width, H = a.height;
+  std::vector<std::array<double, 7>> acc(static_cast<std::size_t>(blocks) * blocks, {0, 0, 0, 0, 0, 0, 0});
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x) {
+      const std::size_t i = static_cast<std::size_t>(y) * W + x;
+      if (!glass.empty() && !glass[i]) continue;
+      const auto la = srgb8_to_lab(a.rgb[3 * i], a.rgb[3 * i + 1], a.rgb[3 * i + 2]);
+      const auto lb = srgb8_to_lab(b.rgb[3 * i], b.rgb[3 * i + 1], b.rgb[3 * i + 2]);
+      auto& s = acc[static_cast<std::size_t>(y * blocks / H) * blocks + x * blocks / W];
+      for (int c = 0; c < 3; ++c) s[c] += la[c], s[3 + c] += lb[c];
+      s[6] += 1;
+    }
+  std::vector<double> de;
+  double la_sum = 0, lb_sum = 0;
+  for (const auto& s : acc) {
+    if (s[6] < 1) continue;
+    double d2 = 0;
+    for (int c = 0; c < 3; ++c) d2 += std::pow((s[c] - s[3 + c]) / s[6], 2);
+    de.push_back(std::sqrt(d2));
+    la_sum += s[0] / s[6], lb_sum += s[3] / s[6];
+  }
+  if (de.empty()) return r;
+  r.mean = std::accumulate(de.begin(), de.end(), 0.0) / static_cast<double>(de.size());
+  std::sort(de.begin(), de.end());
+  r.median = de[de.size() / 2];
+  r.mean_lightness_a = la_sum / static_cast<double>(de.size());
+  r.mean_lightness_b = lb_sum / static_cast<double>(de.size());
+  return r;
+}
+
+} // namespace vitrail::test

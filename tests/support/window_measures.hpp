@@ -1,0 +1,58 @@
+// How good a window is, measured by the tests against the photo it was made from, with code
+// of their own: nothing here calls the segmenter or its metrics (lib/segment/tiling_metrics),
+// so that a test of the tiling does not grade the segmenter with its own yardstick.
+//
+//   solidity        each piece's area over the area of the convex hull of its pixel squares
+//                   (Andrew's monotone chain on the squares' corners);
+//   strong edges    Canny edges of the photo's CIELAB lightness, smoothed by a Gaussian of
+//                   0.25% of the photo's diagonal, hysteresis at 2 and 5 L* units per pixel
+//                   (a step of about 22 L* or more once smoothed: contours, not texture);
+//                   the share of them within reach of lead;
+//   block ΔE        CIE76 ΔE between the means of 24 x 24 blocks of two images (e.g. the
+//                   photo and its window), lead left out, median and mean over the blocks;
+//   piece ΔE        the mean ΔE between the photo and each piece's mean photo colour.
+#pragma once
+
+#include "mapsource/map_source.hpp"
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace vitrail::test {
+
+// An 8-bit sRGB photo, interleaved RGB.
+struct RgbImage {
+  int width = 0, height = 0;
+  std::vector<std::uint8_t> rgb;
+};
+
+RgbImage read_rgb(const std::string& path); // empty on failure
+// The photo resampled (area average) to the window's size.
+RgbImage resized(const RgbImage& photo, int width, int height);
+
+struct WindowMeasures {
+  int pieces = 0;
+  std::vector<double> solidity;   // per piece, sorted ascending
+  double solidity_p05 = 0;
+  double lead_fraction = 0;       // mean of 1 - coverage
+  long long strong_edge_px = 0;   // 0: the photo has no strong edges (then edge_on_lead is NaN)
+  double edge_on_lead = 0;        // share of the strong edges within `reach` px of lead
+  double piece_delta_e = 0;       // mean ΔE of the photo against its pieces' mean colours
+};
+
+// `photo` at the map's size (see resized); `reach` in pixels.
+WindowMeasures measure_window(const RgbImage& photo, const MapSource& map, double reach);
+
+// CIELAB of an sRGB-encoded colour (D65 white).
+std::array<double, 3> srgb8_to_lab(std::uint8_t r, std::uint8_t g, std::uint8_t b);
+
+struct BlockDeltaE {
+  double median = 0, mean = 0;
+  double mean_lightness_a = 0, mean_lightness_b = 0; // mean L* of the two images over the blocks
+};
+// Both images the same size; `glass`: per pixel, whether it counts (empty: all).
+BlockDeltaE block_delta_e(const RgbImage& a, const RgbImage& b, const std::vector<bool>& glass, int blocks = 24);
+
+} // namespace vitrail::test
