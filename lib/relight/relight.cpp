@@ -73,7 +73,8 @@ Result<WriteOptions> output_options(const Params& params, const std::string& out
 Attributes output_metadata(const std::string& command, const std::string& backend,
                            const Params& params, unsigned command_bit, const Json& frame,
                            const std::string& input) {
-  const std::string p = params_json(params, command_bit).dump();
+  const Json params_object = params_json(params, command_bit);
+  const std::string p = params_object.dump();
   // The description holds everything in one JSON string, for formats (TIFF, JPEG) that keep
   // a description but no custom attributes.
   Json description = Json::object();
@@ -82,7 +83,7 @@ Attributes output_metadata(const std::string& command, const std::string& backen
   description.set("command", command);
   description.set("backend", backend);
   description.set("input", input);
-  description.set("params", params_json(params, command_bit));
+  description.set("params", params_object);
   description.set("frame", frame);
   Attributes a;
   a.emplace_back("Software", std::string("vitrail ") + version);

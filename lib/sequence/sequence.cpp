@@ -3,24 +3,20 @@
 #include "backend/backend.hpp"
 #include "core/atomic_file.hpp"
 #include "core/parallel.hpp"
-#include "core/version.hpp"
 #include "params/param_table.hpp"
 #include "relight/model_frame.hpp"
 #include "relight/relight.hpp"
 #include "relight/room_outputs.hpp"
+#include "segment/segment.hpp"
 #include "sequence/day_summary.hpp"
 #include "sequence/frame_plan.hpp"
 #include "sequence/resume.hpp"
-#include "segment/segment.hpp"
+#include "sequence/writer_pool.hpp"
 
-#include <algorithm>
 #include <cctype>
 #include <chrono>
-#include <condition_variable>
-#include <deque>
 #include <map>
-#include <mutex>
-#include <thread>
+#include <memory>
 
 namespace vitrail {
 namespace {
@@ -28,330 +24,306 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double ms_since(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
 
-// A frame's other outputs (--floor, --scene), written and committed with it.
-struct ExtraImage {
-  std::string path;
-  OutputFormat format; // from the path's own extension (room_output_format)
-  LinearRGB image;
+// A side output's first frame's path ("" when it is not asked for).
+std::string first_frame_path(const std::string& pattern) {
+  return pattern.empty() ? pattern : expand_frame_template(pattern, 0);
+}
+
+// Everything about a sequence that its options decide, checked before any input is read.
+struct SequencePlan {
+  std::vector<PlannedFrame> frames; // the whole day
+  Shard shard;
+  std::vector<const PlannedFrame*> mine; // this shard's frames (into `frames`: see mine_of)
+  WriteOptions write;
 };
 
-struct WriteJob {
-  LinearRGB image;
-  std::vector<ExtraImage> extras;
-  const PlannedFrame* frame = nullptr;
-  Attributes metadata;
-  Clock::time_point started;
-};
-
-// A bounded queue of frames waiting to be encoded and written, drained by writer threads.
-// Results come back in completion order; the caller re-orders them for --json.
-class WriterPool {
-public:
-  WriterPool(int workers, std::size_t capacity, WriteOptions options)
-      : capacity_(capacity), options_(std::move(options)) {
-    for (int k = 0; k < workers; ++k) threads_.emplace_back([this] { loop(); });
-  }
-  ~WriterPool() { finish(); }
-
-  // Blocks while the queue is full.  Returns false once a write has failed.
-  bool push(WriteJob job) {
-    std::unique_lock<std::mutex> lock(m_);
-    space_.wait(lock, [&] { return queue_.size() < capacity_ || failed_; });
-    if (failed_) return false;
-    queue_.push_back(std::move(job));
-    work_.notify_one();
-    return true;
-  }
-
-  void finish() {
-    {
-      std::lock_guard<std::mutex> lock(m_);
-      closing_ = true;
-    }
-    work_.notify_all();
-    for (auto& t : threads_)
-      if (t.joinable()) t.join();
-  }
-
-  // Frames written since the last call (index -> milliseconds from render start to file).
-  std::vector<std::pair<int, double>> take_done() {
-    std::lock_guard<std::mutex> lock(m_);
-    std::vector<std::pair<int, double>> out;
-    out.swap(done_);
-    return out;
-  }
-  std::optional<Error> error() {
-    std::lock_guard<std::mutex> lock(m_);
-    return error_;
-  }
-  void wait_progress() {
-    std::unique_lock<std::mutex> lock(m_);
-    progress_.wait_for(lock, std::chrono::milliseconds(200), [&] { return !done_.empty() || failed_; });
-  }
-
-private:
-  void loop() {
-    for (;;) {
-      WriteJob job;
-      {
-        std::unique_lock<std::mutex> lock(m_);
-        work_.wait(lock, [&] { return !queue_.empty() || closing_; });
-        if (queue_.empty()) return;
-        job = std::move(queue_.front());
-        queue_.pop_front();
-        space_.notify_one();
-      }
-      WriteOptions o = options_;
-      o.metadata = std::move(job.metadata);
-      o.encode.threads = 1; // each writer is one thread; several frames are written at once
-      // The floor and scene first, then the frame, all renamed into place at the end, the
-      // frame last: a frame that --resume finds complete has its floor and scene too.
-      PendingFiles pending;
-      Status s;
-      for (const ExtraImage& e : job.extras) {
-        WriteOptions eo = o;
-        eo.format = e.format;
-        eo.defer_commit = &pending;
-        s = write_output(e.image, e.path, eo);
-        if (!s.ok()) break;
-      }
-      if (s.ok()) {
-        if (!job.extras.empty()) o.defer_commit = &pending;
-        s = write_output(job.image, job.frame->path, o);
-      }
-      if (s.ok()) s = commit_all(pending);
-      std::lock_guard<std::mutex> lock(m_);
-      if (!s.ok()) {
-        if (!error_) error_ = s.error();
-        failed_ = true;
-        space_.notify_all();
-      } else {
-        done_.emplace_back(job.frame->index, ms_since(job.started));
-      }
-      progress_.notify_all();
-    }
-  }
-
-  std::size_t capacity_;
-  WriteOptions options_;
-  std::mutex m_;
-  std::condition_variable work_, space_, progress_;
-  std::deque<WriteJob> queue_;
-  std::vector<std::pair<int, double>> done_;
-  std::optional<Error> error_;
-  bool failed_ = false, closing_ = false;
-  std::vector<std::thread> threads_;
-};
-
-} // namespace
-
-Status check_sequence(const Params& params, const std::string& out_pattern) {
-  auto plan = plan_frames(params, out_pattern);
-  if (!plan) return plan.error();
+Result<SequencePlan> plan_sequence(const Params& params, const std::string& out_pattern) {
+  SequencePlan plan;
+  auto frames = plan_frames(params, out_pattern);
+  if (!frames) return frames.error();
+  plan.frames = std::move(*frames);
   auto shard = parse_shard(params.sequence.shard);
   if (!shard) return shard.error();
-  auto w = output_options(params, plan->front().path);
+  plan.shard = *shard;
+  auto w = output_options(params, plan.frames.front().path);
   if (!w) return w.error();
+  plan.write = std::move(*w);
   if (!params.sequence.contact_sheet.empty()) VT_TRY(check_contact_sheet_path(params.sequence.contact_sheet));
   if (!params.sequence.video.empty()) VT_TRY(check_video_path(params.sequence.video));
   for (const auto& [option, pattern] : {std::pair{"--floor", &params.room.floor}, std::pair{"--scene", &params.room.scene}}) {
     if (pattern->empty()) continue;
     if (Status t = check_frame_template(*pattern); !t.ok()) return Error::usage(option, t.error().message);
   }
-  auto first = [](const std::string& pattern) { return pattern.empty() ? pattern : expand_frame_template(pattern, 0); };
-  VT_TRY(check_room_paths(params, first(params.room.floor), first(params.room.scene), first(out_pattern)));
+  VT_TRY(check_room_paths(params, first_frame_path(params.room.floor), first_frame_path(params.room.scene),
+                          first_frame_path(out_pattern)));
   if (params.model.model == "physical" && params.sequence.sun_color == "off" && params.light.spectrum == "sun")
     return Error::usage("--light-spectrum", "sun follows the sun's elevation, which --sun-color off turns off; "
                                             "choose a fixed spectrum");
-  return {};
+  return plan;
 }
 
-Result<Json> run_sequence(const MapSource& map, const std::string& input_name, const std::string& out_pattern,
-                          const Params& params, const Log& log, const std::function<void(const Json&)>& emit) {
-  VT_TRY(check_sequence(params, out_pattern));
-  auto planned = plan_frames(params, out_pattern);
-  if (!planned) return planned.error();
-  const std::vector<PlannedFrame>& all = *planned;
-  const Shard shard = *parse_shard(params.sequence.shard);
-  std::vector<const PlannedFrame*> mine;
-  for (const auto& f : all)
-    if (f.index % shard.n == shard.k) mine.push_back(&f);
+// This shard's frames, pointing into plan.frames (made once the plan has its final place).
+void select_shard(SequencePlan& plan) {
+  plan.mine.clear();
+  for (const auto& f : plan.frames)
+    if (f.index % plan.shard.n == plan.shard.k) plan.mine.push_back(&f);
+}
 
+// What every frame shares, made once per map: the prepared map on its back end, the room's
+// side-output formats, the resume key, and the metadata that does not change from frame to
+// frame.
+struct SequenceSetup {
+  MapSettings settings;
+  FrameGeometry geom{};
+  std::unique_ptr<PreparedMap> prepared; // the back end holds its address
+  bool sun_spectrum = false; // the physical model under the sun's spectrum at each elevation
+  BackendChoice choice;
+  std::string base_key;
+  std::vector<std::pair<const std::string*, OutputFormat>> room_outputs; // --floor, --scene
+  double setup_ms = 0;
+};
+
+Result<SequenceSetup> set_up(const MapSource& map, const Params& params, const Log& log) {
+  const auto t0 = Clock::now();
+  SequenceSetup s;
   const int threads = static_cast<int>(params.run.threads);
-  auto wopt = output_options(params, all.front().path);
-  if (!wopt) return wopt.error();
-
-  const auto t_start = Clock::now();
-  const MapSettings settings = resolve_map_settings(params, map);
-  const FrameGeometry geom{map.width(), map.height(), settings.window_width_m,
-                           settings.window_width_m * map.height() / map.width()};
-  VT_TRY(check_room_outputs(params, params.room.floor.empty() ? "" : expand_frame_template(params.room.floor, 0),
-                            params.room.scene.empty() ? "" : expand_frame_template(params.room.scene, 0),
-                            geom.width_m, geom.height_m));
-  auto prepared_or = prepare_for_model(params, map, settings.ref_thickness_mm, settings.window_width_m, threads);
-  if (!prepared_or) return prepared_or.error();
-  const PreparedMap& prepared = *prepared_or;
-  const bool physical = prepared.model == ModelKind::physical;
-  const bool sun_spectrum = physical && params.sequence.sun_color != "off";
-  if (sun_spectrum && !params.light.spectrum.empty() && params.light.spectrum != "d65" &&
+  s.settings = resolve_map_settings(params, map);
+  s.geom = {map.width(), map.height(), s.settings.window_width_m,
+            s.settings.window_width_m * map.height() / map.width()};
+  VT_TRY(check_room_outputs(params, first_frame_path(params.room.floor), first_frame_path(params.room.scene),
+                            s.geom.width_m, s.geom.height_m));
+  for (const std::string* pattern : {&params.room.floor, &params.room.scene}) {
+    if (pattern->empty()) continue;
+    auto format = room_output_format(params, first_frame_path(*pattern)); // every frame's has its extension
+    if (!format) return format.error();
+    s.room_outputs.emplace_back(pattern, *format);
+  }
+  auto prepared = prepare_for_model(params, map, s.settings.ref_thickness_mm, s.settings.window_width_m, threads);
+  if (!prepared) return prepared.error();
+  s.prepared = std::make_unique<PreparedMap>(std::move(*prepared));
+  s.sun_spectrum = s.prepared->model == ModelKind::physical && params.sequence.sun_color != "off";
+  if (s.sun_spectrum && !params.light.spectrum.empty() && params.light.spectrum != "d65" &&
       params.light.spectrum != "sun")
     log.warn("--light-spectrum " + params.light.spectrum +
              " is not used: a sequence is lit by the sun's spectrum (--sun-color off keeps a fixed one)");
   auto choice = select_backend(params.run.backend, threads, log);
   if (!choice) return choice.error();
-  Backend& backend = *choice->backend;
-  if (!choice->note.empty()) log.note(choice->note);
-  VT_TRY(backend.load(prepared));
-  const double setup_ms = ms_since(t_start);
+  s.choice = std::move(*choice);
+  if (!s.choice.note.empty()) log.note(s.choice.note);
+  VT_TRY(s.choice.backend->load(*s.prepared));
+  s.base_key = sequence_base_key(params, map);
+  s.setup_ms = ms_since(t0);
+  return s;
+}
 
-  // Which frames are already done (--resume): same key in their metadata.
-  const std::string base_key = sequence_base_key(params, map);
-  std::vector<bool> skip(all.size(), false);
-  int skipped = 0;
-  if (params.sequence.resume)
-    for (const PlannedFrame* f : mine)
-      if (frame_is_complete(f->path, frame_key(base_key, *f))) skip[f->index] = true, ++skipped;
+// The frame's light: the direct sun's direction, colour and strength (nothing when it cannot
+// reach the outer face: below the horizon, or behind the window; such frames are rendered,
+// honestly dark), and the sky behind the window, which brightens from civil twilight to full
+// day whatever side the sun is on (a north window is lit by the sky all day).
+Params frame_params(const Params& params, const PlannedFrame& f, bool sun_spectrum) {
+  Params p = params;
+  p.light.pos.reset();
+  p.light.dir = f.light_dir;
+  const double k = f.lit ? 1.0 : 0.0;
+  // The physical model takes the sun's colour and strength from its spectrum instead.
+  const Vec3 sun = sun_spectrum ? Vec3{1, 1, 1} : f.light.color;
+  p.light.color = {params.light.color.x * sun.x * k, params.light.color.y * sun.y * k,
+                   params.light.color.z * sun.z * k};
+  const double day = daylight_fraction(f.sun.apparent_elevation_deg);
+  p.light.sky = {params.light.sky.x * day, params.light.sky.y * day, params.light.sky.z * day};
+  return p;
+}
 
-  const int to_render = static_cast<int>(mine.size()) - skipped;
-  log.note("sequence: " + std::to_string(all.size()) + " frames" +
-           (shard.n > 1 ? ", shard " + params.sequence.shard + " has " + std::to_string(mine.size()) : "") +
-           (skipped ? ", " + std::to_string(skipped) + " already complete" : "") + ", rendering " +
-           std::to_string(to_render) + " on " + backend.description());
+Result<ModelFrame> frame_model(const Params& p, const SequenceSetup& s, const PlannedFrame& f,
+                               const Params& params) {
+  if (!s.sun_spectrum) return make_model_frame(p, s.geom);
+  spectral::LightSpectrum sun;
+  sun.kind = spectral::LightSpectrum::sun;
+  sun.elevation_deg = f.sun.apparent_elevation_deg;
+  sun.turbidity = params.sequence.turbidity;
+  return make_model_frame(p, s.geom, sun);
+}
 
-  const int jobs = params.sequence.jobs > 0 ? static_cast<int>(params.sequence.jobs) : resolve_threads(threads);
-  WriterPool pool(jobs, static_cast<std::size_t>(jobs), *wopt);
-
-  // Frames are reported in order: a frame's line is printed once it and all before it are done.
-  std::map<int, double> finished;  // index -> ms
-  std::size_t next_report = 0;
-  int written = 0;
-  auto report = [&](bool final_flush) {
-    for (auto& [index, ms] : pool.take_done()) {
-      finished[index] = ms;
-      ++written;
+// One frame, rendered (with its floor and scene) and ready for a writer.
+Result<WriteJob> render_frame(SequenceSetup& s, const PlannedFrame& f, const Params& params,
+                              const std::string& input_name, double& render_ms) {
+  const Params p = frame_params(params, f, s.sun_spectrum);
+  auto model_frame = frame_model(p, s, f, params);
+  if (!model_frame) return model_frame.error();
+  Backend& backend = *s.choice.backend;
+  WriteJob job;
+  job.frame = &f;
+  job.started = Clock::now();
+  VT_TRY(render_model(backend, *model_frame, job.image));
+  if (wants_room(params)) {
+    auto room = render_room(p, *s.prepared, *model_frame, backend, static_cast<int>(params.run.threads));
+    if (!room) return room.error();
+    for (const auto& [pattern, format] : s.room_outputs) {
+      LinearRGB& img = pattern == &params.room.floor ? room->floor : room->scene;
+      job.extras.push_back({expand_frame_template(*pattern, f.index), format, std::move(img)});
     }
-    while (next_report < mine.size()) {
-      const PlannedFrame& f = *mine[next_report];
+  }
+  render_ms += ms_since(job.started);
+  Json info = frame_json(model_frame->frame);
+  info.set("ref_thickness_mm", s.settings.ref_thickness_mm);
+  const Json model_info = model_json(*model_frame, params);
+  for (const auto& [key, v] : model_info.members()) info.set(key, v);
+  if (s.sun_spectrum) info.set("light_spectrum", "sun");
+  info.set("sun", planned_frame_json(f));
+  const std::string key = frame_key(s.base_key, f);
+  info.set("frame_key", key);
+  job.metadata = output_metadata("sequence", backend.name(), params, cmd_sequence, info, input_name);
+  job.metadata.emplace_back("vitrail:frame_key", key);
+  job.metadata.emplace_back("vitrail:time", format_local_time(f.time));
+  return job;
+}
+
+// --json's frame lines, in frame order whatever order the writers finish in (a frame's line
+// is printed once it and every frame before it are done), and the progress bar.
+class OrderedReport {
+public:
+  OrderedReport(const std::vector<const PlannedFrame*>& mine, const std::vector<bool>& skip, int to_render,
+                const Log& log, const std::function<void(const Json&)>& emit)
+      : mine_(mine), skip_(skip), to_render_(to_render), log_(log), emit_(emit) {}
+
+  void update(WriterPool& pool, bool final_flush) {
+    for (auto& [index, ms] : pool.take_done()) {
+      finished_[index] = ms;
+      ++written_;
+    }
+    while (next_ < mine_.size()) {
+      const PlannedFrame& f = *mine_[next_];
       Json j = planned_frame_json(f);
       j.set("path", f.path);
-      if (skip[f.index]) {
+      if (skip_[f.index]) {
         j.set("skipped", true);
       } else {
-        auto it = finished.find(f.index);
-        if (it == finished.end()) break;
+        auto it = finished_.find(f.index);
+        if (it == finished_.end()) break;
         j.set("skipped", false);
         j.set("ms", it->second);
       }
-      if (emit) emit(j);
-      ++next_report;
+      if (emit_) emit_(j);
+      ++next_;
     }
-    log.progress(written, to_render, final_flush);
-  };
+    log_.progress(written_, to_render_, final_flush);
+  }
 
+private:
+  const std::vector<const PlannedFrame*>& mine_;
+  const std::vector<bool>& skip_;
+  int to_render_;
+  const Log& log_;
+  const std::function<void(const Json&)>& emit_;
+  std::map<int, double> finished_; // index -> ms
+  std::size_t next_ = 0;
+  int written_ = 0;
+};
+
+Result<Json> run_planned(SequencePlan& plan, const MapSource& map, const std::string& input_name,
+                         const Params& params, const Log& log, const std::function<void(const Json&)>& emit) {
+  const auto t_start = Clock::now();
+  select_shard(plan);
+  auto setup = set_up(map, params, log);
+  if (!setup) return setup.error();
+  SequenceSetup& s = *setup;
+  Backend& backend = *s.choice.backend;
+
+  // Which frames are already done (--resume): same key in their metadata.
+  std::vector<bool> skip(plan.frames.size(), false);
+  int skipped = 0;
+  if (params.sequence.resume)
+    for (const PlannedFrame* f : plan.mine)
+      if (frame_is_complete(f->path, frame_key(s.base_key, *f))) skip[f->index] = true, ++skipped;
+  const int to_render = static_cast<int>(plan.mine.size()) - skipped;
+  log.note("sequence: " + std::to_string(plan.frames.size()) + " frames" +
+           (plan.shard.n > 1 ? ", shard " + params.sequence.shard + " has " + std::to_string(plan.mine.size()) : "") +
+           (skipped ? ", " + std::to_string(skipped) + " already complete" : "") + ", rendering " +
+           std::to_string(to_render) + " on " + backend.description());
+
+  const int jobs = params.sequence.jobs > 0 ? static_cast<int>(params.sequence.jobs)
+                                            : resolve_threads(static_cast<int>(params.run.threads));
+  WriterPool pool(jobs, static_cast<std::size_t>(jobs), plan.write);
+  OrderedReport report(plan.mine, skip, to_render, log, emit);
   double render_ms = 0;
   std::optional<Error> failure;
-  for (const PlannedFrame* f : mine) {
+  for (const PlannedFrame* f : plan.mine) {
     if (skip[f->index]) continue;
-    Params p = params;
-    p.light.pos.reset();
-    p.light.dir = f->light_dir;
-    // The direct sun's colour and strength, and nothing when it cannot reach the outer face
-    // (below the horizon, or behind the window): such frames are rendered, honestly dark.
-    const double k = f->lit ? 1.0 : 0.0;
-    // The physical model takes the sun's colour and strength from its spectrum instead.
-    const Vec3 sun = sun_spectrum ? Vec3{1, 1, 1} : f->light.color;
-    p.light.color = {params.light.color.x * sun.x * k, params.light.color.y * sun.y * k,
-                     params.light.color.z * sun.z * k};
-    // The sky behind the window brightens from civil twilight to full day (whatever side
-    // the sun is on: a north window is lit by the sky all day).
-    const double day = daylight_fraction(f->sun.apparent_elevation_deg);
-    p.light.sky = {params.light.sky.x * day, params.light.sky.y * day, params.light.sky.z * day};
-    std::optional<spectral::LightSpectrum> spectrum;
-    if (sun_spectrum) {
-      spectral::LightSpectrum sun_light_spectrum;
-      sun_light_spectrum.kind = spectral::LightSpectrum::sun;
-      sun_light_spectrum.elevation_deg = f->sun.apparent_elevation_deg;
-      sun_light_spectrum.turbidity = params.sequence.turbidity;
-      spectrum = sun_light_spectrum;
-    }
-    auto model_frame = make_model_frame(p, geom, spectrum);
-    if (!model_frame) return model_frame.error();
-    const FrameConstants* frame = &model_frame->frame;
-    WriteJob job;
-    job.frame = f;
-    job.started = Clock::now();
-    const auto t0 = Clock::now();
-    if (Status s = render_model(backend, *model_frame, job.image); !s.ok()) {
-      failure = s.error();
+    auto job = render_frame(s, *f, params, input_name, render_ms);
+    if (!job) {
+      failure = job.error();
       break;
     }
-    if (wants_room(params)) {
-      auto room = render_room(p, prepared, *model_frame, backend, threads);
-      if (!room) {
-        failure = room.error();
-        break;
-      }
-      const std::pair<const std::string*, LinearRGB*> extra[] = {{&params.room.floor, &room->floor},
-                                                                  {&params.room.scene, &room->scene}};
-      for (const auto& [pattern, img] : extra) {
-        if (pattern->empty()) continue;
-        const std::string path = expand_frame_template(*pattern, f->index);
-        auto format = room_output_format(params, path); // checked before the first frame
-        if (!format) {
-          failure = format.error();
-          break;
-        }
-        job.extras.push_back({path, *format, std::move(*img)});
-      }
-      if (failure) break;
-    }
-    render_ms += ms_since(t0);
-    Json info = frame_json(*frame);
-    info.set("ref_thickness_mm", settings.ref_thickness_mm);
-    {
-      const Json model_info = model_json(*model_frame, params);
-      for (const auto& [key, v] : model_info.members()) info.set(key, v);
-      if (sun_spectrum) info.set("light_spectrum", "sun");
-    }
-    info.set("sun", planned_frame_json(*f));
-    info.set("frame_key", frame_key(base_key, *f));
-    job.metadata = output_metadata("sequence", backend.name(), params, cmd_sequence, info, input_name);
-    job.metadata.emplace_back("vitrail:frame_key", frame_key(base_key, *f));
-    job.metadata.emplace_back("vitrail:time", format_local_time(f->time));
-    if (!pool.push(std::move(job))) break;
-    report(false);
+    if (!pool.push(std::move(*job))) break;
+    report.update(pool, false);
   }
   pool.finish();
-  report(true);
+  report.update(pool, true);
   if (!failure) failure = pool.error();
   if (failure) return *failure;
 
   Json summary = Json::object();
   summary.set("type", "sequence");
   summary.set("input", input_name);
-  summary.set("frames", static_cast<long long>(all.size()));
-  summary.set("shard", shard.n > 1 ? Json(params.sequence.shard) : Json());
+  summary.set("frames", static_cast<long long>(plan.frames.size()));
+  summary.set("shard", plan.shard.n > 1 ? Json(params.sequence.shard) : Json());
   summary.set("rendered", to_render);
   summary.set("skipped", skipped);
   summary.set("backend", backend.name());
-  if (!choice->note.empty()) summary.set("backend_note", choice->note);
+  if (!s.choice.note.empty()) summary.set("backend_note", s.choice.note);
   Json timings = Json::object();
-  timings.set("setup_ms", setup_ms);
+  timings.set("setup_ms", s.setup_ms);
   timings.set("render_ms", render_ms);
   timings.set("total_ms", ms_since(t_start));
   timings.set("per_frame_ms", to_render ? ms_since(t_start) / to_render : 0.0);
   summary.set("timings", timings);
-
   if (!params.sequence.contact_sheet.empty()) {
-    VT_TRY(write_contact_sheet(all, params.sequence.contact_sheet, params, log));
+    VT_TRY(write_contact_sheet(plan.frames, params.sequence.contact_sheet, params, log));
     summary.set("contact_sheet", params.sequence.contact_sheet);
   }
   if (!params.sequence.video.empty()) {
-    VT_TRY(write_video(all, params.sequence.video, params.sequence.fps, log));
+    VT_TRY(write_video(plan.frames, params.sequence.video, params.sequence.fps, log));
     summary.set("video", params.sequence.video);
   }
   summary.set("params", params_json(params, cmd_sequence));
   return summary;
+}
+
+Result<Json> sequence_file_unguarded(const std::string& input, const std::string& out_pattern,
+                                     const Params& params, const Log& log,
+                                     const std::function<void(const Json&)>& emit) {
+  auto plan = plan_sequence(params, out_pattern); // before reading anything
+  if (!plan) return plan.error();
+  if (sequence_input_is_map(input, params)) {
+    auto map = read_map_source(input, map_read_options(params));
+    if (!map) return map.error();
+    for (const auto& w : map->warnings) log.warn(input + ": " + w);
+    return run_planned(*plan, *map, input, params, log, emit);
+  }
+  // A photo: segmented once, then the day is lit over that one map.
+  if (!params.segment.save_map.empty()) VT_TRY(check_destination(params.segment.save_map));
+  auto seg = segment_photo_file(input, params, log, false);
+  if (!seg) return seg.error();
+  if (!params.segment.save_map.empty()) {
+    const MapSettings s = resolve_map_settings(params, seg->map);
+    VT_TRY(write_map_source(seg->map, params.segment.save_map, s.ref_thickness_mm, s.window_width_m, {}));
+  }
+  return run_planned(*plan, seg->map, input, params, log, emit);
+}
+
+} // namespace
+
+Status check_sequence(const Params& params, const std::string& out_pattern) {
+  auto plan = plan_sequence(params, out_pattern);
+  if (!plan) return plan.error();
+  return {};
+}
+
+Result<Json> run_sequence(const MapSource& map, const std::string& input_name, const std::string& out_pattern,
+                          const Params& params, const Log& log, const std::function<void(const Json&)>& emit) {
+  auto plan = plan_sequence(params, out_pattern);
+  if (!plan) return plan.error();
+  return run_planned(*plan, map, input_name, params, log, emit);
 }
 
 bool sequence_input_is_map(const std::string& input, const Params& params) {
@@ -362,39 +334,9 @@ bool sequence_input_is_map(const std::string& input, const Params& params) {
   return ext == ".exr" || params.map.lead_threshold.has_value();
 }
 
-namespace {
-Result<Json> sequence_file_unguarded(const std::string& input, const std::string& out_pattern,
-                                     const Params& params, const Log& log,
-                                     const std::function<void(const Json&)>& emit);
-} // namespace
-
 Result<Json> sequence_file(const std::string& input, const std::string& out_pattern, const Params& params,
                            const Log& log, const std::function<void(const Json&)>& emit) {
   return without_exceptions(input, [&] { return sequence_file_unguarded(input, out_pattern, params, log, emit); });
 }
-
-namespace {
-Result<Json> sequence_file_unguarded(const std::string& input, const std::string& out_pattern,
-                                     const Params& params, const Log& log,
-                                     const std::function<void(const Json&)>& emit) {
-  VT_TRY(check_sequence(params, out_pattern)); // before reading anything
-  if (sequence_input_is_map(input, params)) {
-    auto map = read_map_source(input, map_read_options(params));
-    if (!map) return map.error();
-    for (const auto& w : map->warnings) log.warn(input + ": " + w);
-    return run_sequence(*map, input, out_pattern, params, log, emit);
-  }
-  // A photo: segmented once, then the day is lit over that one map.
-  if (!params.segment.save_map.empty()) VT_TRY(check_destination(params.segment.save_map));
-  auto seg = segment_photo_file(input, params, log, false);
-  if (!seg) return seg.error();
-  if (!params.segment.save_map.empty()) {
-    const MapSettings s = resolve_map_settings(params, seg->map);
-    VT_TRY(write_map_source(seg->map, params.segment.save_map, s.ref_thickness_mm, s.window_width_m, {}));
-  }
-  return run_sequence(seg->map, input, out_pattern, params, log, emit);
-}
-
-} // namespace
 
 } // namespace vitrail
