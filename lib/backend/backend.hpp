@@ -33,12 +33,14 @@ std::unique_ptr<Backend> make_cpu_backend(int threads);
 
 struct BackendChoice {
   std::unique_ptr<Backend> backend;
-  std::string note; // why this back end ran, when it is not the one asked for ("" otherwise)
+  std::string note; // auto: which back end it took, and why ("" for an explicit choice)
 };
 
 // choice is the --backend value: "auto", "cpu", "gl" (OSMesa) or "egl".  "gl"/"egl" without a
-// context is an error with the reason; "auto" takes GL when a context can be made, else the
-// CPU, and if the GL pass fails later it warns on `log` and finishes on the CPU.
+// context is an error with the reason.  "auto" takes GL through EGL when a GPU is there, and
+// the CPU otherwise (no GPU, or only a software rasteriser: slower than the CPU kernel); it
+// says which and why on `log` once per process, and if the GL pass fails later it warns on
+// `log` and finishes on the CPU.
 Result<BackendChoice> select_backend(const std::string& choice, int threads,
                                      const Log& log = Log{});
 

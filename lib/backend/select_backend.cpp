@@ -2,6 +2,8 @@
 #include "backend/gl/fallback_backend.hpp"
 #include "backend/gl/gl_backend.hpp"
 
+#include <atomic>
+
 namespace vitrail {
 
 Status Backend::render_physical(const FrameConstants&, const PhysicalConstants&, LinearRGB&) {
@@ -17,19 +19,11 @@ Result<std::unique_ptr<gl::GlBackend>> make_gl(GlContextFactory factory, int thr
   return gl::make_gl_backend(std::move(*context), gl::GlOptions{}, threads);
 }
 
-// What `auto` says about the GL pass it chose.  The contract (design.md section 5) has auto
-// take GL whenever a context can be made.  On a software rasteriser that pass is much slower
-// than the vectorised CPU back end (tests/bench/gl_bench on 2 cores, llvmpipe: 5-10x per
-// frame, 7-13x for a single relight with the context and the shader compile), so auto says
-// so on stderr every time rather than let the user pay silently.
-std::string auto_gl_note(const gl::GlBackend& b) {
-  std::string note = "backend auto: an OpenGL context could be made, so the GL pass runs (" +
-                     b.driver().renderer + " via " +
-                     (b.driver().provider == "egl" ? "EGL" : "OSMesa") + ")";
-  if (b.driver().software)
-    note += "; it is a software rasteriser, several times slower than --backend cpu "
-            "(5-10x per frame on 2 cores, tests/bench/gl_bench): pass --backend cpu for speed";
-  return note;
+// The note of `auto` reaches stderr once per process: a batch of a hundred inputs chooses
+// a hundred times, for the same reason.  Each output still records it (metadata, --json).
+void say_once(const Log& log, const std::string& note) {
+  static std::atomic<bool> said{false};
+  if (!said.exchange(true)) log.note(note);
 }
 
 } // namespace
@@ -51,20 +45,27 @@ Result<BackendChoice> select_backend(const std::string& choice, int threads, con
   }
   if (choice != "auto") return Error::usage("--backend", "unknown back end '" + choice + "'");
 
-  // auto: OSMesa (the contract's GL pass), then EGL, then the CPU.
-  auto b = make_gl(gl::make_osmesa_context, threads);
-  if (!b) {
-    auto e = make_gl(gl::make_egl_context, threads);
-    if (!e) {
+  // auto (design.md section 5): the GL pass on a GPU, the CPU kernel everywhere else.  A
+  // software rasteriser (OSMesa is always one; so is EGL without a GPU) runs the same shader
+  // several times slower than the vectorised CPU kernel (tests/bench/gl_bench: 6-17x here),
+  // so without a GPU there is no context to make at all.
+  const std::string gpu = gl::egl_hardware_device();
+  if (gpu.empty()) {
+    c.backend = make_cpu_backend(threads);
+    c.note = "backend auto: CPU, because there is no GPU (OpenGL here would be a software rasteriser, "
+             "slower than the CPU kernel; --backend gl runs it anyway)";
+  } else {
+    auto b = make_gl(gl::make_egl_context, threads);
+    if (b && !(*b)->driver().software) {
+      c.note = "backend auto: GL on " + (*b)->driver().renderer + " via EGL, because a GPU (" + gpu + ") is there";
+      c.backend = make_fallback_backend(std::move(*b), make_cpu_backend(threads), log.warning);
+    } else {
       c.backend = make_cpu_backend(threads);
-      c.note = "backend auto: no OpenGL context (" + b.error().what() + "; " +
-               e.error().what() + "), running on the CPU";
-      return c;
+      c.note = "backend auto: CPU, because the GPU (" + gpu + ") gave no hardware OpenGL 4.5 context (" +
+               (b ? "its renderer is " + (*b)->driver().renderer : b.error().what()) + ")";
     }
-    b = std::move(e);
   }
-  c.note = auto_gl_note(**b);
-  c.backend = make_fallback_backend(std::move(*b), make_cpu_backend(threads), log.warning);
+  say_once(log, c.note);
   return c;
 }
 

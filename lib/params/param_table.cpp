@@ -144,9 +144,10 @@ void add_run_params(std::vector<ParamDef>& t) {
   auto add = [&](ParamDef d) { t.push_back(d); };
   // ---- run -----------------------------------------------------------------------------
   add({"backend", ParamType::choice, cmd_lighting, "Run", "auto",
-       "where the model runs: auto (GL when a context can be made, else CPU; says which, and "
-       "whether GL is a slower software rasteriser), cpu, gl (OpenGL through OSMesa), egl "
-       "(OpenGL through EGL: a GPU if there is one, else Mesa's surfaceless llvmpipe)",
+       "where the model runs: auto (GL on a GPU through EGL when there is one, else the CPU, "
+       "which beats a software rasteriser; says which and why), cpu, gl (OpenGL through OSMesa, "
+       "a software rasteriser), egl (OpenGL through EGL: a GPU if there is one, else Mesa's "
+       "surfaceless llvmpipe)",
        unbounded_lo, unbounded_hi, "auto|cpu|gl|egl", nullptr,
        +[](Params& p) -> std::string& { return p.run.backend; }});
   add({"threads", ParamType::integer, cmd_all & ~cmd_sun, "Run", "0",

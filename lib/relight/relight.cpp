@@ -131,7 +131,6 @@ Result<Json> relight(const MapSource& map, MapSource* owned, const std::string& 
   auto choice = select_backend(params.run.backend, threads, log);
   if (!choice) return choice.error();
   Backend& backend = *choice->backend;
-  if (!choice->note.empty()) log.note(choice->note);
   log.note("relighting " + std::to_string(W) + "x" + std::to_string(H) + " on " + backend.description());
 
   const std::string chosen = backend.name();

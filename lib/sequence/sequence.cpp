@@ -109,7 +109,6 @@ Result<SequenceSetup> set_up(const MapSource& map, const Params& params, const L
   auto choice = select_backend(params.run.backend, threads, log);
   if (!choice) return choice.error();
   s.choice = std::move(*choice);
-  if (!s.choice.note.empty()) log.note(s.choice.note);
   VT_TRY(s.choice.backend->load(*s.prepared));
   s.base_key = sequence_base_key(params, map);
   s.setup_ms = ms_since(t0);

@@ -22,29 +22,33 @@ TEST(GlSelect, ExplicitGlRunsTheGlPass) {
                           test::render_with(*cpu, pm, s), 1e-3));
 }
 
-TEST(GlSelect, AutoTakesGlWhenAContextCanBeMadeAndSaysSo) {
-  if (!gl::make_osmesa_context().ok()) VT_SKIP_WITHOUT_GL(false, "no OpenGL context");
-  std::vector<std::string> warnings;
+// design.md section 5: auto runs GL on a GPU and the CPU everywhere else (a software
+// rasteriser is slower than the CPU kernel), and says which and why, once per process.
+TEST(GlSelect, AutoTakesTheCpuWithoutAGpuAndGlOnOneAndSaysWhyOnce) {
+  std::vector<std::string> notes;
   Log log;
-  log.warning = [&](const std::string& w) { warnings.push_back(w); };
+  log.info = [&](const std::string& m) { notes.push_back(m); };
   auto c = select_backend("auto", 2, log);
   ASSERT_TRUE(c.ok()) << c.error().what();
-  EXPECT_EQ(c->backend->name(), "gl");
-  EXPECT_NE(c->note.find("backend auto"), std::string::npos) << c->note;
-  auto probe = test::make_test_gl();
-  ASSERT_TRUE(probe.backend) << probe.reason;
-  EXPECT_NE(c->note.find(probe.backend->driver().renderer), std::string::npos) << c->note;
-  if (probe.backend->driver().software) { // auto must not make the user pay silently
-    EXPECT_NE(c->note.find("--backend cpu"), std::string::npos) << c->note;
+  const std::string gpu = gl::egl_hardware_device();
+  if (gpu.empty()) {
+    EXPECT_EQ(c->backend->name(), "cpu");
+    EXPECT_NE(c->note.find("no GPU"), std::string::npos) << c->note;
+  } else {
+    EXPECT_EQ(c->backend->name(), "egl") << c->note;
+    EXPECT_NE(c->note.find(gpu), std::string::npos) << c->note;
   }
+  EXPECT_EQ(c->note.rfind("backend auto: ", 0), 0u) << c->note;
+  auto again = select_backend("auto", 2, log);
+  ASSERT_TRUE(again.ok());
+  EXPECT_EQ(again->note, c->note) << "each output records it";
+  EXPECT_EQ(notes, std::vector<std::string>{c->note}) << "said once per process";
+  // Whatever it took renders what the CPU renders.
   const MapSource map = test::random_map(30, 20, 52);
   test::RefScene s;
   const PreparedMap pm = test::prepare(map, s);
   auto cpu = make_cpu_backend(2);
-  EXPECT_TRUE(test::agree(test::render_with(*c->backend, pm, s),
-                          test::render_with(*cpu, pm, s), 1e-3));
-  EXPECT_EQ(c->backend->name(), "gl");
-  EXPECT_TRUE(warnings.empty());
+  EXPECT_TRUE(test::agree(test::render_with(*c->backend, pm, s), test::render_with(*cpu, pm, s), 1e-3));
 }
 
 TEST(GlSelect, CpuAndUnknownChoices) {

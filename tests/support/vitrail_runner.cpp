@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <dlfcn.h>
 #include <fcntl.h>
 #include <fstream>
 #include <iostream>
@@ -351,15 +352,23 @@ void start_vitrail_runner(int argc, char** argv) {
   for (int k = 1; k < argc; ++k)
     if (std::strcmp(argv[k], "--gtest_list_tests") == 0) return; // test discovery runs nothing
   if (exec_everywhere()) return;
-  // main() has not started a thread yet, and neither has any test.  The threads that may be
-  // here already are the libraries' own, started by their constructors as the program's are
-  // (log4cplus, through OpenVDB through OpenImageIO, starts a pool of 4 that wait on a
-  // condition variable, holding no lock): a fork leaves them behind, and vitrail never
-  // reaches that library.  glibc's fork keeps malloc and stdio consistent in the child.
-  // More than that would be a thread of the tests' own making: then exec every run.
-  if (threads_in_this_process() > 8) {
-    std::fprintf(stderr, "vitrail_runner: %d threads before main()'s work; every run will exec %s\n",
-                 threads_in_this_process(), VITRAIL_EXE);
+  // The zygote must be forked from a process with one thread: a fork copies only the calling
+  // thread, and a worker would carry the others' records without them (LeakSanitizer then
+  // waits on each at every exit, and says so on stderr).  main() has started none, but a
+  // library may have, in its constructor: liblog4cplus, which OpenImageIO brings in through
+  // OpenVDB, starts an idle pool of 4.  vitrail never logs through it, so it is shut down
+  // here, through the library's own call, looked up at run time (no link to it, no header).
+  if (threads_in_this_process() > 1) {
+    using Shutdown = void (*)();
+    if (auto shutdown = reinterpret_cast<Shutdown>(::dlsym(RTLD_DEFAULT, "_ZN9log4cplus18shutdownThreadPoolEv")))
+      shutdown();
+    // Joined threads leave the process's task list a moment after pthread_join returns.
+    for (int k = 0; k < 200 && threads_in_this_process() > 1; ++k)
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  if (const int n = threads_in_this_process(); n != 1) {
+    std::fprintf(stderr, "vitrail_runner: %d threads before the tests start; every run will exec %s\n", n,
+                 VITRAIL_EXE);
     return;
   }
   int sv[2];

@@ -88,6 +88,15 @@ private:
 
 } // namespace
 
+std::string egl_hardware_device() {
+  EGLDisplay d = hardware_device_display();
+  if (d == EGL_NO_DISPLAY) return "";
+  const char* vendor = nullptr;
+  EGLint major = 0, minor = 0;
+  if (eglInitialize(d, &major, &minor)) vendor = eglQueryString(d, EGL_VENDOR);
+  return vendor && *vendor ? vendor : "an EGL device";
+}
+
 Result<std::unique_ptr<GlContext>> make_egl_context() {
   EGLDisplay display = hardware_device_display();
   if (display == EGL_NO_DISPLAY)
@@ -135,6 +144,8 @@ Result<std::unique_ptr<GlContext>> make_egl_context() {
   return Error::runtime("EGL", "this build of vitrail has no EGL support (libEGL was not "
                                "found when it was configured)");
 }
+
+std::string egl_hardware_device() { return ""; }
 
 } // namespace vitrail::gl
 

@@ -32,4 +32,8 @@ Result<std::unique_ptr<GlContext>> make_osmesa_context();
 // surfaceless platform (llvmpipe).  An error when this build has no EGL.
 Result<std::unique_ptr<GlContext>> make_egl_context();
 
+// The vendor of the first EGL device that is not Mesa's software rasteriser, "" when there is
+// none (or no EGL): a cheap probe, no context is made.
+std::string egl_hardware_device();
+
 } // namespace vitrail::gl
