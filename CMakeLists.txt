@@ -15,6 +15,11 @@ option(VITRAIL_NATIVE "Optimise for this machine's CPU (-march=native)" ON)
 option(VITRAIL_BUILD_TESTS "Build the test suite" ON)
 option(VITRAIL_BUILD_BENCH "Build the benchmarks" ON)
 option(VITRAIL_FUZZ "Build the libFuzzer targets (clang only; see tests/fuzz.cmake, scripts/fuzz.sh)" OFF)
+# Extra compile options for the code around the library, the CLI and the tests (not lib/):
+# the sanitizer build compiles them at -O0, which halves its build (instrumented -O1 code
+# generation for GoogleTest's macros and CLI11 dominates it), while the library under test
+# keeps -O1.
+set(VITRAIL_OUTER_COMPILE_OPTIONS "" CACHE STRING "Compile options for apps/ and tests/ (not lib/)")
 
 # Warnings on for our code only (targets add them through this interface library).
 add_library(vitrail_warnings INTERFACE)
@@ -48,3 +53,18 @@ if(VITRAIL_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+# `cpack` builds a Debian package of what `cmake --install` puts in place: bin/vitrail, its man
+# page and its bash completion.  The libraries it needs come from dpkg-shlibdeps (dpkg-dev);
+# colord-data is read at run time by the physical model, so it is named by hand.
+set(CPACK_GENERATOR DEB)
+set(CPACK_PACKAGE_NAME vitrail)
+set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "photos into stained-glass windows, lit as real glass is lit")
+set(CPACK_PACKAGE_CONTACT "vitrail maintainers <vitrail@users.noreply.github.com>")
+set(CPACK_DEBIAN_PACKAGE_SECTION graphics)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "colord-data")
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_STRIP_FILES ON)
+include(CPack)

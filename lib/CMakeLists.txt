@@ -9,6 +9,7 @@ add_library(vitrail_lib STATIC
   params/param_table.cpp
   params/param_values.cpp
   params/param_report.cpp
+  params/command_table.cpp
   params/segment_params.cpp
   params/sequence_params.cpp
   params/room_params.cpp

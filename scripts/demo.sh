@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
-# The README's quick start: sets up (installs what is missing, builds) and runs the main job,
-# `vitrail render`, on a photo shipped in data/, leaving PNGs in out/: the lit window and the
-# flat, unlit one.  Extra arguments go to vitrail render (e.g. --backend cpu).
+# The README's quick start: sets up (installs what is missing, builds the program alone, not
+# the tests) and runs the main job, `vitrail render`, on a photo shipped in data/, leaving
+# PNGs in out/: the lit window and the flat, unlit one.  Extra arguments go to vitrail render
+# (e.g. --model physical).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-scripts/setup.sh
+scripts/setup.sh vitrail
 mkdir -p out
 build/apps/vitrail render data/photos/coffee.png -o out/coffee.png --preview out/coffee_flat.png \
   --light-dir -0.35,0.4,-1 --exposure 1.2 --tonemap reinhard "$@"

@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Installs what vitrail needs from Debian's packages (only what is missing; quiet when all is
 # there) and builds it in ./build (Release).  Idempotent: run it as often as you like.
-#   scripts/setup.sh            install + configure + build
+#   scripts/setup.sh               install + configure + build everything (tests included)
+#   scripts/setup.sh vitrail       ... but build only these targets (the demo needs only vitrail)
+#   scripts/setup.sh --no-build    install only
 #   BUILD_DIR=out scripts/setup.sh
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -10,10 +12,11 @@ cd "$(dirname "$0")/.."
 # g++ brings its own ASan/UBSan runtimes (scripts/test_sanitizers.sh).
 # colord-data: the CIE 1931 colour-matching functions and CIE illuminants that --model
 # physical reads at run time (GPL data: installed, never copied into this repository).
+# dpkg-dev: dpkg-shlibdeps, with which cpack finds the Debian package's dependencies.
 packages=(cmake g++ make pkg-config
   libopencv-dev libopencv-contrib-dev libopenimageio-dev openimageio-tools
   libcli11-dev libosmesa6-dev libegl-dev libgtest-dev libbenchmark-dev
-  clang libclang-rt-14-dev colord-data)
+  clang libclang-rt-14-dev colord-data dpkg-dev)
 
 missing=()
 for p in "${packages[@]}"; do
@@ -27,13 +30,16 @@ if ((${#missing[@]})); then
   "${sudo_cmd[@]}" apt-get update -qq >/dev/null
   "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
 fi
+[ "${1:-}" = "--no-build" ] && exit 0
 
 build_dir=${BUILD_DIR:-build}
 if [ ! -f "$build_dir/CMakeCache.txt" ]; then
   cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release >/dev/null
 fi
+targets=()
+for t in "$@"; do targets+=(--target "$t"); done
 # Quiet on success; the whole log on failure.
-if ! cmake --build "$build_dir" -j"$(nproc)" >"$build_dir/build.log" 2>&1; then
+if ! cmake --build "$build_dir" -j"$(nproc)" "${targets[@]}" >"$build_dir/build.log" 2>&1; then
   cat "$build_dir/build.log" >&2
   echo "setup: build failed (log: $build_dir/build.log)" >&2
   exit 1

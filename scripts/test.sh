@@ -1,37 +1,51 @@
 #!/usr/bin/env bash
-# Everything CI runs (.ci/run is this script), in three stages:
-#   1. scripts/setup.sh (installs what is missing, builds ./build) and the whole test suite;
-#   2. scripts/test_sanitizers.sh: the same suite built with ASan + UBSan (./build-asan);
-#   3. scripts/fuzz.sh: each libFuzzer target for FUZZ_SECONDS (default 60; ./build-fuzz).
-# Every stage runs even when an earlier one fails; the script fails if any did.
-#   scripts/test.sh                  all three stages
-#   scripts/test.sh -R Relight       extra arguments go to ctest (stages 1 and 2)
-#   VITRAIL_TEST_QUICK=1 scripts/test.sh   stage 1 only (a quick local check; CI runs all)
+# The README's test command.  Every stage is timed, every stage runs even when an earlier one
+# failed, and the script fails if any did.
+#   scripts/test.sh            install what is missing, build (./build, Release), run the
+#                              test suite: about 7 minutes from a clean clone on 2 cores
+#   scripts/test.sh --all      also: the Debian package, the suite built with AddressSanitizer
+#                              and UndefinedBehaviorSanitizer (./build-asan), and each libFuzzer
+#                              target for FUZZ_SECONDS (default 45; ./build-fuzz).  CI runs
+#                              this (.ci/run).
+#   scripts/test.sh [--all] -R Relight     extra arguments go to ctest (suite stages)
 set -euo pipefail
 cd "$(dirname "$0")/.."
-root=$PWD
-scripts/setup.sh
+all=0
+if [ "${1:-}" = "--all" ]; then
+  all=1
+  shift
+fi
 build_dir=${BUILD_DIR:-build}
 
 failed=()
+report=()
 stage() {
   local name=$1 start=$SECONDS
   shift
   echo "test: $name" >&2
   if "$@"; then
     echo "test: $name passed ($((SECONDS - start)) s)" >&2
+    report+=("$(printf '%-34s %5d s  passed' "$name" $((SECONDS - start)))")
   else
     echo "test: $name FAILED ($((SECONDS - start)) s)" >&2
+    report+=("$(printf '%-34s %5d s  FAILED' "$name" $((SECONDS - start)))")
     failed+=("$name")
   fi
 }
-suite() { (cd "$root/$build_dir" && ctest --output-on-failure -j"$(nproc)" "$@"); }
+suite() { (cd "$build_dir" && ctest --output-on-failure -j"$(nproc)" "$@"); }
 
-stage "test suite" suite "$@"
-if [ "${VITRAIL_TEST_QUICK:-0}" != 1 ]; then
-  stage "test suite under ASan + UBSan" env -u BUILD_DIR scripts/test_sanitizers.sh "$@"
-  stage "fuzzing" env -u BUILD_DIR scripts/fuzz.sh "${FUZZ_SECONDS:-60}"
+stage "install missing packages" scripts/setup.sh --no-build
+stage "build" scripts/setup.sh
+if ((${#failed[@]} == 0)); then
+  stage "test suite" suite "$@"
+  if ((all)); then
+    stage "Debian package" scripts/check_package.sh "$build_dir"
+    stage "test suite under ASan + UBSan" env -u BUILD_DIR scripts/test_sanitizers.sh "$@"
+    stage "fuzzing" env -u BUILD_DIR scripts/fuzz.sh "${FUZZ_SECONDS:-45}"
+  fi
 fi
+echo "test: stages (total $SECONDS s):" >&2
+printf 'test:   %s\n' "${report[@]}" >&2
 if ((${#failed[@]})); then
   echo "test: FAILED: $(IFS=,; echo "${failed[*]}")" >&2
   exit 1

@@ -18,6 +18,8 @@ mkdir -p "$build_dir"
 sanitize="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
 if [ ! -f "$build_dir/CMakeCache.txt" ]; then
   # -O1 keeps the sanitized suite quick to build and run; -g1 gives file:line in reports.
+  # The CLI and the tests, whose speed matters little, are built at -O0 (half the build time);
+  # they are still instrumented.
   # Asserts stay on (no NDEBUG): this is a checking build.  -march=native is kept: the
   # sanitizers do not care, and it is the code that ships.  No benchmarks: they time, not test.
   # -Wno-maybe-uninitialized: GCC warns falsely inside libstdc++ (<regex>) under ASan; GCC's
@@ -28,6 +30,7 @@ if [ ! -f "$build_dir/CMakeCache.txt" ]; then
     -DCMAKE_CXX_FLAGS_SANITIZE="-O1 -g1 $sanitize -Wno-maybe-uninitialized" \
     -DCMAKE_EXE_LINKER_FLAGS_SANITIZE="$sanitize" \
     -DCMAKE_SHARED_LINKER_FLAGS_SANITIZE="$sanitize" \
+    -DVITRAIL_OUTER_COMPILE_OPTIONS=-O0 \
     -DVITRAIL_BUILD_BENCH=OFF >"$build_dir/configure.log" 2>&1 ||
     { cat "$build_dir/configure.log" >&2; exit 1; }
 fi
@@ -49,8 +52,16 @@ export LSAN_OPTIONS="suppressions=$root/tests/sanitizers/lsan.supp:print_suppres
 # The GL tests and the CLI's GL back end must not write a shader cache under $HOME.
 export MESA_SHADER_CACHE_DISABLE=true
 
-# Two tests measure resident memory (flat over 200 frames / repeated loads), which ASan
-# makes meaningless: its quarantine keeps freed blocks (up to 256 MB) and its allocator and
-# shadow grow.  They run in the ordinary suite; here they are left out, by name.
+# What runs here is what ASan and UBSan can find something in: every library test, every
+# hostile input of the corpus through every command, the faults, the CLI's contracts.  Left
+# out, by name (they run in the ordinary suite):
+#  - the two tests of resident memory (flat over 200 frames / repeated loads), which ASan
+#    makes meaningless: its quarantine keeps freed blocks and its allocator and shadow grow;
+#  - the option sweeps (Options.*): every option's text at and beyond its range, i.e. the
+#    parameter parser, which scripts/fuzz.sh's params target drives under the same two
+#    sanitizers with far more inputs;
+#  - the determinism tests (Determinism.*): the same runs repeated and compared byte for
+#    byte, which under ASan repeat the paths that other tests already run once.
 cd "$build_dir"
-ctest --output-on-failure -j"$(nproc)" -E '^GlFrames\.MemoryIsFlatOver(200Frames|RepeatedLoads)$' "$@"
+ctest --output-on-failure -j"$(nproc)" \
+  -E '^(GlFrames\.MemoryIsFlatOver(200Frames|RepeatedLoads)|Options\..*|Determinism\..*)$' "$@"

@@ -18,17 +18,18 @@ add_library(vitrail_test_support STATIC
 target_include_directories(vitrail_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(vitrail_test_support PUBLIC vitrail_lib vitrail_cli GTest::gtest opencv_core opencv_imgproc
   PRIVATE vitrail_warnings)
+target_compile_options(vitrail_test_support PUBLIC ${VITRAIL_OUTER_COMPILE_OPTIONS})
 target_compile_definitions(vitrail_test_support PUBLIC
   VITRAIL_EXE="$<TARGET_FILE:vitrail>"
   VITRAIL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   VITRAIL_MAKE_WINDOW_EXE="$<TARGET_FILE:vitrail-make-window>")
 
-# vitrail_add_test_binary(NAME SOURCES... [LABELS l] [TIMEOUT s] [ENVIRONMENT e]): a GoogleTest
+# vitrail_add_test_binary(NAME SOURCES... [LABELS l] [TIMEOUT s] [ENVIRONMENT e] [COST c]): a GoogleTest
 # binary over the support library, one ctest test per gtest test (so that ctest -j spreads
 # them over the cores).  Binaries that run vitrail depend on the executable: the runner
 # compares with it and falls back to it.
 function(vitrail_add_test_binary name)
-  cmake_parse_arguments(T "" "LABELS;TIMEOUT;ENVIRONMENT" "SOURCES" ${ARGN})
+  cmake_parse_arguments(T "" "LABELS;TIMEOUT;ENVIRONMENT;COST" "SOURCES" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE vitrail_test_support vitrail_warnings)
   add_dependencies(${name} vitrail vitrail-make-window)
@@ -41,6 +42,9 @@ function(vitrail_add_test_binary name)
   endif()
   if(T_ENVIRONMENT)
     list(APPEND props ENVIRONMENT ${T_ENVIRONMENT})
+  endif()
+  if(T_COST)
+    list(APPEND props COST ${T_COST})
   endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ${props})
 endfunction()
@@ -64,7 +68,11 @@ vitrail_add_test_binary(vitrail_cli_tests SOURCES
   cli/batch_cli_test.cpp
   cli/determinism_test.cpp
   cli/room_cli_test.cpp
+  cli/install_test.cpp
 )
+target_compile_definitions(vitrail_cli_tests PRIVATE VITRAIL_MAN_PAGE="${VITRAIL_MAN_PAGE}"
+  VITRAIL_BASH_COMPLETION="${VITRAIL_BASH_COMPLETION}" VITRAIL_BINARY_DIR="${PROJECT_BINARY_DIR}")
+add_dependencies(vitrail_cli_tests vitrail_docs)
 
 foreach(area segment gl sun hardening fuzz spectral room)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}.cmake)

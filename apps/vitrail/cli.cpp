@@ -3,6 +3,7 @@
 #include "core/atomic_file.hpp"
 #include "core/quiet_stderr.hpp"
 #include "core/version.hpp"
+#include "params/command_table.hpp"
 #include "params/config_file.hpp"
 #include "params/param_table.hpp"
 #include "relight/relight.hpp"
@@ -56,16 +57,13 @@ std::vector<std::string> normalise_args(int argc, char** argv) {
   return out;
 }
 
-const char* command_name(unsigned command) {
-  switch (command) {
-  case cmd_segment: return "segment";
-  case cmd_relight: return "relight";
-  case cmd_render: return "render";
-  case cmd_sequence: return "sequence";
-  case cmd_sun: return "sun";
-  }
-  return "vitrail";
+const CommandDef& command_def(unsigned command) {
+  for (const CommandDef& c : command_table())
+    if (c.bit == command) return c;
+  return command_table().front(); // every Command bit has an entry (command_table.cpp)
 }
+
+const char* command_name(unsigned command) { return command_def(command).name; }
 
 // One subcommand's options, generated from the table.
 struct TableOptions {
@@ -86,6 +84,7 @@ struct TableOptions {
         opt->type_name(def.type == ParamType::vec3      ? "X,Y,Z"
                        : def.type == ParamType::integer ? "INT"
                        : def.type == ParamType::real    ? "NUM"
+                       : def.type == ParamType::path    ? "FILE"
                                                         : "NAME");
       }
       opt->group(def.group);
@@ -168,12 +167,18 @@ struct FileCommand {
   Result<Json> (*run)(const std::string& in, const std::string& out, const Params&, const Log&) = nullptr;
 };
 
-void add_file_command(CLI::App& parent, FileCommand& c, const char* name, const char* help, const char* input_name,
-                      const char* input_help, const char* output_help, unsigned command,
+// The positional input's help, and for a batch command how several inputs name their outputs.
+std::string input_help(const CommandDef& d) {
+  return std::string(d.input_help) +
+         (d.many_inputs ? " (several inputs: -o holds {stem}, {name} or {index}; '-' reads standard input)" : "");
+}
+
+void add_file_command(CLI::App& parent, FileCommand& c, unsigned command,
                       Result<Json> (*run)(const std::string&, const std::string&, const Params&, const Log&)) {
-  c.app = parent.add_subcommand(name, help);
-  c.app->add_option(input_name, c.inputs, input_help)->required();
-  c.app->add_option("-o,--output", c.output, output_help)
+  const CommandDef& d = command_def(command);
+  c.app = parent.add_subcommand(d.name, d.summary);
+  c.app->add_option(d.input_name, c.inputs, input_help(d))->required();
+  c.app->add_option("-o,--output", c.output, d.output_help)
       ->required()
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
   c.options.command = command;
@@ -241,48 +246,31 @@ int run_file_command(const FileCommand& c) {
 int run(int argc, char** argv) {
   install_interrupt_cleanup();
   (void)user_stderr(); // opened before any decoding silences the libraries' stderr
-  CLI::App app{"vitrail: turns photos into stained-glass windows and lights them as real glass "
-               "is lit (Kim, Ming & Kim's illumination model)."};
+  CLI::App app{std::string("vitrail: ") + program_summary() + "."};
   app.name("vitrail");
   app.set_version_flag("--version", std::string("vitrail ") + version);
   app.require_subcommand(1);
-  app.footer("Exit status: 0 success, 2 bad usage or parameter, 1 any other failure.\n"
-             "Run 'vitrail COMMAND --help' for the options of a command.");
+  app.footer(program_footer());
 
-  const char* many = " (several inputs: -o holds {stem}, {name} or {index}; '-' reads standard input)";
   FileCommand segment, relight, render;
-  add_file_command(app, segment, "segment",
-                   "cut a photo into pieces of glass with lead came and write the map source (EXR)", "PHOTO",
-                   (std::string("photo(s): any image, 8/16-bit, float, grey, alpha, CMYK") + many).c_str(),
-                   "map source to write (.exr), or a template like 'maps/{stem}.exr'", cmd_segment, &segment_file);
-  add_file_command(app, relight, "relight",
-                   "light a map source (EXR from 'segment', or any painted image) and write the window", "MAP",
-                   (std::string("map source(s): multi-channel EXR, or a painted image with black lead lines") + many)
-                       .c_str(),
-                   "output image (.png .jpg .tif .exr .webp .hdr), a template, or '-' for stdout", cmd_relight,
-                   &relight_file);
-  add_file_command(app, render, "render", "segment a photo and light the window, in one go", "PHOTO",
-                   (std::string("photo(s): any image, 8/16-bit, float, grey, alpha, CMYK") + many).c_str(),
-                   "output image (.png .jpg .tif .exr .webp .hdr), a template, or '-' for stdout", cmd_render,
-                   &render_file);
+  add_file_command(app, segment, cmd_segment, &segment_file);
+  add_file_command(app, relight, cmd_relight, &relight_file);
+  add_file_command(app, render, cmd_render, &render_file);
 
   // ---- sequence --------------------------------------------------------------------------
-  CLI::App* sequence = app.add_subcommand(
-      "sequence", "render a day of frames: the window lit by the moving sun, a frame every --every");
+  const CommandDef& sequence_def = command_def(cmd_sequence);
+  CLI::App* sequence = app.add_subcommand(sequence_def.name, sequence_def.summary);
   std::string sequence_in, sequence_out;
-  sequence->add_option("INPUT", sequence_in,
-                       "map source (.exr, or a painted map with --lead-threshold), or a photo (segmented once)")
-      ->required();
-  sequence->add_option("-o,--output", sequence_out,
-                       "frame path template with one frame number, e.g. 'frames/day_%04d.png'")
+  sequence->add_option(sequence_def.input_name, sequence_in, input_help(sequence_def))->required();
+  sequence->add_option("-o,--output", sequence_out, sequence_def.output_help)
       ->required()
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
   TableOptions sequence_opts{cmd_sequence, {}, {}, {}};
   sequence_opts.add_to(*sequence);
 
   // ---- sun -------------------------------------------------------------------------------
-  CLI::App* sun = app.add_subcommand("sun", "print where the sun is (NOAA solar equations) and, with "
-                                            "--facing, the light direction in a window's frame");
+  const CommandDef& sun_def = command_def(cmd_sun);
+  CLI::App* sun = app.add_subcommand(sun_def.name, sun_def.summary);
   TableOptions sun_opts{cmd_sun, {}, {}, {}};
   sun_opts.add_to(*sun);
 

@@ -45,7 +45,7 @@ Result<BackendChoice> select_backend(const std::string& choice, int threads, con
   }
   if (choice != "auto") return Error::usage("--backend", "unknown back end '" + choice + "'");
 
-  // auto (design.md section 5): the GL pass on a GPU, the CPU kernel everywhere else.  A
+  // auto (docs/command-line.md): the GL pass on a GPU, the CPU kernel everywhere else.  A
   // software rasteriser (OSMesa is always one; so is EGL without a GPU) runs the same shader
   // several times slower than the vectorised CPU kernel (tests/bench/gl_bench: 6-17x here),
   // so without a GPU there is no context to make at all.

@@ -1,4 +1,4 @@
-// The map source (design.md section 1): per pixel the glass colour, the coverage (glass or
+// The map source (docs/map-source.md): per pixel the glass colour, the coverage (glass or
 // lead), the glass thickness, the surface normal and the tile id.  It is everything that
 // relighting needs, whether it came from `vitrail segment` (a multi-channel EXR) or from a
 // painted texture with black lead lines.

@@ -130,7 +130,7 @@ Result<DecodedFile> decode_file(const std::string& path, const MapReadOptions& o
     }
   }
 
-  // Keep alpha as stored: coverage is not premultiplied colour (see shared/notes.md).
+  // Keep alpha as stored: coverage is not premultiplied colour (docs/platform-notes.md).
   OIIO::ImageSpec config;
   config.attribute("oiio:UnassociatedAlpha", 1);
   QuietStderr quiet; // libpng and friends report through OIIO's geterror() instead

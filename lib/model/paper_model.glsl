@@ -1,5 +1,5 @@
 // The paper's illumination model: Kim, Ming & Kim, "An Illumination Model for Stained Glass
-// Rendering", eq. 1-9, exactly as ../shared/design.md section 3 defines it.
+// Rendering", eq. 1-9, exactly as docs/README.md section 3 defines it.
 //
 // This file is the one source of the formulas.  It is valid GLSL 4.50 and valid C++17 (after
 // lib/model/glsl_compat.hpp): the CPU back end includes it, the GL back end pastes it into its

@@ -97,7 +97,7 @@ EncodedImage encode_image(const LinearRGB& in, const EncodeOptions& o) {
     break;
   case SampleType::f16:
   case SampleType::f32: {
-    // Float outputs hold linear radiance times 2^EV, no tone map (design.md section 4).
+    // Float outputs hold linear radiance times 2^EV, no tone map (docs/command-line.md).
     const bool half_out = o.sample == SampleType::f16;
     img.bytes.resize(n * (half_out ? 2 : 4));
     parallel_rows(in.height(), o.threads, [&](int y0, int y1) {

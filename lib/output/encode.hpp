@@ -1,4 +1,4 @@
-// From linear radiance to stored samples (design.md section 4): exposure, then for integer
+// From linear radiance to stored samples (docs/command-line.md): exposure, then for integer
 // outputs the tone map and the sRGB transfer function.  Kernels are per row; threads come
 // from parallel_rows.
 #pragma once

@@ -1,4 +1,4 @@
-// Output formats and sample types (design.md section 4).
+// Output formats and sample types (docs/command-line.md).
 #pragma once
 
 #include "core/result.hpp"

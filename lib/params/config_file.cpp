@@ -250,7 +250,8 @@ const char* expected_kind(const ParamDef& def) {
   case ParamType::integer: return "an integer";
   case ParamType::vec3: return "three numbers, [x, y, z] or \"x,y,z\"";
   case ParamType::choice: return "a string";
-  case ParamType::text: return "a string";
+  case ParamType::text:
+  case ParamType::path: return "a string";
   case ParamType::flag: return "true or false";
   }
   return "a value";

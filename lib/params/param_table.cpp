@@ -81,7 +81,7 @@ void add_relight_params(std::vector<ParamDef>& t) {
 
   // ---- glass and model -----------------------------------------------------------------
   add({"model", ParamType::choice, cmd_lighting, "Model", "paper",
-       "illumination model: paper (Kim, Ming & Kim, eq. 1-9, as design.md defines it) or "
+       "illumination model: paper (Kim, Ming & Kim, eq. 1-9, as docs/models.md defines it) or "
        "physical (the whole slab with Fresnel per polarisation and every internal reflection, "
        "spectral absorption under --light-spectrum, a diffusing surface lobe)",
        unbounded_lo, unbounded_hi, "paper|physical", nullptr,
@@ -154,7 +154,7 @@ void add_run_params(std::vector<ParamDef>& t) {
        "worker threads; 0 uses every hardware thread", 0, 1024, nullptr, nullptr,
        +[](Params& p) -> std::int64_t& { return p.run.threads; }});
   t.back().recorded = false;
-  add({"config", ParamType::text, cmd_all, "Run", nullptr,
+  add({"config", ParamType::path, cmd_all, "Run", nullptr,
        "read options from a TOML file (keys are option names; [command] tables; the command line "
        "wins)",
        unbounded_lo, unbounded_hi, nullptr, nullptr, +[](Params& p) -> std::string& { return p.run.config; }});

@@ -27,8 +27,9 @@ enum Command : unsigned {
 constexpr unsigned cmd_lighting = cmd_relight | cmd_render | cmd_sequence; // take a map and light it
 constexpr unsigned cmd_all = cmd_segment | cmd_lighting | cmd_sun;
 
-// choice: one of ParamDef::choices; text: any non-empty string (paths, palette names or files).
-enum class ParamType { real, integer, vec3, choice, text, flag };
+// choice: one of ParamDef::choices; text: any non-empty string (a date, a duration, a shard);
+// path: a file's path (or a palette's name), which the shell completes as a file name.
+enum class ParamType { real, integer, vec3, choice, text, path, flag };
 
 // Where a parameter's value lives in Params (a captureless lambda per entry).
 using Accessor = std::variant<double& (*)(Params&), std::optional<double>& (*)(Params&),

@@ -143,7 +143,7 @@ Status set_param(Params& params, const ParamDef& def, std::string_view text) {
             f(params) = *v;
           },
           [&](std::string& (*f)(Params&)) {
-            if (def.type == ParamType::text) {
+            if (def.type == ParamType::text || def.type == ParamType::path) {
               if (text.empty()) return void(err = bad("expects a value"));
               if (def.text_check) {
                 const std::string why = def.text_check(std::string(text));

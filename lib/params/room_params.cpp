@@ -24,12 +24,12 @@ const char* any_point(const Vec3&) { return nullptr; }
 void add_room_params(std::vector<ParamDef>& t) {
   auto add = [&](ParamDef d) { t.push_back(d); };
 
-  add({"floor", ParamType::text, cmd_lighting, "Room", nullptr,
+  add({"floor", ParamType::path, cmd_lighting, "Room", nullptr,
        "also write the light pool: the coloured light the window casts on the floor, seen from "
        "above with the window wall at the top (irradiance relative to the light's; in sequences "
        "a template like floor/f_%04d.png)",
        unbounded_lo, unbounded_hi, nullptr, nullptr, +[](Params& p) -> std::string& { return p.room.floor; }});
-  add({"scene", ParamType::text, cmd_lighting, "Room", nullptr,
+  add({"scene", ParamType::path, cmd_lighting, "Room", nullptr,
        "also write the room seen from --scene-eye: the lit window in its wall and the light pool "
        "on the floor (in sequences a template like scene/s_%04d.png)",
        unbounded_lo, unbounded_hi, nullptr, nullptr, +[](Params& p) -> std::string& { return p.room.scene; }});

@@ -19,7 +19,7 @@ void add_segment_params(std::vector<ParamDef>& t) {
        "least 1.5",
        1, 1000, nullptr, nullptr,
        +[](Params& p) -> std::optional<double>& { return p.segment.lead_width_px; }});
-  add({"palette", ParamType::text, cmd_from_photo, "Segmentation", "cathedral",
+  add({"palette", ParamType::path, cmd_from_photo, "Segmentation", "cathedral",
        "glass colours: cathedral (real cathedral glass), heraldic (Mould's tinctures), photo "
        "(each piece's mean colour), or a palette file (lines 'R G B [name]' in 0-255 sRGB or "
        "'#RRGGBB [name]'; '#' and ';' start comments)",
@@ -66,11 +66,11 @@ void add_segment_params(std::vector<ParamDef>& t) {
        "the tiling is computed on a copy of at most this many pixels and drawn at full size",
        10000, 50000000, nullptr, nullptr,
        +[](Params& p) -> std::int64_t& { return p.segment.work_pixels; }});
-  add({"preview", ParamType::text, cmd_segment | cmd_render, "Segmentation", nullptr,
+  add({"preview", ParamType::path, cmd_segment | cmd_render, "Segmentation", nullptr,
        "also write the flat, unlit window (glass colours and lead) as an sRGB image",
        unbounded_lo, unbounded_hi, nullptr, nullptr,
        +[](Params& p) -> std::string& { return p.segment.preview; }});
-  add({"save-map", ParamType::text, cmd_render | cmd_sequence, "Segmentation", nullptr,
+  add({"save-map", ParamType::path, cmd_render | cmd_sequence, "Segmentation", nullptr,
        "also keep the map source made from the photo (EXR)", unbounded_lo, unbounded_hi,
        nullptr, nullptr, +[](Params& p) -> std::string& { return p.segment.save_map; }});
 }

@@ -74,10 +74,10 @@ void add_sequence_params(std::vector<ParamDef>& t) {
   add({"turbidity", ParamType::real, cmd_lighting | cmd_sun, "Sun", "3",
        "atmospheric turbidity for the sun's colour and spectrum (2 very clear, 3 clear, 6 hazy)",
        1.7, 10, nullptr, nullptr, +[](Params& p) -> double& { return p.sequence.turbidity; }});
-  add({"contact-sheet", ParamType::text, seq, "Sequence output", nullptr,
+  add({"contact-sheet", ParamType::path, seq, "Sequence output", nullptr,
        "also write a grid of all frames with their times to FILE", unbounded_lo, unbounded_hi, nullptr, nullptr,
        +[](Params& p) -> std::string& { return p.sequence.contact_sheet; }});
-  add({"video", ParamType::text, seq, "Sequence output", nullptr,
+  add({"video", ParamType::path, seq, "Sequence output", nullptr,
        "also write the day as an animation: FILE.mp4 (MPEG-4) or FILE.gif", unbounded_lo, unbounded_hi, nullptr,
        nullptr, +[](Params& p) -> std::string& { return p.sequence.video; }});
   add({"fps", ParamType::real, seq, "Sequence output", "12", "frames per second of --video", 1, 120, nullptr,

@@ -1,4 +1,4 @@
-// From parameters to the per-frame constants of the model (design.md section 2): light and
+// From parameters to the per-frame constants of the model (docs/geometry.md): light and
 // eye resolved (defaults, normalisation, exclusive options checked), window size in metres.
 #pragma once
 

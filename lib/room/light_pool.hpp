@@ -5,7 +5,7 @@
 // along the light's direction, as irradiance measured normal to the beam (the caller computes
 // it from the model: E * light colour * transmittance * coverage, lead = 0; for a point light
 // it already includes the 1/r^2 from the light to that window pixel).  The beam is sampled
-// bilinearly over the window rectangle (pixel centres as in design.md section 2, clamped to
+// bilinearly over the window rectangle (pixel centres as in docs/geometry.md, clamped to
 // the edge pixels inside the rectangle, 0 outside it: the wall is opaque), so its integral
 // over the window equals the pixel sum exactly.
 //

@@ -1,5 +1,5 @@
 // The room behind the window (issue 7): a box whose window wall holds the window, centred on
-// it.  Frame of design.md section 2: the window is centred at the origin in the plane z = 0,
+// it.  Frame of docs/geometry.md: the window is centred at the origin in the plane z = 0,
 // x right and y up as seen from the room, z into the room.  The floor is the plane
 // y = floor_y() = -(sill + h/2); the room is x in [-W/2, W/2], z in [0, D],
 // y in [floor_y, floor_y + H].  Pure computations: no I/O, no threads.

@@ -19,7 +19,7 @@ inline Lab linear_rgb_to_lab(double r, double g, double b) {
   return {116 * fy - 16, 500 * (fx - fy), 200 * (fy - fz)};
 }
 
-// CIE76 Delta E: what design.md section 8 reports, and good enough for nearest-glass
+// CIE76 Delta E: what docs/segmentation.md reports, and good enough for nearest-glass
 // matching once lightness is weighted as glaziers choose glass (hue first).
 inline double delta_e(const Lab& p, const Lab& q) {
   return std::sqrt((p.L - q.L) * (p.L - q.L) + (p.a - q.a) * (p.a - q.a) + (p.b - q.b) * (p.b - q.b));

@@ -1,4 +1,4 @@
-// Glass palettes and matching a piece's colour to a glass (design.md section 8).
+// Glass palettes and matching a piece's colour to a glass (docs/segmentation.md).
 //
 // Palette file format (--palette FILE): one glass per line, either 'R G B [name]' with three
 // integers 0-255 (sRGB, the colour the glass shows against white light) or '#RRGGBB [name]'.

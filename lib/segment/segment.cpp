@@ -25,7 +25,7 @@ double ms_since(Clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
 }
 
-constexpr double map_ref_thickness_mm = 3.0; // d_ref written into the map (design.md section 1)
+constexpr double map_ref_thickness_mm = 3.0; // d_ref written into the map (docs/map-source.md)
 
 Attributes map_attributes(const Params& params, unsigned command, const std::string& input,
                           const TilingTargets& t, const std::string& palette) {

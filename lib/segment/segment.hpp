@@ -1,5 +1,6 @@
-// `vitrail segment` and `vitrail render`: photo in, stained-glass map source out (design.md
-// sections 1 and 8), and in `render` straight on to relighting, in one process.
+// `vitrail segment` and `vitrail render`: photo in, stained-glass map source out
+// (docs/map-source.md, docs/segmentation.md), and in `render` straight on to relighting, in
+// one process.
 //
 // The tiling runs on a working copy of at most --work-pixels pixels, so its cost does not
 // grow with the photo; the lead and glass are drawn at the photo's full size.

@@ -1,5 +1,5 @@
 // How good a tiling is, measured the same way for any window, vitrail's or another
-// program's (design.md section 8 and issue 3):
+// program's (docs/segmentation.md and issue 3):
 //   tile_count, tile_area_px {min, median, max}, solidity {min, p05} (area / convex hull of
 //   the pixel squares), mean_delta_e (CIELAB Delta E76 between the photo and each piece's
 //   mean photo colour), lead_fraction (mean of 1 - coverage), disconnected_tiles, and

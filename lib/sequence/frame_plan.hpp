@@ -1,6 +1,7 @@
-// Which frames a time-of-day sequence has (design.md sections 6-7): local times from --from
-// to --to, both included, every --every, each with the sun's position, the light direction in
-// the window's frame and the sun's colour; their output paths from the '%04d' template.
+// Which frames a time-of-day sequence has (docs/geometry.md, docs/command-line.md): local
+// times from --from to --to, both included, every --every, each with the sun's position, the
+// light direction in the window's frame and the sun's colour; their output paths from the
+// '%04d' template.
 #pragma once
 
 #include "core/json.hpp"

@@ -1,4 +1,4 @@
-// The direct sun as a light: its direction in the window's frame (design.md section 6) and
+// The direct sun as a light: its direction in the window's frame (docs/geometry.md) and
 // its colour and strength after the atmosphere, from the solar elevation.
 #pragma once
 

@@ -8,7 +8,7 @@
 
 namespace vitrail {
 
-// Fields (design.md section 7): time, latitude_deg, longitude_deg, azimuth_deg,
+// Fields (docs/command-line.md): time, latitude_deg, longitude_deg, azimuth_deg,
 // elevation_deg, zenith_deg (geometric), apparent_elevation_deg, declination_deg,
 // equation_of_time_min, sun_cct_k and sun_relative_luminance (direct beam, --turbidity),
 // and with --facing: facing_deg, light_dir [x, y, z], lit.

@@ -1,4 +1,4 @@
-// The GL pass against the independent double-precision evaluation of design.md sections 2-3
+// The GL pass against the independent double-precision evaluation of docs/geometry.md and docs/models.md
 // (tests/support/reference_model), as tests/unit/model_test.cpp does for the CPU back end,
 // and against the closed forms the contract gives.
 #include "gl/gl_test_support.hpp"

@@ -1,4 +1,4 @@
-// design.md section 5: the GL pass and the CPU back end agree within 1e-3 (relative, linear)
+// docs/command-line.md: the GL pass and the CPU back end agree within 1e-3 (relative, linear)
 // on every pixel, over random maps (every channel, partial coverage, tilted normals), point
 // and directional lights, perspective and distant eyes, thick and thin glass.
 #include "gl/gl_test_support.hpp"

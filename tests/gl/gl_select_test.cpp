@@ -1,4 +1,4 @@
-// select_backend(), the one place the back end is chosen (design.md section 5).
+// select_backend(), the one place the back end is chosen (docs/command-line.md).
 #include "gl/gl_test_support.hpp"
 #include "support/test_support.hpp"
 
@@ -22,7 +22,7 @@ TEST(GlSelect, ExplicitGlRunsTheGlPass) {
                           test::render_with(*cpu, pm, s), 1e-3));
 }
 
-// design.md section 5: auto runs GL on a GPU and the CPU everywhere else (a software
+// docs/command-line.md: auto runs GL on a GPU and the CPU everywhere else (a software
 // rasteriser is slower than the CPU kernel), and says which and why, once per process.
 TEST(GlSelect, AutoTakesTheCpuWithoutAGpuAndGlOnOneAndSaysWhyOnce) {
   std::vector<std::string> notes;

@@ -1,5 +1,5 @@
 // Shared by the GL tests: a GL back end or the reason there is none, scenes as parameters,
-// renders on either back end, and the 1e-3 relative comparison of design.md section 5.
+// renders on either back end, and the 1e-3 relative comparison of docs/command-line.md.
 #pragma once
 
 #include "backend/backend.hpp"

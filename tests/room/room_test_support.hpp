@@ -23,7 +23,7 @@ inline Vec3 sun_dir(double elevation_deg, double azimuth_off_deg = 0) {
 }
 
 // A beam of width x height pixels over a w x h window: value(x, y) at each pixel centre
-// (metres, design.md section 2), the same in all three channels times `colour`.
+// (metres, docs/geometry.md), the same in all three channels times `colour`.
 inline LinearRGB make_beam(int width, int height, double w, double h,
                            const std::function<double(double, double)>& value,
                            Vec3 colour = {1, 1, 1}) {

@@ -117,7 +117,7 @@ TEST(PhysicalModel, TheBeamNeverCarriesMoreThanTheLight) {
   }
 }
 
-// design.md section 1: the map's colour is the glass's transmittance at the reference
+// docs/map-source.md: the map's colour is the glass's transmittance at the reference
 // thickness.  At normal incidence under D65 the slab passes C_g times the two faces' loss
 // (.9216 to within the inter-reflections), and twice as thick glass passes less and shifts.
 TEST(PhysicalModel, TheMapColourIsTheTransmittanceAtTheReferenceThickness) {

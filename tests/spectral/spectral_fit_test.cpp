@@ -1,5 +1,5 @@
 // Spectral upsampling of glass colours (Jakob & Hanika 2019), the light's spectrum and the
-// per-band integration the renderer uses, against the reference values of ../shared/notes.md.
+// per-band integration the renderer uses, against docs/reference-values.md.
 #include "mapsource/map_source.hpp"
 #include "model/physical_model.hpp"
 #include "spectral/cie_tables.hpp"
@@ -51,7 +51,7 @@ TEST(SpectralFit, WarmStartGivesTheSameSpectrum) {
   for (int i = 0; i < 3; ++i) EXPECT_NEAR(b.c[i], c.c[i], 1e-3 * std::max(1.0, std::fabs(b.c[i])));
 }
 
-// notes.md: hue (CIELAB h) at four times the reference thickness: amber (.9,.6,.1) 88.4 ->
+// docs/reference-values.md: hue (CIELAB h) at four times the reference thickness: amber (.9,.6,.1) 88.4 ->
 // 71.9 degrees; cobalt (.08,.15,.7) 292.0 -> 317.2 degrees.  Thicker glass is not just darker.
 TEST(SpectralFit, ThickerGlassShiftsInHueAsRealGlassDoes) {
   struct Case { Vec3d rgb; double h1, h4; } cases[] = {{{0.9, 0.6, 0.1}, 88.4, 71.9}, {{0.08, 0.15, 0.7}, 292.0, 317.2}};

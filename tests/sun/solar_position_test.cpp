@@ -1,4 +1,4 @@
-// The solar position against the NREL SPA check case (design.md section 6) and physical
+// The solar position against the NREL SPA check case (docs/geometry.md) and physical
 // checks that any correct implementation passes.
 #include "sun/solar_position.hpp"
 #include "sun/sun_light.hpp"

@@ -1,4 +1,4 @@
-// The sun's colour and strength through the atmosphere (shared/notes.md reference values).
+// The sun's colour and strength through the atmosphere (docs/reference-values.md).
 #include "sun/sun_light.hpp"
 
 #include <gtest/gtest.h>

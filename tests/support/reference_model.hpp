@@ -1,4 +1,4 @@
-// An independent evaluation of design.md sections 2-3, written from the contract's text in
+// An independent evaluation of docs/geometry.md and docs/models.md, written from the contract's text in
 // double precision with the tangent/sine form of Fresnel: the tests' yardstick for the
 // shared model (which is float, in cosine form, with polynomial exp2/log2).
 #pragma once

@@ -332,6 +332,7 @@ std::string sample_text(const ParamDef& d) {
   case ParamType::choice: return d.choice_list().back();
   case ParamType::flag: return "true";
   case ParamType::text:
+  case ParamType::path:
     if (!d.text_check) return "C:\\glass \"night\" \xC3\xA9.png";
     if (checked_text.count(d.name)) return checked_text.at(d.name);
     ADD_FAILURE() << "give --" << d.name << " a sample value";

@@ -1,4 +1,4 @@
-// The output stage: exposure, tone maps and the sRGB transfer function (design.md section 4).
+// The output stage: exposure, tone maps and the sRGB transfer function (docs/command-line.md).
 #include "core/srgb.hpp"
 #include "output/encode.hpp"
 #include "output/output_format.hpp"

@@ -1,4 +1,4 @@
-// Fresnel reflectance of the shared model against design.md's reference values and the
+// Fresnel reflectance of the shared model against docs/reference-values.md's values and the
 // independent tangent/sine form, and its behaviour at the ends of the range.
 #include "model/paper_model.hpp"
 #include "support/reference_model.hpp"
@@ -15,7 +15,7 @@ float F_deg(double deg, float eta = 1.5f) {
 }
 
 TEST(Fresnel, ContractReferenceValues) {
-  // design.md section 3 and shared/notes.md, eta = 1.5.
+  // docs/reference-values.md, eta = 1.5.
   const struct { double deg, F; } ref[] = {{0, .040000},  {30, .041523}, {45, .050240},
                                            {56.31, .073964}, {60, .089187}, {70, .171043},
                                            {80, .387704}, {85, .612800}, {89, .904185}};

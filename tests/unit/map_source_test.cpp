@@ -1,4 +1,4 @@
-// Reading map sources exactly as design.md section 1 says: the canonical EXR by channel
+// Reading map sources exactly as docs/map-source.md says: the canonical EXR by channel
 // name, painted maps (sRGB 8/16-bit, linear float, alpha as coverage, not premultiplied),
 // header attributes, --lead-threshold, and every malformed input refused with its reason.
 #include "core/srgb.hpp"

@@ -1,7 +1,7 @@
 // Where an OpenGL 4.5 core-profile context comes from.  The GL back end knows nothing of
 // OSMesa or EGL: it asks its context to be current and looks every entry point up through
 // it (never by linking to libGL: with -lGL before -lOSMesa every GL call silently does
-// nothing, see ../shared/notes.md).
+// nothing, see docs/platform-notes.md).
 #pragma once
 
 #include "core/result.hpp"
