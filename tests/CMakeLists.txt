@@ -52,7 +52,9 @@ endfunction()
 # The library's contracts (the models, parameters, encoding, map sources, configs, the
 # spectral model, the room, the sun) and the command line (the real program's behaviour:
 # exit codes, messages, files).  Areas add their binaries or sources in tests/<area>.cmake.
-vitrail_add_test_binary(vitrail_unit_tests SOURCES
+# The shader cache is off where a binary runs the GL pass: tests must not write under $HOME,
+# and every run then exercises the full compile path.
+vitrail_add_test_binary(vitrail_unit_tests ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true" SOURCES
   unit/fresnel_test.cpp
   unit/model_test.cpp
   unit/param_table_test.cpp

@@ -10,12 +10,6 @@
 
 namespace vitrail::test {
 
-bool gl_required(bool egl) {
-  const char* v = std::getenv("VITRAIL_REQUIRE_GL");
-  if (!v || !*v || std::string(v) == "0") return false;
-  return egl ? std::string(v) == "egl" : true;
-}
-
 GlOrReason make_test_gl(const gl::GlOptions& options, bool egl) {
   GlOrReason r;
   r.egl = egl;

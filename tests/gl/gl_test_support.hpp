@@ -27,16 +27,6 @@ struct GlOrReason {
 // can be made but a back end that cannot be built is a failure.
 GlOrReason make_test_gl(const gl::GlOptions& options = {}, bool egl = false);
 
-// Where OpenGL must work (CI, where scripts/setup.sh installs OSMesa, sets
-// VITRAIL_REQUIRE_GL=1), a test that finds no context fails; elsewhere it is skipped, with
-// the reason.  `egl` contexts are required only with VITRAIL_REQUIRE_GL=egl.
-bool gl_required(bool egl = false);
-#define VT_SKIP_WITHOUT_GL(egl, reason)                                                        \
-  do {                                                                                         \
-    if (::vitrail::test::gl_required(egl)) FAIL() << "VITRAIL_REQUIRE_GL is set, but " << reason; \
-    GTEST_SKIP() << reason;                                                                    \
-  } while (0)
-
 // VT_GL_OR_SKIP(gl, test::make_test_gl(options)) declares `gl::GlBackend& gl`.
 #define VT_GL_OR_SKIP(var, made)                                                               \
   auto var##_made = (made);                                                                    \

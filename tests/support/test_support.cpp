@@ -134,4 +134,10 @@ MapSource random_map(int width, int height, unsigned seed) {
   return m;
 }
 
+bool gl_required(bool egl) {
+  const char* v = std::getenv("VITRAIL_REQUIRE_GL");
+  if (!v || !*v || std::string(v) == "0") return false;
+  return egl ? std::string(v) == "egl" : true;
+}
+
 } // namespace vitrail::test

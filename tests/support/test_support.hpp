@@ -6,6 +6,8 @@
 #include "mapsource/map_source.hpp"
 #include "support/vitrail_runner.hpp" // run_vitrail
 
+#include <gtest/gtest.h>
+
 #include <string>
 #include <vector>
 
@@ -52,6 +54,16 @@ struct CompareResult {
 };
 CompareResult compare(const std::vector<float>& a, const std::vector<float>& b, double fail_threshold,
                       double fail_percent, double hard_fail, bool relative = false);
+
+// Where OpenGL must work (CI, where scripts/setup.sh installs OSMesa and EGL, sets
+// VITRAIL_REQUIRE_GL), a test that finds no context fails; elsewhere it is skipped, with the
+// reason.  EGL contexts are required only with VITRAIL_REQUIRE_GL=egl.
+bool gl_required(bool egl = false);
+#define VT_SKIP_WITHOUT_GL(egl, reason)                                                           \
+  do {                                                                                            \
+    if (::vitrail::test::gl_required(egl)) FAIL() << "VITRAIL_REQUIRE_GL is set, but " << reason; \
+    GTEST_SKIP() << reason;                                                                       \
+  } while (0)
 
 // A random but valid map source: every channel set, partial coverage on some pixels,
 // tilted normals, varied thickness.
