@@ -8,7 +8,13 @@
 #include <OpenImageIO/imageio.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <cstring>
+#include <vector>
+
+#ifdef __F16C__
+#include <immintrin.h>
+#endif
 
 namespace vitrail {
 
@@ -24,6 +30,24 @@ bool stored_as_float(int c) { return c == ch_thickness || c == ch_tile; }
 // height (16 for zip, 32 for piz), large enough to keep OpenEXR's compression threads busy,
 // small enough that the packed copy stays a few tens of MB instead of a second whole image.
 constexpr int strip_rows = 256;
+
+// A row of floats to half floats, rounding to nearest even as OIIO's (Imath's) half does.
+// With F16C (any x86-64 CPU with AVX2) eight at a time: the same bits, since both round to
+// nearest even and the map's samples are finite (tests/unit/map_source_test.cpp compares
+// the two on every float class); 0.2 s of a 12 MP map's write otherwise.
+void to_halves(const float* src, std::uint16_t* dst, int n) {
+  int x = 0;
+#ifdef __F16C__
+  for (; x + 8 <= n; x += 8) {
+    const __m128i h = _mm256_cvtps_ph(_mm256_loadu_ps(src + x), _MM_FROUND_TO_NEAREST_INT);
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(dst + x), h);
+  }
+#endif
+  for (; x < n; ++x) {
+    const half h(src[x]);
+    std::memcpy(dst + x, &h, sizeof h);
+  }
+}
 
 } // namespace
 
@@ -41,12 +65,10 @@ Status write_map_source(const MapSource& map, const std::string& path, double re
   OIIO::ImageSpec spec(W, H, map_channel_count, OIIO::TypeFloat);
   spec.channelnames.clear();
   spec.channelformats.clear();
-  std::size_t offset[map_channel_count]; // byte offset of each channel within a pixel
   std::size_t pixel_bytes = 0;
   for (int c = 0; c < map_channel_count; ++c) {
     spec.channelnames.emplace_back(map_channel_names[c]);
     spec.channelformats.push_back(stored_as_float(c) ? OIIO::TypeFloat : OIIO::TypeHalf);
-    offset[c] = pixel_bytes;
     pixel_bytes += stored_as_float(c) ? sizeof(float) : sizeof(half);
   }
   spec.alpha_channel = ch_a;
@@ -69,20 +91,33 @@ Status write_map_source(const MapSource& map, const std::string& path, double re
   for (int y0 = 0; y0 < H; y0 += strip_rows) {
     const int y1 = std::min(H, y0 + strip_rows);
     parallel_rows(y1 - y0, 0, [&](int r0, int r1) {
+      // Per row: the half channels converted plane by plane (vectorised), then every pixel's
+      // samples written one after the other, so that the strip is filled in address order.
+      std::vector<std::uint16_t> halves(static_cast<std::size_t>(W) * map_channel_count);
+      const float* floats[map_channel_count] = {};
+      const std::uint16_t* halfs[map_channel_count] = {};
       for (int r = r0; r < r1; ++r) {
-        unsigned char* dst = strip.data() + static_cast<std::size_t>(r) * row_bytes;
         for (int c = 0; c < map_channel_count; ++c) {
-          const float* src = map.planes.row(c, y0 + r);
-          unsigned char* d = dst + offset[c];
+          const float* row = map.planes.row(c, y0 + r);
           if (stored_as_float(c)) {
-            for (int x = 0; x < W; ++x, d += pixel_bytes) std::memcpy(d, src + x, sizeof(float));
+            floats[c] = row;
           } else {
-            for (int x = 0; x < W; ++x, d += pixel_bytes) {
-              const half h(src[x]); // round to nearest even, as OIIO's own conversion does
-              std::memcpy(d, &h, sizeof(half));
-            }
+            std::uint16_t* h = halves.data() + static_cast<std::size_t>(c) * W;
+            to_halves(row, h, W);
+            halfs[c] = h;
           }
         }
+        unsigned char* d = strip.data() + static_cast<std::size_t>(r) * row_bytes;
+        for (int x = 0; x < W; ++x)
+          for (int c = 0; c < map_channel_count; ++c) {
+            if (floats[c]) {
+              std::memcpy(d, floats[c] + x, sizeof(float));
+              d += sizeof(float);
+            } else {
+              std::memcpy(d, halfs[c] + x, sizeof(std::uint16_t));
+              d += sizeof(std::uint16_t);
+            }
+          }
       }
     });
     // TypeUnknown: the buffer is already in the file's per-channel types.

@@ -84,24 +84,40 @@ Result<Photo> read_photo(const std::string& path, const PhotoLimits& limits) {
                       spec.format.basetype == OIIO::TypeDesc::HALF ||
                       spec.format.basetype == OIIO::TypeDesc::DOUBLE;
 
+  // read_image() reports success on a truncated JPEG; has_error() tells the truth.
+  auto decoded = [&](bool ok) -> Status {
+    if (!ok || in.has_error()) {
+      std::string why = in.geterror();
+      if (why.empty()) why = "the file is damaged or truncated";
+      return Error::input(path, "cannot decode: " + one_line(why));
+    }
+    in.close();
+    return {};
+  };
+  Photo photo;
+  photo.width = W;
+  photo.height = H;
+  // The common case, an 8-bit RGB photo (a JPEG), is read straight into the photo's own
+  // bytes: the same values the float path below gives (v/255, then back), without a float
+  // copy of 12 bytes per pixel and a conversion pass (0.15 s at 12 MP).
+  if (spec.format.basetype == OIIO::TypeDesc::UINT8 && nch == 3 && !cmyk && alpha < 0) {
+    try {
+      photo.rgb.resize(static_cast<std::size_t>(pixels) * 3);
+    } catch (const std::bad_alloc&) {
+      return Error::input(path, "is too large to hold in memory");
+    }
+    VT_TRY(decoded(in.read_image(0, 0, 0, 3, OIIO::TypeUInt8, photo.rgb.data())));
+    return photo;
+  }
+
   std::vector<float> raw;
   try {
     raw.resize(static_cast<std::size_t>(pixels) * nch);
   } catch (const std::bad_alloc&) {
     return Error::input(path, "is too large to hold in memory");
   }
-  // read_image() reports success on a truncated JPEG; has_error() tells the truth.
-  const bool ok = in.read_image(0, 0, 0, nch, OIIO::TypeFloat, raw.data());
-  if (!ok || in.has_error()) {
-    std::string why = in.geterror();
-    if (why.empty()) why = "the file is damaged or truncated";
-    return Error::input(path, "cannot decode: " + one_line(why));
-  }
-  in.close();
+  VT_TRY(decoded(in.read_image(0, 0, 0, nch, OIIO::TypeFloat, raw.data())));
 
-  Photo photo;
-  photo.width = W;
-  photo.height = H;
   photo.rgb.resize(static_cast<std::size_t>(pixels) * 3);
   auto to8 = [](double v) {
     return static_cast<std::uint8_t>(std::lround(std::clamp(v, 0.0, 1.0) * 255.0));

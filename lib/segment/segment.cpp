@@ -195,7 +195,7 @@ Result<SegmentResult> segment_photo_unguarded(const Photo& photo, const Params& 
     for (std::size_t i = 0; i < n; ++i) view.tiles[i] = static_cast<std::int32_t>(tile[i]);
     const float* cov = out.map.planes.plane(ch_a);
     view.coverage.assign(cov, cov + n);
-    out.stats = tiling_metrics(photo, view, t.lead_width, sp.work_pixels);
+    out.stats = tiling_metrics(wc, view, t.lead_width);
     out.stats.set("target_tiles", t.tiles);
     out.stats.set("min_tile_area_px", t.min_area);
     if (character.bubbles > 0) out.stats.set("bubbles", drawn.bubbles);

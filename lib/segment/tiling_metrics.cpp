@@ -55,15 +55,20 @@ Json tiling_metrics(const Photo& photo, const TilingView& v, double lead_width,
                     std::int64_t work_pixels) {
   const int W = v.width, H = v.height;
   // Compare at the window's size: resample the photo to it if the sizes differ.
-  Photo same = photo;
   if (photo.width != W || photo.height != H) {
+    Photo same;
     const cv::Mat src(photo.height, photo.width, CV_8UC3, const_cast<std::uint8_t*>(photo.rgb.data()));
     cv::Mat dst;
     cv::resize(src, dst, cv::Size(W, H), 0, 0, cv::INTER_AREA);
     same.width = W, same.height = H;
     same.rgb.assign(dst.data, dst.data + dst.total() * 3);
+    return tiling_metrics(seg::make_working_copy(same, work_pixels), v, lead_width);
   }
-  const seg::WorkingCopy wc = seg::make_working_copy(same, work_pixels);
+  return tiling_metrics(seg::make_working_copy(photo, work_pixels), v, lead_width);
+}
+
+Json tiling_metrics(const seg::WorkingCopy& wc, const TilingView& v, double lead_width) {
+  const int W = v.width, H = v.height;
   const double s = wc.scale;
 
   // Areas.

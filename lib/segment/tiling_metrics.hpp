@@ -11,6 +11,7 @@
 
 #include "core/json.hpp"
 #include "segment/photo.hpp"
+#include "segment/tiling.hpp"
 
 #include <cstdint>
 #include <vector>
@@ -29,6 +30,9 @@ constexpr double strong_edge_low = 60, strong_edge_high = 150;
 // `photo` is the photo the window was made from (any size: it is compared at the window's).
 Json tiling_metrics(const Photo& photo, const TilingView& window, double lead_width,
                     std::int64_t work_pixels);
+// The same from the photo's working copy at the window's size, as the segmenter made it
+// (segment reuses its own instead of simplifying the photo a second time).
+Json tiling_metrics(const seg::WorkingCopy& wc, const TilingView& window, double lead_width);
 
 // The default lead width for a photo of this size (also what segment uses).
 double default_lead_width(int width, int height);

@@ -6,6 +6,7 @@
 #include "mapsource/map_source.hpp"
 #include "support/test_support.hpp"
 
+#include <OpenImageIO/half.h>
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
 
@@ -60,6 +61,35 @@ TEST(MapSource, CanonicalExrRoundTrips) {
       const float tol = (c == ch_thickness || c == ch_tile) ? 0.0f : 2e-3f;
       ASSERT_NEAR(got, want, tol) << map_channel_names[c] << " pixel " << i;
     }
+}
+
+// The half channels hold exactly what Imath's half(float) gives, round to nearest even,
+// whichever conversion the writer used (F16C eight at a time, or one by one): zeros, the
+// smallest subnormals, exact ties, values just either side of a tie, ones, normals' range,
+// and every 1/4096 step in [0, 1] (a map's colours), over a row long enough for both paths.
+TEST(MapSource, HalfChannelsAreRoundedToNearestEvenLikeImath) {
+  std::vector<float> values = {0.0f, -0.0f, 1.0f, -1.0f, 0.5f, 5.96046448e-8f, 2.98023224e-8f, 8.94069672e-8f,
+                               6.10351562e-5f, 6.09755516e-5f, 1.00048828f, 1.00097656f, 1.00073242f,
+                               0.999755859f, 65504.0f, 0.333333333f, 0.1f, 0.7071067f};
+  const float tie = 1.0f + 1.0f / 2048; // halfway between two halves: even wins
+  values.push_back(tie);
+  values.push_back(std::nextafter(tie, 2.0f));
+  values.push_back(std::nextafter(tie, 0.0f));
+  for (int k = 0; k <= 4096; ++k) values.push_back(static_cast<float>(k) / 4096.0f);
+  const int W = static_cast<int>(values.size());
+  MapSource map = make_blank_map(W, 1);
+  for (int x = 0; x < W; ++x) map.planes.at(ch_r, x, 0) = values[x];
+  test::TempDir dir;
+  const std::string path = dir.file("halves.exr");
+  ASSERT_TRUE(write_map_source(map, path, 3.0, 1.0, {}).ok());
+  auto in = OIIO::ImageInput::open(path);
+  ASSERT_TRUE(in);
+  std::vector<half> stored(static_cast<std::size_t>(W));
+  ASSERT_TRUE(in->read_image(0, 0, 0, 1, OIIO::TypeHalf, stored.data()));
+  for (int x = 0; x < W; ++x) {
+    const half want(values[x]);
+    EXPECT_EQ(stored[x].bits(), want.bits()) << "value " << values[x] << " at " << x;
+  }
 }
 
 TEST(MapSource, AbsentChannelsTakeTheirDefaults) {
