@@ -21,7 +21,7 @@ echo "cores: $(nproc)"
 
 seg=("$vitrail" segment "$photo" -o "$work/map.exr" --quiet)
 ren=("$vitrail" render "$photo" -o "$work/window.png" --backend cpu --quiet)
-ren_auto=("$vitrail" render "$photo" -o "$work/window_auto.png" --quiet) # the default back end: GL here
+ren_auto=("$vitrail" render "$photo" -o "$work/window_auto.png" --quiet) # the default back end (auto)
 gm=(gmic -input "$photo" fx_stained_glass 40,0.1,0,1,1,0,0,0 -output "$work/gmic.png")
 
 hyperfine --warmup 1 --runs 3 --export-json "$work/times.json" \

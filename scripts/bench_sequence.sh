@@ -28,7 +28,7 @@ run_sequence() { # backend, folder
   echo "   $frames frames in $wall s wall, $(awk -v t="$wall" -v n="$frames" 'BEGIN{printf "%.0f", 1000*t/n}') ms per frame"
   eval "wall_$1=$wall"
 }
-run_sequence auto seq
+run_sequence gl seq
 run_sequence cpu cpu
 
 echo "== 96 separate vitrail relight runs of the same frames"
@@ -43,5 +43,5 @@ end=$(date +%s.%N)
 separate=$(awk -v a="$start" -v b="$end" 'BEGIN{printf "%.2f", b-a}')
 echo "   wall ${separate} s"
 echo "== one sequence process vs 96 separate runs (${separate} s), target <= 20 s for the day:"
-echo "   --backend auto (GL here) ${wall_auto} s: $(awk -v a="$separate" -v b="$wall_auto" 'BEGIN{printf "%.1f", a/b}')x faster"
+echo "   --backend gl (llvmpipe) ${wall_gl} s: $(awk -v a="$separate" -v b="$wall_gl" 'BEGIN{printf "%.1f", a/b}')x faster"
 echo "   --backend cpu            ${wall_cpu} s: $(awk -v a="$separate" -v b="$wall_cpu" 'BEGIN{printf "%.1f", a/b}')x faster"
