@@ -7,6 +7,5 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh vitrail
 mkdir -p out
-build/apps/vitrail render data/photos/coffee.png -o out/coffee.png --preview out/coffee_flat.png \
-  --light-dir -0.35,0.4,-1 --exposure 1.2 --tonemap reinhard "$@"
+build/apps/vitrail render data/photos/coffee.png -o out/coffee.png --preview out/coffee_flat.png "$@"
 echo "open out/coffee.png (lit) and out/coffee_flat.png (flat)" >&2

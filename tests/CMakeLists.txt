@@ -14,6 +14,7 @@ add_library(vitrail_test_support STATIC
   support/json_reader.cpp
   support/window_measures.cpp
   support/param_text.cpp
+  support/synthetic_photos.cpp
 )
 target_include_directories(vitrail_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(vitrail_test_support PUBLIC vitrail_lib vitrail_cli GTest::gtest opencv_core opencv_imgproc

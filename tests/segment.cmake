@@ -6,7 +6,12 @@ vitrail_add_test_binary(vitrail_segment_tests SOURCES
   segment/tiling_quality_test.cpp
   segment/segment_cli_test.cpp
   segment/glass_character_test.cpp
+  segment/lit_glass_test.cpp
 )
 
 add_executable(vitrail-measure-window segment/measure_window.cpp)
 target_link_libraries(vitrail-measure-window PRIVATE vitrail_lib opencv_core opencv_imgproc vitrail_warnings)
+
+# Issue 11's measures of a window against its photo, for scripts/judge_windows.sh.
+add_executable(vitrail-judge-window segment/judge_window.cpp)
+target_link_libraries(vitrail-judge-window PRIVATE vitrail_test_support vitrail_warnings)

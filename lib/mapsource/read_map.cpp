@@ -140,6 +140,11 @@ Result<DecodedFile> decode_file(const std::string& path, const MapReadOptions& o
     if (why.empty()) why = "not an image that can be read";
     return Error::input(path, "cannot read: " + why);
   }
+  // Decoded on this thread alone: OpenImageIO's parallel conversion of a read buds off its
+  // own threads and keeps their errors to them, and a rare failure then reached us as a
+  // false with no reason (1 in ~300 reads of a small PNG under load).  Decoding itself is
+  // serial in every codec vitrail reads; the conversion is ours (native layouts).
+  in->threads(1);
   DecodedFile decoded;
   decoded.spec = in->spec();
   const OIIO::ImageSpec& spec = decoded.spec;

@@ -12,6 +12,7 @@
 namespace vitrail {
 
 Tonemap tonemap_from_name(const std::string& name) {
+  if (name == "soft") return Tonemap::soft;
   if (name == "reinhard") return Tonemap::reinhard;
   if (name == "aces") return Tonemap::aces;
   return Tonemap::none;
@@ -21,6 +22,12 @@ float apply_tonemap(Tonemap t, float x) {
   x = x > 0.0f ? x : 0.0f; // NaN-safe: NaN compares false and becomes 0
   switch (t) {
   case Tonemap::none: break;
+  case Tonemap::soft: {
+    // Value and slope continuous at the knee: y = k + (1 - k)(1 - e^(-(x - k)/(1 - k))).
+    constexpr float knee = 0.9f, span = 1.0f - knee;
+    if (x > knee) x = knee + span * (1.0f - glsl::exp2(-1.44269504f * (x - knee) / span));
+    break;
+  }
   case Tonemap::reinhard: x = x / (1.0f + x); break;
   case Tonemap::aces: // Narkowicz 2015, fit of the ACES RRT+ODT
     x = (x * (2.51f * x + 0.03f)) / (x * (2.43f * x + 0.59f) + 0.14f);
@@ -71,6 +78,7 @@ void encode_int(const LinearRGB& in, const EncodeOptions& o, float gain, Out* ou
   parallel_rows(in.height(), o.threads, [&](int y0, int y1) {
     switch (o.tonemap) {
     case Tonemap::none: encode_rows<Tonemap::none>(in, gain, scale, out, y0, y1); break;
+    case Tonemap::soft: encode_rows<Tonemap::soft>(in, gain, scale, out, y0, y1); break;
     case Tonemap::reinhard: encode_rows<Tonemap::reinhard>(in, gain, scale, out, y0, y1); break;
     case Tonemap::aces: encode_rows<Tonemap::aces>(in, gain, scale, out, y0, y1); break;
     }

@@ -120,10 +120,11 @@ void add_relight_params(std::vector<ParamDef>& t) {
   add({"exposure", ParamType::real, cmd_lighting, "Output", "0",
        "exposure in EV: output = radiance * 2^EV", -30, 30, nullptr, nullptr,
        +[](Params& p) -> double& { return p.output.exposure; }});
-  add({"tonemap", ParamType::choice, cmd_lighting, "Output", "none",
-       "tone map for 8- and 16-bit outputs: none clamps to [0,1]; reinhard x/(1+x); aces "
+  add({"tonemap", ParamType::choice, cmd_lighting, "Output", "soft",
+       "tone map for 8- and 16-bit outputs: soft is the identity up to 0.9, then rolls off "
+       "towards 1 so highlights do not clip; none clamps to [0,1]; reinhard x/(1+x); aces "
        "(Narkowicz's ACES filmic fit)",
-       unbounded_lo, unbounded_hi, "none|reinhard|aces", nullptr,
+       unbounded_lo, unbounded_hi, "soft|none|reinhard|aces", nullptr,
        +[](Params& p) -> std::string& { return p.output.tonemap; }});
   add({"format", ParamType::choice, cmd_lighting, "Output", nullptr,
        "output format; default from the output's extension (required with -o -)",

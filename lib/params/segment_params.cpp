@@ -25,6 +25,11 @@ void add_segment_params(std::vector<ParamDef>& t) {
        "'#RRGGBB [name]'; '#' and ';' start comments)",
        unbounded_lo, unbounded_hi, nullptr, nullptr,
        +[](Params& p) -> std::string& { return p.segment.palette; }});
+  add({"glass-for", ParamType::choice, cmd_segment, "Segmentation", "paper",
+       "the model whose lit window chooses the glass: each piece's transmittance is solved so "
+       "that relight at its defaults shows the piece's colour; render and sequence use --model",
+       unbounded_lo, unbounded_hi, "paper|physical", nullptr,
+       +[](Params& p) -> std::string& { return p.segment.glass_for; }});
   add({"smooth", ParamType::real, cmd_from_photo, "Segmentation", "1",
        "radius of Mould's smoothing disc in lead widths: pieces are eroded by it, what vanishes "
        "is dropped, the rest regrown; nothing thinner than twice the radius survives",

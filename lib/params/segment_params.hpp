@@ -13,6 +13,7 @@ struct SegmentParams {
   std::optional<double> tile_size_px;   // --tile-size: mean piece side (px), instead of --tiles
   std::optional<double> lead_width_px;  // --lead-width (px); default from the image size
   std::string palette;                  // --palette: cathedral|heraldic|photo|FILE
+  std::string glass_for;                // --glass-for: paper|physical (render, sequence: --model)
   double smooth = 1;                    // --smooth: Mould's disc radius, in lead widths
   std::optional<double> min_tile_area;  // --min-tile-area (px); default from the tile size
   std::int64_t seed = 0;                // --seed: glass texture and tie-breaking

@@ -36,15 +36,21 @@ void choose_glass(WindowPlan& plan, const WorkingCopy& wc, const Palette& palett
     PieceGlass& g = plan.pieces[l];
     const double k = count[l] > 0 ? 1.0 / count[l] : 0.0;
     g.mean = {sum[l][0] * k, sum[l][1] * k, sum[l][2] * k};
+    // Each sheet differs: thickness +-15% (within real sheet glass, 2-6 mm), and the piece's
+    // face tilted up to 2.5 degrees (cylinder and crown glass is never flat), seeded per
+    // piece.  What the piece shows follows its actual thickness.
+    const double spread = 1.0 + 0.15 * variation * uniform(seed, l, 1);
     if (palette.from_photo) {
-      for (int c = 0; c < 3; ++c) g.rgb[c] = static_cast<float>(std::clamp(lin[l][c] * k, 0.0, 1.0));
+      g.thickness_mm = static_cast<float>(plan.ref_thickness_mm * spread);
+      for (int c = 0; c < 3; ++c) g.shown[c] = static_cast<float>(std::clamp(lin[l][c] * k, 0.0, 1.0));
     } else {
-      g.glass = static_cast<int>(nearest_glass(palette, g.mean));
-      for (int c = 0; c < 3; ++c) g.rgb[c] = palette.glasses[g.glass].linear[c];
+      const GlassChoice sheet = choose_sheet(palette, g.mean, plan.ref_thickness_mm);
+      g.glass = static_cast<int>(sheet.glass);
+      g.thickness_mm = static_cast<float>(std::clamp(sheet.thickness_mm * spread, min_sheet_mm, max_sheet_mm));
+      const double e = g.thickness_mm / plan.ref_thickness_mm;
+      for (int c = 0; c < 3; ++c)
+        g.shown[c] = static_cast<float>(std::pow(static_cast<double>(palette.glasses[g.glass].linear[c]), e));
     }
-    // Each sheet differs: thickness +-15%, and the piece's face tilted up to 2.5 degrees
-    // (cylinder and crown glass is never flat), seeded per piece.
-    g.thickness_mm = static_cast<float>(plan.ref_thickness_mm * (1.0 + 0.15 * variation * uniform(seed, l, 1)));
     const double angle = 2.5 * deg * variation * 0.5 * (1.0 + uniform(seed, l, 2));
     const double dir = 3.14159265358979323846 * uniform(seed, l, 3);
     g.tilt_x = static_cast<float>(std::tan(angle) * std::cos(dir));

@@ -2,6 +2,8 @@
 
 #include "core/srgb.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <sstream>
 #include <sys/stat.h>
@@ -18,7 +20,7 @@ struct Swatch {
 // Wissmach sample sets: several densities per hue, the pale and clear glasses that fill
 // backgrounds, and the browns and flesh tones that painted windows use.
 constexpr Swatch cathedral[] = {
-    {"clear", 238, 240, 234},       {"seedy clear", 222, 228, 222},  {"opal white", 232, 228, 214},
+    {"clear", 246, 247, 242},       {"seedy clear", 226, 232, 226},  {"opal white", 234, 230, 216},
     {"pale straw", 242, 228, 170},  {"straw", 236, 208, 120},        {"lemon", 246, 226, 60},
     {"gold", 240, 180, 30},         {"amber", 212, 136, 30},         {"dark amber", 150, 84, 22},
     {"orange", 232, 110, 26},       {"flame red", 206, 42, 30},      {"ruby", 150, 16, 32},
@@ -31,6 +33,20 @@ constexpr Swatch cathedral[] = {
     {"silver grey", 184, 184, 178}, {"grey", 122, 122, 118},         {"smoke", 62, 62, 62},
     {"peach", 240, 192, 152},       {"tan", 200, 160, 112},          {"brown", 120, 70, 36},
     {"dark brown", 68, 40, 22},     {"sable", 26, 26, 30},
+    // The muted and mixed tones of the larger sample sets (streaky and antique glass in
+    // earth colours, dusky blues and greens), without which a photo's shadows and fur
+    // would have only the pure hues above to go to.
+    {"ivory", 245, 238, 210},       {"honey", 220, 170, 80},         {"ochre", 196, 150, 60},
+    {"caramel", 170, 110, 50},      {"cinnamon", 140, 80, 40},       {"chocolate", 90, 50, 30},
+    {"rust", 160, 72, 36},          {"terracotta", 190, 100, 70},    {"salmon", 232, 140, 120},
+    {"coral", 230, 110, 90},        {"blush", 240, 200, 196},        {"wine", 110, 20, 40},
+    {"plum", 100, 40, 80},          {"aubergine", 60, 30, 55},       {"mauve", 170, 120, 150},
+    {"lilac", 200, 180, 220},       {"heather", 140, 110, 150},      {"navy", 20, 30, 70},
+    {"denim", 60, 90, 130},         {"slate blue", 90, 110, 150},    {"steel blue", 120, 150, 180},
+    {"powder blue", 200, 220, 235}, {"seafoam", 160, 210, 180},      {"jade", 60, 150, 110},
+    {"midnight green", 20, 50, 45}, {"forest", 40, 90, 50},          {"moss", 96, 108, 58},
+    {"sage", 150, 164, 120},        {"khaki", 180, 168, 110},        {"lime", 170, 210, 60},
+    {"taupe", 140, 120, 100},       {"charcoal", 45, 45, 50},
 };
 
 // Mould's heraldic tinctures (two metals, five colours) and the three stains.
@@ -166,16 +182,53 @@ Result<Palette> load_palette(const std::string& spec) {
   return parse_palette(text, spec);
 }
 
-std::size_t nearest_glass(const Palette& palette, const Lab& lab) {
-  std::size_t best = 0;
+namespace {
+
+double chroma(const Lab& c) { return std::hypot(c.a, c.b); }
+
+// The matching distance (squared): lightness at 0.7, chroma at 1 when the glass is duller
+// than the region and 0.7 when it is richer, hue (the chroma-scaled hue difference, CIE's
+// Delta H) at 1.6.  (Tuned on 16 photos not shipped here, scripts/judge_windows.sh: the
+// flat window's 24-block median Delta E from its photo is 2.2-9.8.)
+double match_distance(const Lab& region, const Lab& glass) {
+  const double dL = region.L - glass.L;
+  const double cr = chroma(region), cg = chroma(glass), dC = cr - cg;
+  const double da = region.a - glass.a, db = region.b - glass.b;
+  const double dH2 = std::max(0.0, da * da + db * db - dC * dC);
+  const double wC = cg > cr ? 0.7 : 1.0;
+  return 0.49 * dL * dL + wC * wC * dC * dC + 2.56 * dH2;
+}
+
+constexpr double neutral_region_chroma = 5, neutral_glass_chroma = 6;
+
+} // namespace
+
+GlassChoice choose_sheet(const Palette& palette, const Lab& lab, double ref_thickness_mm) {
+  GlassChoice best;
   double best_d = 1e300;
-  for (std::size_t k = 0; k < palette.glasses.size(); ++k) {
-    const Lab& g = palette.glasses[k].lab;
-    const double dL = 0.6 * (lab.L - g.L), da = lab.a - g.a, db = lab.b - g.b;
-    const double d = dL * dL + da * da + db * db;
-    if (d < best_d) best_d = d, best = k;
+  const bool coloured = chroma(lab) >= neutral_region_chroma;
+  for (int pass = 0; pass < 2 && best_d == 1e300; ++pass) {
+    for (std::size_t k = 0; k < palette.glasses.size(); ++k) {
+      const Glass& g = palette.glasses[k];
+      // First pass: a coloured region considers coloured glass only (unless there is none).
+      if (pass == 0 && coloured && chroma(g.lab) < neutral_glass_chroma) continue;
+      for (double d = min_sheet_mm; d <= max_sheet_mm + 1e-9; d += 0.1) {
+        const double e = d / ref_thickness_mm;
+        float shown[3];
+        for (int c = 0; c < 3; ++c) shown[c] = static_cast<float>(std::pow(static_cast<double>(g.linear[c]), e));
+        const double dist = match_distance(lab, linear_rgb_to_lab(shown[0], shown[1], shown[2]));
+        if (dist < best_d) {
+          best_d = dist;
+          best.glass = k;
+          best.thickness_mm = d;
+          for (int c = 0; c < 3; ++c) best.shown[c] = shown[c];
+        }
+      }
+    }
   }
   return best;
 }
+
+std::size_t nearest_glass(const Palette& palette, const Lab& lab) { return choose_sheet(palette, lab, 3.0).glass; }
 
 } // namespace vitrail::seg

@@ -33,8 +33,21 @@ Result<Palette> load_palette(const std::string& spec);
 // Parses palette text (the file's contents); `source` names it in errors.
 Result<Palette> parse_palette(const std::string& text, const std::string& source);
 
-// Index of the glass nearest to `lab` (lightness weighted down: a glazier matches hue and
-// saturation first, since the light behind the window sets the brightness).
+// How a glazier matches a piece to glass: the hue and saturation first, then the sheet's
+// density, by its thickness (2-6 mm, real sheet glass): a sheet that shows colour P at the
+// reference thickness d_ref shows P^(d/d_ref) at d (Bouguer-Lambert).  Colours are
+// compared in CIELAB with the hue weighted up and a glass richer than the region forgiven
+// more than a duller one (a shadow of a coloured thing is deep glass of its hue), and a
+// region with any real colour (chroma >= 5) never gets a neutral glass (chroma < 6).
+struct GlassChoice {
+  std::size_t glass = 0;
+  double thickness_mm = 3;
+  float shown[3] = {1, 1, 1}; // linear RGB the sheet shows at that thickness
+};
+constexpr double min_sheet_mm = 2, max_sheet_mm = 6;
+GlassChoice choose_sheet(const Palette& palette, const Lab& lab, double ref_thickness_mm);
+
+// The glass of choose_sheet (what a piece of colour `lab` is made of).
 std::size_t nearest_glass(const Palette& palette, const Lab& lab);
 
 } // namespace vitrail::seg

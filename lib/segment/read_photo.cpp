@@ -28,6 +28,7 @@ Result<std::unique_ptr<OIIO::ImageInput>> open_photo(const std::string& path) {
     if (why.empty()) why = "not an image that can be read";
     return Error::input(path, "cannot read: " + one_line(why));
   }
+  in->threads(1); // see read_map.cpp
   const auto& spec = in->spec();
   if (spec.width <= 0 || spec.height <= 0 || spec.depth > 1)
     return Error::input(path, "has no 2-D image in it");

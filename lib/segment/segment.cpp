@@ -8,6 +8,7 @@
 #include "relight/relight.hpp"
 #include "relight/room_outputs.hpp"
 #include "segment/glass_character.hpp"
+#include "segment/lit_glass.hpp"
 #include "segment/palette.hpp"
 #include "segment/tiling_metrics.hpp"
 #include "segment/window_plan.hpp"
@@ -36,6 +37,7 @@ Attributes map_attributes(const Params& params, unsigned command, const std::str
   a.emplace_back("vitrail:input", input);
   a.emplace_back("vitrail:params", params_json(params, command).dump());
   a.emplace_back("vitrail:palette", palette);
+  a.emplace_back("vitrail:glass_for", params.segment.glass_for.empty() ? "paper" : params.segment.glass_for);
   a.emplace_back("vitrail:lead_width_px", format_number(t.lead_width));
   a.emplace_back("vitrail:min_tile_area_px", format_number(t.min_area));
   return a;
@@ -45,7 +47,7 @@ Status check_optional_destination(const std::string& path) {
   return path.empty() ? Status{} : check_destination(path);
 }
 
-Status write_preview(const MapSource& map, const std::string& path, const Params& params,
+Status write_preview(const SegmentResult& r, const std::string& path, const Params& params,
                      const Attributes& meta, PendingFiles* defer_commit = nullptr) {
   auto format = resolve_output_format(path, "", "auto");
   if (!format) return Error::usage("--preview", format.error().message);
@@ -54,10 +56,25 @@ Status write_preview(const MapSource& map, const std::string& path, const Params
   w.encode.threads = static_cast<int>(params.run.threads);
   w.metadata = meta;
   w.defer_commit = defer_commit;
-  return write_output(flat_window(map), path, w);
+  return write_output(flat_window(r.map, r.shown), path, w);
 }
 
 } // namespace
+
+Params glass_for_the_model(const Params& params) {
+  Params p = params;
+  p.segment.glass_for = params.model.model.empty() ? "paper" : params.model.model;
+  return p;
+}
+
+Json glass_json(const GlassReport& g) {
+  Json j = Json::object();
+  j.set("for", g.model);
+  j.set("pieces", g.pieces);
+  j.set("unreachable_pieces", g.unreachable);
+  j.set("worst_delta_e", g.worst_delta_e);
+  return j;
+}
 
 TilingTargets tiling_targets(const SegmentParams& p, int width, int height) {
   TilingTargets t;
@@ -79,13 +96,13 @@ TilingTargets tiling_targets(const SegmentParams& p, int width, int height) {
   return t;
 }
 
-Planes flat_window(const MapSource& map) {
+Planes flat_window(const MapSource& map, const std::vector<std::array<float, 3>>& shown) {
   Planes img(map.width(), map.height(), 3);
   const float* a = map.planes.plane(ch_a);
-  for (int c = 0; c < 3; ++c) {
-    const float* src = map.planes.plane(ch_r + c);
-    float* dst = img.plane(c);
-    for (std::size_t i = 0; i < img.pixels(); ++i) dst[i] = src[i] * a[i];
+  const float* tile = map.planes.plane(ch_tile);
+  for (std::size_t i = 0; i < img.pixels(); ++i) {
+    const auto t = static_cast<std::size_t>(tile[i]);
+    for (int c = 0; c < 3; ++c) img.plane(c)[i] = t > 0 && t < shown.size() ? shown[t][c] * a[i] : 0.0f;
   }
   return img;
 }
@@ -173,6 +190,20 @@ Result<SegmentResult> segment_photo_unguarded(const Photo& photo, const Params& 
   plan.boundary = seg::boundary_distance(labels);
   const auto seed = static_cast<std::uint64_t>(sp.seed);
   seg::choose_glass(plan, wc, *palette, seed, sp.glass_variation);
+  const bool physical = sp.glass_for == "physical";
+  auto lit = seg::solve_lit_glass(plan, physical ? ModelKind::physical : ModelKind::paper);
+  if (!lit) return lit.error();
+  out.glass.model = physical ? "physical" : "paper";
+  out.glass.pieces = lit->pieces;
+  out.glass.unreachable = lit->unreachable;
+  out.glass.worst_delta_e = lit->worst_delta_e;
+  if (lit->unreachable > 0)
+    log.note(std::to_string(lit->unreachable) + " of " + std::to_string(lit->pieces) +
+             " pieces are brighter than clear glass shows them in the default light: they are clear there, "
+             "a little darker than chosen");
+  out.shown.assign(plan.pieces.size(), {1.0f, 1.0f, 1.0f});
+  for (std::size_t l = 1; l < plan.pieces.size(); ++l)
+    for (int c = 0; c < 3; ++c) out.shown[l][c] = plan.pieces[l].shown[c];
   const seg::GlassCharacter character = seg::glass_character(sp);
   seg::prepare_surface(plan, character);
   out.map = seg::draw_map(plan, sp.glass_variation, threads);
@@ -249,7 +280,7 @@ Result<Json> segment_file(const std::string& photo_path, const std::string& map_
   r->timings.set("write_ms", ms_since(t0));
   if (!params.segment.preview.empty()) {
     t0 = Clock::now();
-    VT_TRY(write_preview(r->map, params.segment.preview, params, meta, &pending));
+    VT_TRY(write_preview(*r, params.segment.preview, params, meta, &pending));
     r->timings.set("preview_ms", ms_since(t0));
   }
   VT_TRY(commit_all(pending));
@@ -265,6 +296,7 @@ Result<Json> segment_file(const std::string& photo_path, const std::string& map_
   j.set("params", params_json(params, cmd_segment));
   j.set("timings", r->timings);
   j.set("tiling", r->stats); // the same key as render's
+  j.set("glass", glass_json(r->glass));
   return j;
 }
 
@@ -275,18 +307,19 @@ Result<Json> render_file(const std::string& photo_path, const std::string& out_p
   VT_TRY(check_room_paths(params, params.room.floor, params.room.scene, out_path));
   VT_TRY(check_optional_destination(params.segment.save_map));
   VT_TRY(check_optional_destination(params.segment.preview));
-  auto r = segment_photo_file(photo_path, params, log, params.run.json);
+  const Params for_model = glass_for_the_model(params);
+  auto r = segment_photo_file(photo_path, for_model, log, params.run.json);
   if (!r) return r.error();
   // The map and the preview are written first but committed only once the lit window is
   // written too: a failure anywhere leaves none of the three (their temporary files go).
   PendingFiles pending;
-  const Attributes meta = map_attributes(params, cmd_render, photo_path, r->targets, params.segment.palette);
+  const Attributes meta = map_attributes(for_model, cmd_render, photo_path, r->targets, params.segment.palette);
   if (!params.segment.save_map.empty()) {
     const MapSettings ms = resolve_map_settings(params, r->map);
     VT_TRY(write_map_source(r->map, params.segment.save_map, ms.ref_thickness_mm, ms.window_width_m, meta, &pending));
   }
   if (!params.segment.preview.empty())
-    VT_TRY(write_preview(r->map, params.segment.preview, params, meta, &pending));
+    VT_TRY(write_preview(*r, params.segment.preview, params, meta, &pending));
   // Nothing needs the map once it is prepared: the relight releases it (430 MB at 12 MP).
   auto j = relight_map(std::move(r->map), photo_path, out_path, params, log, "render", cmd_render, r->timings);
   if (!j) return j.error();
@@ -294,6 +327,7 @@ Result<Json> render_file(const std::string& photo_path, const std::string& out_p
   if (!params.segment.save_map.empty()) j->set("map", params.segment.save_map);
   if (!params.segment.preview.empty()) j->set("preview", params.segment.preview);
   j->set("tiling", r->stats);
+  j->set("glass", glass_json(r->glass));
   return j;
 }
 

@@ -13,7 +13,9 @@
 #include "params/params.hpp"
 #include "segment/photo.hpp"
 
+#include <array>
 #include <string>
+#include <vector>
 
 namespace vitrail {
 
@@ -26,9 +28,17 @@ struct TilingTargets {
 };
 TilingTargets tiling_targets(const SegmentParams& p, int width, int height);
 
+struct GlassReport {
+  std::string model = "paper"; // whose lit appearance chose the glass (vitrail:glass_for)
+  int pieces = 0, unreachable = 0;
+  double worst_delta_e = 0;
+};
+
 struct SegmentResult {
   MapSource map;
   TilingTargets targets;
+  GlassReport glass;
+  std::vector<std::array<float, 3>> shown; // per tile id: what the piece shows in the default light
   Json stats;   // tiling_metrics(), when asked for
   Json timings; // per stage, ms
   int work_width = 0, work_height = 0;
@@ -42,13 +52,20 @@ Result<SegmentResult> segment_photo(const Photo& photo, const Params& params, co
 Result<SegmentResult> segment_photo_file(const std::string& photo_path, const Params& params,
                                          const Log& log, bool with_stats);
 
+// `render` and `sequence` light the window with --model, so the glass is chosen for it.
+Params glass_for_the_model(const Params& params);
+
+// --json's report of the glass choice.
+Json glass_json(const GlassReport& g);
+
 Result<Json> segment_file(const std::string& photo_path, const std::string& map_path,
                           const Params& params, const Log& log);
 
 Result<Json> render_file(const std::string& photo_path, const std::string& out_path,
                          const Params& params, const Log& log);
 
-// The flat, unlit window: glass colour times coverage (lead black), linear RGB.
-Planes flat_window(const MapSource& map);
+// The flat window (the preview): each piece's colour as the default light shows it
+// (`shown`, by tile id), times coverage; lead black; linear RGB.
+Planes flat_window(const MapSource& map, const std::vector<std::array<float, 3>>& shown);
 
 } // namespace vitrail

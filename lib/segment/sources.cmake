@@ -7,6 +7,7 @@ target_sources(vitrail_lib PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/region_merge.cpp
   ${CMAKE_CURRENT_LIST_DIR}/piece_shapes.cpp
   ${CMAKE_CURRENT_LIST_DIR}/glass_texture.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/lit_glass.cpp
   ${CMAKE_CURRENT_LIST_DIR}/draw_map.cpp
   ${CMAKE_CURRENT_LIST_DIR}/glass_character.cpp
   ${CMAKE_CURRENT_LIST_DIR}/tiling_metrics.cpp

@@ -12,7 +12,10 @@
 namespace vitrail::seg {
 
 struct PieceGlass {
-  float rgb[3] = {1, 1, 1}; // transmittance at the reference thickness, linear
+  float shown[3] = {1, 1, 1}; // the colour the piece shows in the default light, linear: the
+                              // glass chosen for it at its thickness (lit_glass.hpp)
+  float rgb[3] = {1, 1, 1}; // transmittance C_g at the reference thickness, linear, solved
+                            // from `shown` (solve_lit_glass)
   float thickness_mm = 3;   // sheet thickness at the piece's centre
   float tilt_x = 0, tilt_y = 0; // slope of the piece's outer face (a wedge of blown glass)
   int glass = -1;           // palette index, -1 for 'photo'
@@ -30,7 +33,8 @@ struct WindowPlan {
   std::vector<PieceGlass> pieces;   // indexed by label (0 unused)
 };
 
-// Per-piece glass (colour from the palette, thickness, tilt) and the ream texture, seeded.
+// Per-piece glass (the sheet from the palette and its thickness, hence `shown`; the tilt)
+// and the ream texture, seeded.  `rgb` is left for solve_lit_glass().
 void choose_glass(WindowPlan& plan, const WorkingCopy& wc, const Palette& palette,
                   std::uint64_t seed, double variation);
 

@@ -301,7 +301,7 @@ Result<Json> sequence_file_unguarded(const std::string& input, const std::string
   }
   // A photo: segmented once, then the day is lit over that one map.
   if (!params.segment.save_map.empty()) VT_TRY(check_destination(params.segment.save_map));
-  auto seg = segment_photo_file(input, params, log, false);
+  auto seg = segment_photo_file(input, glass_for_the_model(params), log, false);
   if (!seg) return seg.error();
   if (!params.segment.save_map.empty()) {
     const MapSettings s = resolve_map_settings(params, seg->map);

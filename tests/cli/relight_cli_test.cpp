@@ -216,7 +216,7 @@ TEST_F(RelightErrors, EachGetsOneLineAnExitCodeAndNoOutput) {
       {"two lights", {"--light-dir", "0,0,-1", "--light-pos", "0,0,-2"}, 2, "--light-pos: cannot be combined"},
       {"two viewers", {"--eye", "0,0,1", "--view-dir", "0,0,1"}, 2, "--view-dir: cannot be combined"},
       {"unknown option", {"--shiny"}, 2, "--shiny"},
-      {"unknown tonemap", {"--tonemap", "hable"}, 2, "--tonemap: must be one of none, reinhard, aces"},
+      {"unknown tonemap", {"--tonemap", "hable"}, 2, "--tonemap: must be one of soft, none, reinhard, aces"},
       {"jpeg at 16 bits", {"!", rose, "-o", dir.file("x.jpg"), "--bit-depth", "16"}, 2, "--bit-depth"},
       {"stdout without format", {"!", rose, "-o", "-"}, 2, "--format: is required"},
       {"stdout and json", {"!", rose, "-o", "-", "--format", "png", "--json"}, 2, "--json: cannot be combined"},

@@ -7,6 +7,7 @@
 #include "params/param_table.hpp"
 #include "segment/segment.hpp"
 #include "support/test_support.hpp"
+#include "support/synthetic_photos.hpp"
 #include "support/window_measures.hpp"
 
 #include <gtest/gtest.h>
@@ -111,35 +112,6 @@ void expect_quality(const SegmentResult& r, const test::RgbImage& photo_any_size
   expect_pixel_contract(r.map, r.targets.min_area, what);
 }
 
-// An unseen "photo": overlapping shapes of random colours on a gradient sky, with noise and
-// a texture, at a size and aspect unlike the shipped photos.
-Photo synthetic_photo(unsigned seed, int W, int H) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> u(0, 1);
-  Photo p;
-  p.width = W, p.height = H;
-  p.rgb.resize(static_cast<std::size_t>(W) * H * 3);
-  struct Blob { double cx, cy, rx, ry; int c[3]; };
-  std::vector<Blob> blobs;
-  for (int k = 0; k < 9; ++k)
-    blobs.push_back({u(rng) * W, u(rng) * H, (0.08 + 0.2 * u(rng)) * W, (0.08 + 0.2 * u(rng)) * H,
-                     {int(255 * u(rng)), int(255 * u(rng)), int(255 * u(rng))}});
-  std::normal_distribution<double> noise(0, 6);
-  for (int y = 0; y < H; ++y)
-    for (int x = 0; x < W; ++x) {
-      double c[3] = {90.0 + 120.0 * y / H, 140.0 + 60.0 * y / H, 220.0 - 40.0 * y / H};
-      for (const auto& b : blobs) {
-        const double dx = (x - b.cx) / b.rx, dy = (y - b.cy) / b.ry;
-        if (dx * dx + dy * dy < 1)
-          for (int q = 0; q < 3; ++q) c[q] = b.c[q] + 12 * std::sin(x * 0.3 + q) * std::cos(y * 0.2);
-      }
-      for (int q = 0; q < 3; ++q)
-        p.rgb[(static_cast<std::size_t>(y) * W + x) * 3 + q] =
-            static_cast<std::uint8_t>(std::clamp(c[q] + noise(rng), 0.0, 255.0));
-    }
-  return p;
-}
-
 } // namespace
 
 class ShippedPhoto : public ::testing::TestWithParam<const char*> {};
@@ -159,7 +131,7 @@ INSTANTIATE_TEST_SUITE_P(Segment, ShippedPhoto,
 TEST(Segment, GeneralisesToUnseenPhotos) {
   const int sizes[][2] = {{700, 380}, {333, 500}, {420, 420}};
   for (unsigned seed = 1; seed <= 3; ++seed) {
-    const Photo photo = synthetic_photo(seed, sizes[seed - 1][0], sizes[seed - 1][1]);
+    const Photo photo = test::blob_photo(seed, sizes[seed - 1][0], sizes[seed - 1][1]);
     auto r = segment_photo(photo, quiet_defaults(), Log{}, true);
     ASSERT_TRUE(r.ok()) << r.error().what();
     expect_quality(*r, as_rgb(photo), "synthetic photo " + std::to_string(seed));
@@ -167,7 +139,7 @@ TEST(Segment, GeneralisesToUnseenPhotos) {
 }
 
 TEST(Segment, SameMapAtAnyThreadCountAndSeedChangesOnlyTheGlass) {
-  const Photo photo = synthetic_photo(7, 300, 200);
+  const Photo photo = test::blob_photo(7, 300, 200);
   auto one = segment_photo(photo, quiet_defaults(1), Log{}, false);
   auto two = segment_photo(photo, quiet_defaults(2), Log{}, false);
   ASSERT_TRUE(one.ok() && two.ok());
@@ -187,7 +159,7 @@ TEST(Segment, SameMapAtAnyThreadCountAndSeedChangesOnlyTheGlass) {
 }
 
 TEST(Segment, GlassIsNotFlatButNormalsAreUnitAndFaceTheRoom) {
-  const Photo photo = synthetic_photo(3, 240, 240);
+  const Photo photo = test::blob_photo(3, 240, 240);
   auto r = segment_photo(photo, quiet_defaults(), Log{}, false);
   ASSERT_TRUE(r.ok());
   const auto& m = r->map;
@@ -208,7 +180,7 @@ TEST(Segment, GlassIsNotFlatButNormalsAreUnitAndFaceTheRoom) {
 }
 
 TEST(Segment, TileCountFollowsTheRequest) {
-  const Photo photo = synthetic_photo(5, 500, 400);
+  const Photo photo = test::blob_photo(5, 500, 400);
   for (int n : {60, 300}) {
     Params p = quiet_defaults();
     p.segment.tiles = n;

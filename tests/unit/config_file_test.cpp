@@ -276,7 +276,7 @@ TEST_F(ConfigFile, ValuesAreCheckedWithSetParam) {
   EXPECT_EQ(r.error().kind, ErrorKind::usage);
   EXPECT_EQ(r.error().subject, path + ":1");
   EXPECT_EQ(r.error().what(), path + ":1: --ior: must be in [1, 4] (got '0.5')");
-  EXPECT_EQ(error_of("tonemap = \"filmic\"\n"), "f:1: --tonemap: must be one of none, reinhard, aces (got 'filmic')");
+  EXPECT_EQ(error_of("tonemap = \"filmic\"\n"), "f:1: --tonemap: must be one of soft, none, reinhard, aces (got 'filmic')");
   EXPECT_EQ(error_of("exposure = \"a lot\"\n"), "f:1: --exposure: expects a number (got 'a lot')");
   EXPECT_EQ(error_of("[sequence]\nshard = \"5/4\"\n", cmd_sequence, "sequence"),
             "f:2: --shard: needs 0 <= K < N (got '5/4')");

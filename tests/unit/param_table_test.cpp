@@ -37,7 +37,7 @@ TEST(ParamTable, DefaultsValid) {
   EXPECT_DOUBLE_EQ(p.output.exposure, 0);
   EXPECT_EQ(p.model.model, "paper");
   EXPECT_EQ(p.run.backend, "auto");
-  EXPECT_EQ(p.output.tonemap, "none");
+  EXPECT_EQ(p.output.tonemap, "soft") << "luminous at defaults (issue 11): a knee, not a clip";
   EXPECT_FALSE(p.model.ref_thickness_mm.has_value()) << "from the map's header unless given";
 }
 
@@ -106,7 +106,7 @@ TEST(ParamTable, HelpShowsDefaultAndRange) {
   EXPECT_NE(h.find("default 1.5"), std::string::npos) << h;
   EXPECT_NE(h.find("[1, 4]"), std::string::npos) << h;
   const std::string t = help_text(*find_param("tonemap"));
-  EXPECT_NE(t.find("none|reinhard|aces"), std::string::npos) << t;
+  EXPECT_NE(t.find("soft|none|reinhard|aces"), std::string::npos) << t;
 }
 
 } // namespace

@@ -1,0 +1,49 @@
+// vitrail-judge-window: how a window made from a photo looks against that photo, by the
+// measures of issue 11 (tests/support/window_measures.hpp): the flat preview's and the lit
+// window's 24-block CIELAB ΔE (median and mean, over the glass), the mean lightness of the
+// photo and of the lit window over the glass, and the share of glass pixels the lit window
+// clips.  Prints one JSON object.
+//   vitrail-judge-window PHOTO MAP.exr PREVIEW.png LIT.png
+#include "mapsource/map_source.hpp"
+#include "support/window_measures.hpp"
+
+#include <cstdio>
+
+using namespace vitrail;
+
+int main(int argc, char** argv) {
+  if (argc != 5) {
+    std::fprintf(stderr, "usage: vitrail-judge-window PHOTO MAP.exr PREVIEW.png LIT.png\n");
+    return 2;
+  }
+  auto map = read_map_source(argv[2], MapReadOptions{});
+  if (!map) {
+    std::fprintf(stderr, "vitrail-judge-window: %s\n", map.error().what().c_str());
+    return 1;
+  }
+  const int W = map->width(), H = map->height();
+  const test::RgbImage photo = test::resized(test::read_rgb(argv[1]), W, H);
+  const test::RgbImage preview = test::read_rgb(argv[3]), lit = test::read_rgb(argv[4]);
+  if (photo.width != W || preview.width != W || lit.width != W || lit.height != H) {
+    std::fprintf(stderr, "vitrail-judge-window: the images are not all %dx%d\n", W, H);
+    return 1;
+  }
+  std::vector<bool> glass(static_cast<std::size_t>(W) * H);
+  std::size_t glass_px = 0, clipped = 0;
+  for (std::size_t i = 0; i < glass.size(); ++i) {
+    glass[i] = map->planes.plane(ch_a)[i] >= 0.999f;
+    if (!glass[i]) continue;
+    ++glass_px;
+    bool clip = false;
+    for (int c = 0; c < 3; ++c) clip |= lit.rgb[3 * i + c] >= 255;
+    clipped += clip;
+  }
+  const test::BlockDeltaE flat = test::block_delta_e(photo, preview, glass);
+  const test::BlockDeltaE lit_de = test::block_delta_e(photo, lit, glass);
+  std::printf("{\"preview_block_de_median\":%.2f,\"preview_block_de_mean\":%.2f,\"lit_block_de_median\":%.2f,"
+              "\"lit_block_de_mean\":%.2f,\"photo_mean_L\":%.2f,\"lit_mean_L\":%.2f,\"preview_mean_L\":%.2f,"
+              "\"clipped_fraction\":%.4f}\n",
+              flat.median, flat.mean, lit_de.median, lit_de.mean, lit_de.mean_lightness_a, lit_de.mean_lightness_b,
+              flat.mean_lightness_b, glass_px ? static_cast<double>(clipped) / static_cast<double>(glass_px) : 0.0);
+  return 0;
+}
