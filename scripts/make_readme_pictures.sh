@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Makes the README's pictures: for each shipped photo, the photo, the flat window (segment
-# --preview) and the relit window (render, low afternoon sun from the upper left) side by
-# side, 960 pixels wide, in docs/images/<photo>.png.
+# --preview) and the relit window (render), all at vitrail's defaults, beside G'MIC's
+# fx_stained_glass at its defaults, 1280 pixels wide, in docs/images/<photo>.png.
 #   scripts/make_readme_pictures.sh [BUILD_DIR]
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -13,9 +13,10 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 for photo in data/photos/*.png data/photos/*.jpg; do
   name=$(basename "${photo%.*}")
-  "$vitrail" render "$photo" -o "$work/lit.png" --preview "$work/flat.png" --backend cpu \
-    --light-dir -0.35,0.4,-1 --exposure 1.2 --tonemap reinhard --quiet
-  oiiotool "$photo" -ch R,G,B "$work/flat.png" "$work/lit.png" --mosaic 3x1 \
-    --resize 960x0 -d uint8 -o "docs/images/$name.png"
+  "$vitrail" render "$photo" -o "$work/lit.png" --preview "$work/flat.png" --quiet
+  # fx_stained_glass takes its arguments explicitly: these are its G'MIC plug-in defaults.
+  gmic -input "$photo" fx_stained_glass 40,0.1,0,1,1,0,0,0 -output "$work/gmic.png" >/dev/null 2>&1
+  oiiotool "$photo" -ch R,G,B "$work/gmic.png" -ch R,G,B "$work/flat.png" "$work/lit.png" --mosaic 4x1 \
+    --resize 1280x0 -d uint8 -o "docs/images/$name.png"
   echo "docs/images/$name.png"
 done

@@ -12,11 +12,12 @@ cd "$(dirname "$0")/.."
 # g++ brings its own ASan/UBSan runtimes (scripts/test_sanitizers.sh).
 # colord-data: the CIE 1931 colour-matching functions and CIE illuminants that --model
 # physical reads at run time (GPL data: installed, never copied into this repository).
+# opencv-data: the Haar cascades with which segment finds faces to paint (read at run time).
 # dpkg-dev: dpkg-shlibdeps, with which cpack finds the Debian package's dependencies.
 packages=(cmake g++ make pkg-config
   libopencv-dev libopencv-contrib-dev libopenimageio-dev openimageio-tools
   libcli11-dev libosmesa6-dev libegl-dev libgtest-dev libbenchmark-dev
-  clang libclang-rt-14-dev colord-data dpkg-dev)
+  clang libclang-rt-14-dev colord-data opencv-data dpkg-dev)
 
 missing=()
 for p in "${packages[@]}"; do

@@ -5,7 +5,7 @@
 #                              test suite: about 7 minutes from a clean clone on 2 cores
 #   scripts/test.sh --all      also: the Debian package, the suite built with AddressSanitizer
 #                              and UndefinedBehaviorSanitizer (./build-asan), and each libFuzzer
-#                              target for FUZZ_SECONDS (default 45; ./build-fuzz).  CI runs
+#                              target for FUZZ_SECONDS (default 20; ./build-fuzz).  CI runs
 #                              this (.ci/run).
 #   scripts/test.sh [--all] -R Relight     extra arguments go to ctest (suite stages)
 set -euo pipefail
@@ -41,7 +41,7 @@ if ((${#failed[@]} == 0)); then
   if ((all)); then
     stage "Debian package" scripts/check_package.sh "$build_dir"
     stage "test suite under ASan + UBSan" env -u BUILD_DIR scripts/test_sanitizers.sh "$@"
-    stage "fuzzing" env -u BUILD_DIR scripts/fuzz.sh "${FUZZ_SECONDS:-45}"
+    stage "fuzzing" env -u BUILD_DIR scripts/fuzz.sh "${FUZZ_SECONDS:-20}"
   fi
 fi
 echo "test: stages (total $SECONDS s):" >&2

@@ -1,5 +1,5 @@
 // The map source (docs/map-source.md): per pixel the glass colour, the coverage (glass or
-// lead), the glass thickness, the surface normal and the tile id.  It is everything that
+// lead), the glass thickness, the surface normal, the tile id and the vitreous paint.  It is everything that
 // relighting needs, whether it came from `vitrail segment` (a multi-channel EXR) or from a
 // painted texture with black lead lines.
 #pragma once
@@ -17,15 +17,16 @@
 namespace vitrail {
 
 // Channel order of MapSource::planes, and the EXR channel names of the contract.
-enum MapChannel : int { ch_r, ch_g, ch_b, ch_a, ch_thickness, ch_nx, ch_ny, ch_nz, ch_tile };
-constexpr int map_channel_count = 9;
-extern const char* const map_channel_names[map_channel_count]; // "R", ..., "N.x", ..., "tile"
+enum MapChannel : int { ch_r, ch_g, ch_b, ch_a, ch_thickness, ch_nx, ch_ny, ch_nz, ch_tile, ch_paint };
+constexpr int map_channel_count = 10;
+extern const char* const map_channel_names[map_channel_count]; // "R", ..., "N.x", ..., "tile", "paint"
 
 using Attributes = std::vector<std::pair<std::string, std::string>>;
 
 struct MapSource {
   Planes planes; // map_channel_count planes; absent channels hold their contract defaults
   bool has_thickness = false, has_normals = false, has_tiles = false;
+  bool has_paint = false; // a `paint` channel (grisaille); without one, paint is 0 everywhere
   std::optional<double> ref_thickness_mm; // header vitrail:ref_thickness_mm
   std::optional<double> window_width_m;   // header vitrail:window_width_m
   Attributes attributes;                  // the other vitrail:* header attributes
@@ -49,8 +50,8 @@ struct MapReadOptions {
 // negative thickness and zero normals with the file, channel and pixel in the message.
 Result<MapSource> read_map_source(const std::string& path, const MapReadOptions& options);
 
-// Writes the canonical EXR map source atomically: R G B A N.* as half, thickness and tile
-// as float, with vitrail:ref_thickness_mm, vitrail:window_width_m and `extra` attributes.
+// Writes the canonical EXR map source atomically: R G B A N.* (and paint, when the map has
+// it) as half, thickness and tile as float, with vitrail:ref_thickness_mm, vitrail:window_width_m and `extra` attributes.
 // With `defer_commit`, the file is left for the caller to commit (core/atomic_file.hpp).
 Status write_map_source(const MapSource& map, const std::string& path, double ref_thickness_mm,
                         double window_width_m, const Attributes& extra,

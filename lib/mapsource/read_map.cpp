@@ -18,7 +18,8 @@
 namespace vitrail {
 
 const char* const map_channel_names[map_channel_count] = {"R",   "G",   "B",   "A",   "thickness",
-                                                          "N.x", "N.y", "N.z", "tile"};
+                                                          "N.x", "N.y", "N.z", "tile",
+                                                          "paint"};
 
 namespace OIIO = OIIO_NAMESPACE;
 
@@ -224,6 +225,7 @@ Result<MapSource> read_map_source(const std::string& path, const MapReadOptions&
   map.has_thickness = src[ch_thickness] >= 0;
   map.has_normals = has_normals;
   map.has_tiles = src[ch_tile] >= 0;
+  map.has_paint = src[ch_paint] >= 0;
   map.ref_thickness_mm = numeric_attribute(spec, "vitrail:ref_thickness_mm");
   map.window_width_m = numeric_attribute(spec, "vitrail:window_width_m");
   if (map.ref_thickness_mm && !(*map.ref_thickness_mm > 0))
@@ -254,6 +256,7 @@ Result<MapSource> read_map_source(const std::string& path, const MapReadOptions&
   };
   std::vector<Problem> problems(static_cast<std::size_t>(H));
   std::vector<std::size_t> clamped(static_cast<std::size_t>(H), 0);
+  std::vector<std::size_t> clamped_paint(static_cast<std::size_t>(H), 0);
   const double lead_t = options.lead_threshold.value_or(-1.0);
 
   parallel_rows(H, options.threads, [&](int y0, int y1) {
@@ -316,6 +319,13 @@ Result<MapSource> read_map_source(const std::string& path, const MapReadOptions&
           map.planes.plane(ch_nz)[i] = 1.0f; // flat: (0, 0, 1)
         }
         if (map.has_tiles) map.planes.plane(ch_tile)[i] = px[src[ch_tile]];
+        if (map.has_paint) {
+          // A fraction of the light stopped: outside [0, 1] it would create light or stop
+          // more than all of it.
+          const float p = px[src[ch_paint]];
+          if (p < 0.0f || p > 1.0f) ++clamped_paint[y];
+          map.planes.plane(ch_paint)[i] = std::clamp(p, 0.0f, 1.0f);
+        }
       }
     }
   });
@@ -326,6 +336,11 @@ Result<MapSource> read_map_source(const std::string& path, const MapReadOptions&
   if (total_clamped)
     map.warnings.push_back(std::to_string(total_clamped) +
                            " colour values outside [0,1] were clamped (glass cannot amplify light)");
+  std::size_t total_paint = 0;
+  for (auto c : clamped_paint) total_paint += c;
+  if (total_paint)
+    map.warnings.push_back(std::to_string(total_paint) +
+                           " paint values outside [0,1] were clamped (paint stops a fraction of the light)");
   return map;
 }
 

@@ -62,11 +62,14 @@ Status write_map_source(const MapSource& map, const std::string& path, double re
                         double window_width_m, const Attributes& extra, PendingFiles* defer_commit) {
   VT_TRY(check_destination(path));
   const int W = map.width(), H = map.height();
-  OIIO::ImageSpec spec(W, H, map_channel_count, OIIO::TypeFloat);
+  // The paint channel only when the map has paint: a map without it reads as paint 0, and
+  // maps made before paint existed keep their bytes.
+  const int nch = map.has_paint ? map_channel_count : ch_paint;
+  OIIO::ImageSpec spec(W, H, nch, OIIO::TypeFloat);
   spec.channelnames.clear();
   spec.channelformats.clear();
   std::size_t pixel_bytes = 0;
-  for (int c = 0; c < map_channel_count; ++c) {
+  for (int c = 0; c < nch; ++c) {
     spec.channelnames.emplace_back(map_channel_names[c]);
     spec.channelformats.push_back(stored_as_float(c) ? OIIO::TypeFloat : OIIO::TypeHalf);
     pixel_bytes += stored_as_float(c) ? sizeof(float) : sizeof(half);
@@ -93,11 +96,11 @@ Status write_map_source(const MapSource& map, const std::string& path, double re
     parallel_rows(y1 - y0, 0, [&](int r0, int r1) {
       // Per row: the half channels converted plane by plane (vectorised), then every pixel's
       // samples written one after the other, so that the strip is filled in address order.
-      std::vector<std::uint16_t> halves(static_cast<std::size_t>(W) * map_channel_count);
+      std::vector<std::uint16_t> halves(static_cast<std::size_t>(W) * nch);
       const float* floats[map_channel_count] = {};
       const std::uint16_t* halfs[map_channel_count] = {};
       for (int r = r0; r < r1; ++r) {
-        for (int c = 0; c < map_channel_count; ++c) {
+        for (int c = 0; c < nch; ++c) {
           const float* row = map.planes.row(c, y0 + r);
           if (stored_as_float(c)) {
             floats[c] = row;
@@ -109,7 +112,7 @@ Status write_map_source(const MapSource& map, const std::string& path, double re
         }
         unsigned char* d = strip.data() + static_cast<std::size_t>(r) * row_bytes;
         for (int x = 0; x < W; ++x)
-          for (int c = 0; c < map_channel_count; ++c) {
+          for (int c = 0; c < nch; ++c) {
             if (floats[c]) {
               std::memcpy(d, floats[c] + x, sizeof(float));
               d += sizeof(float);

@@ -68,6 +68,15 @@ VT_FN float fresnel_reflectance(float cos1, float eta) {
   return mix(1.0f, F, step(1e-7f, cos1));
 }
 
+// The share of a pixel's light that glass passes before the model's optics: its coverage A
+// (lead is opaque) times what the vitreous paint lets through, 1 - P (design.md section 3: a
+// pixel gives A (1 - P) C_final in every model).  Paint is fired into the glass's surface and
+// stops light alike at every wavelength and angle, so both models fold it into coverage once
+// per map (lib/relight/prepare) and every term (sun, sky, beam) is scaled by it.
+VT_FN float glass_coverage(float coverage, float paint) {
+  return coverage * (1.0f - paint);
+}
+
 // Optical depth of the glass at normal incidence, in base 2: T = 2^(-depth / cos t2) equals
 // the contract's 10^(-a_c l) with a_c = -log10(max(C_g, 1e-4)) / d_ref and l = d / cos t2.
 // Depends on the map only, so both back ends compute it once per map (lib/relight/prepare).

@@ -47,6 +47,11 @@ void add_segment_params(std::vector<ParamDef>& t) {
   add({"glass-variation", ParamType::real, cmd_from_photo, "Segmentation", "1",
        "scale of the per-piece thickness and surface-normal variation (0: flat, even glass)", 0,
        4, nullptr, nullptr, +[](Params& p) -> double& { return p.segment.glass_variation; }});
+  add({"paint", ParamType::real, cmd_from_photo, "Segmentation", "1",
+       "strength of the grisaille, the vitreous paint fired on the glass: dark trace lines "
+       "along the photo's fine edges inside pieces (eyes, mouths, folds) and a light matting "
+       "wash for shading; 0 paints nothing, 2 paints twice as dark",
+       0, 2, nullptr, nullptr, +[](Params& p) -> double& { return p.segment.paint; }});
   add({"bubbles", ParamType::real, cmd_from_photo, "Segmentation", "0",
        "seedy glass: mean number of small air bubbles per piece (more in larger pieces), each a "
        "tiny lens with a dark rim",

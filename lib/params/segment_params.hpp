@@ -18,6 +18,7 @@ struct SegmentParams {
   std::optional<double> min_tile_area;  // --min-tile-area (px); default from the tile size
   std::int64_t seed = 0;                // --seed: glass texture and tie-breaking
   double glass_variation = 1;           // --glass-variation: thickness/normal variation scale
+  double paint = 1;                     // --paint: grisaille strength, 0 none
   double bubbles = 0;                   // --bubbles: mean seeds (air bubbles) per piece
   double streaks = 0;                   // --streaks: streaky glass, 0..1
   std::string surface;                  // --surface: ream|hammered|rippled

@@ -34,13 +34,14 @@ PreparedMap prepare_map(const MapSource& map, double ref_thickness_mm, double wi
   parallel_rows(H, threads, [&](int y0, int y1) {
     for (int y = y0; y < y1; ++y) {
       const float* a = in.row(ch_a, y);
+      const float* p = in.row(ch_paint, y);
       const float* d = in.row(ch_thickness, y);
       for (int c = 0; c < 3; ++c) {
         const float* g = in.row(ch_r + c, y);
         float* cov = out.row(pc_cov_r + c, y);
         float* depth = out.row(pc_depth_r + c, y);
         for (int x = 0; x < W; ++x) {
-          cov[x] = a[x] * g[x];
+          cov[x] = glsl::glass_coverage(a[x], p[x]) * g[x];
           depth[x] = glsl::optical_depth(g[x], d[x], dref);
         }
       }
@@ -69,11 +70,12 @@ Result<PreparedMap> prepare_physical_map(const MapSource& map, double ref_thickn
   parallel_rows(H, threads, [&](int y0, int y1) {
     for (int y = y0; y < y1; ++y) {
       const float* a = in.row(ch_a, y);
+      const float* p = in.row(ch_paint, y);
       const float* d = in.row(ch_thickness, y);
       float* cov = out.row(pc_coverage, y);
       float* ratio = out.row(pc_thickness_ratio, y);
       for (int x = 0; x < W; ++x) {
-        cov[x] = a[x];
+        cov[x] = glsl::glass_coverage(a[x], p[x]);
         ratio[x] = d[x] * inv_dref;
       }
       copy_normals(in, out, y);

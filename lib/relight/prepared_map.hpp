@@ -15,12 +15,12 @@ namespace vitrail {
 // models share the GL pass's upload and tiling that way).  Each model names them with its own
 // enum, and PreparedMap's typed rows check that the names fit the map.
 enum PaperPlane : int {
-  pc_cov_r, pc_cov_g, pc_cov_b,       // A * C_g: coverage times glass colour
+  pc_cov_r, pc_cov_g, pc_cov_b,       // A (1 - P) C_g: coverage through the paint, times glass colour
   pc_depth_r, pc_depth_g, pc_depth_b, // optical_depth(C_g, d, d_ref): T = 2^(-depth / cos t2)
 };
 enum PhysicalPlane : int {
   pc_coeff0, pc_coeff1, pc_coeff2, // sigmoid-polynomial coefficients of the glass colour
-  pc_coverage,                     // A
+  pc_coverage,                     // A (1 - P): coverage through the paint
   pc_thickness_ratio,              // d / d_ref
   pc_unused,                       // 0
 };

@@ -92,7 +92,7 @@ void fill_stray_glass(MapSource& map, int threads) {
       if (root[i] < 0 || root[i] == best_root[static_cast<int>(tile[i])]) continue;
       tile[i] = 0;
       map.planes.plane(ch_a)[i] = 0;
-      for (int c : {ch_r, ch_g, ch_b}) map.planes.plane(c)[i] = 0;
+      for (int c : {ch_r, ch_g, ch_b, ch_paint}) map.planes.plane(c)[i] = 0;
     }
   }, band_rows);
 }
@@ -105,6 +105,7 @@ MapSource draw_map(const WindowPlan& plan, double variation, int threads) {
   const double s = plan.scale, half = plan.lead_width / 2.0;
   MapSource map = make_blank_map(W, H, static_cast<float>(plan.ref_thickness_mm));
   map.has_thickness = map.has_normals = map.has_tiles = true;
+  map.has_paint = plan.paint.on;
   map.ref_thickness_mm = plan.ref_thickness_mm;
   const float ream_depth = static_cast<float>(0.06 * variation * plan.ref_thickness_mm);
 
@@ -144,6 +145,7 @@ MapSource draw_map(const WindowPlan& plan, double variation, int threads) {
         map.planes.plane(ch_g)[i] = g.rgb[1];
         map.planes.plane(ch_b)[i] = g.rgb[2];
         map.planes.plane(ch_tile)[i] = static_cast<float>(label);
+        if (plan.paint.on) map.planes.plane(ch_paint)[i] = paint_at(plan.paint, inside, plan.lead_width, s, b);
         map.planes.plane(ch_thickness)[i] = std::max(0.2f, g.thickness_mm + ream_depth * b(plan.ream));
         // Image y runs down, window y up: a slope down the image tilts the normal up.
         const float sx = g.tilt_x + b(plan.ream_dx), sy = g.tilt_y - b(plan.ream_dy);

@@ -3,13 +3,16 @@
 #include "core/atomic_file.hpp"
 #include "core/parallel.hpp"
 #include "core/version.hpp"
+#include "model/paper_model.hpp"
 #include "output/write_output.hpp"
 #include "params/param_table.hpp"
 #include "relight/relight.hpp"
 #include "relight/room_outputs.hpp"
+#include "segment/faces.hpp"
 #include "segment/glass_character.hpp"
 #include "segment/lit_glass.hpp"
 #include "segment/palette.hpp"
+#include "segment/paint_metrics.hpp"
 #include "segment/tiling_metrics.hpp"
 #include "segment/window_plan.hpp"
 
@@ -99,10 +102,12 @@ TilingTargets tiling_targets(const SegmentParams& p, int width, int height) {
 Planes flat_window(const MapSource& map, const std::vector<std::array<float, 3>>& shown) {
   Planes img(map.width(), map.height(), 3);
   const float* a = map.planes.plane(ch_a);
+  const float* paint = map.planes.plane(ch_paint);
   const float* tile = map.planes.plane(ch_tile);
   for (std::size_t i = 0; i < img.pixels(); ++i) {
     const auto t = static_cast<std::size_t>(tile[i]);
-    for (int c = 0; c < 3; ++c) img.plane(c)[i] = t > 0 && t < shown.size() ? shown[t][c] * a[i] : 0.0f;
+    const float through = glsl::glass_coverage(a[i], paint[i]);
+    for (int c = 0; c < 3; ++c) img.plane(c)[i] = t > 0 && t < shown.size() ? shown[t][c] * through : 0.0f;
   }
   return img;
 }
@@ -145,6 +150,16 @@ Result<SegmentResult> segment_photo_unguarded(const Photo& photo, const Params& 
            " (working copy " + std::to_string(wc.rgb8.cols) + "x" + std::to_string(wc.rgb8.rows) +
            ") into about " + std::to_string(t.tiles) + " pieces, lead " + format_number(t.lead_width) + " px");
 
+  // Faces, for the painter: found only when there is paint to draw them with.
+  seg::FaceSearch faces;
+  if (sp.paint > 0) {
+    t0 = Clock::now();
+    faces = seg::find_faces(wc);
+    if (!faces.missing.empty()) log.note(faces.missing + ": faces are cut and painted like any other detail");
+    out.timings.set("faces_ms", ms_since(t0));
+  }
+  out.faces = static_cast<int>(faces.faces.size());
+
   // Over-segment finely (superpixels of ~30 px at least), then merge to the target count.
   t0 = Clock::now();
   const int superpixels = static_cast<int>(std::clamp(8.0 * t.tiles, t.tiles + 1.0,
@@ -178,6 +193,10 @@ Result<SegmentResult> segment_photo_unguarded(const Photo& photo, const Params& 
     seg::absorb_small(labels, wc, glass, min_area);
     if (seg::relabel(labels) == before) break;
   }
+  if (!faces.faces.empty()) {
+    seg::merge_face_pieces(labels, faces.faces);
+    seg::relabel(labels);
+  }
   out.timings.set("shape_ms", ms_since(t0));
 
   t0 = Clock::now();
@@ -190,6 +209,16 @@ Result<SegmentResult> segment_photo_unguarded(const Photo& photo, const Params& 
   plan.boundary = seg::boundary_distance(labels);
   const auto seed = static_cast<std::uint64_t>(sp.seed);
   seg::choose_glass(plan, wc, *palette, seed, sp.glass_variation);
+  const auto t_paint = Clock::now();
+  plan.paint = seg::design_grisaille(plan, wc, faces.faces, sp.paint);
+  if (plan.paint.on) {
+    // A painted piece passes less light: its glass is chosen that much lighter (as far as
+    // glass can be), so that the piece shows its colour on average, paint and all.
+    const std::vector<double> through = seg::paint_transmission(plan, plan.paint);
+    for (std::size_t l = 1; l < plan.pieces.size(); ++l)
+      for (float& c : plan.pieces[l].shown) c = static_cast<float>(c / std::max(0.5, through[l]));
+  }
+  out.timings.set("paint_ms", ms_since(t_paint)); // designing it; drawing it is in draw_ms
   const bool physical = sp.glass_for == "physical";
   auto lit = seg::solve_lit_glass(plan, physical ? ModelKind::physical : ModelKind::paper);
   if (!lit) return lit.error();
@@ -230,6 +259,9 @@ Result<SegmentResult> segment_photo_unguarded(const Photo& photo, const Params& 
     out.stats.set("target_tiles", t.tiles);
     out.stats.set("min_tile_area_px", t.min_area);
     if (character.bubbles > 0) out.stats.set("bubbles", drawn.bubbles);
+    out.paint = paint_metrics(photo, out.map, t.lead_width);
+    out.paint.set("strength", sp.paint);
+    out.paint.set("faces", out.faces);
     out.timings.set("stats_ms", ms_since(t0));
   }
   return out;
@@ -297,6 +329,7 @@ Result<Json> segment_file(const std::string& photo_path, const std::string& map_
   j.set("timings", r->timings);
   j.set("tiling", r->stats); // the same key as render's
   j.set("glass", glass_json(r->glass));
+  j.set("paint", r->paint);
   return j;
 }
 
@@ -328,6 +361,7 @@ Result<Json> render_file(const std::string& photo_path, const std::string& out_p
   if (!params.segment.preview.empty()) j->set("preview", params.segment.preview);
   j->set("tiling", r->stats);
   j->set("glass", glass_json(r->glass));
+  j->set("paint", r->paint);
   return j;
 }
 

@@ -40,8 +40,10 @@ struct SegmentResult {
   GlassReport glass;
   std::vector<std::array<float, 3>> shown; // per tile id: what the piece shows in the default light
   Json stats;   // tiling_metrics(), when asked for
+  Json paint;   // paint_metrics() with the strength and the faces found, when asked for
   Json timings; // per stage, ms
   int work_width = 0, work_height = 0;
+  int faces = 0; // faces found for the painter
 };
 
 // The whole segmentation of an in-memory photo.  Errors: --palette (usage / input).

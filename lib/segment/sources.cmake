@@ -7,10 +7,13 @@ target_sources(vitrail_lib PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/region_merge.cpp
   ${CMAKE_CURRENT_LIST_DIR}/piece_shapes.cpp
   ${CMAKE_CURRENT_LIST_DIR}/glass_texture.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/faces.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/grisaille.cpp
   ${CMAKE_CURRENT_LIST_DIR}/lit_glass.cpp
   ${CMAKE_CURRENT_LIST_DIR}/draw_map.cpp
   ${CMAKE_CURRENT_LIST_DIR}/glass_character.cpp
   ${CMAKE_CURRENT_LIST_DIR}/tiling_metrics.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/paint_metrics.cpp
   ${CMAKE_CURRENT_LIST_DIR}/segment.cpp
 )
-target_link_libraries(vitrail_lib PRIVATE opencv_core opencv_imgproc opencv_ximgproc)
+target_link_libraries(vitrail_lib PRIVATE opencv_core opencv_imgproc opencv_ximgproc opencv_objdetect)

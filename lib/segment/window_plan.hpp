@@ -3,6 +3,7 @@
 #pragma once
 
 #include "mapsource/map_source.hpp"
+#include "segment/grisaille.hpp"
 #include "segment/palette.hpp"
 #include "segment/tiling.hpp"
 
@@ -31,6 +32,7 @@ struct WindowPlan {
   cv::Mat1f boundary;        // working size: distance to the nearest label boundary
   cv::Mat1f ream_dx, ream_dy, ream; // working size: slopes and height of the ream texture
   std::vector<PieceGlass> pieces;   // indexed by label (0 unused)
+  Grisaille paint;                  // the painted detail (off: no paint channel)
 };
 
 // Per-piece glass (the sheet from the palette and its thickness, hence `shown`; the tilt)
@@ -39,7 +41,7 @@ void choose_glass(WindowPlan& plan, const WorkingCopy& wc, const Palette& palett
                   std::uint64_t seed, double variation);
 
 // Draws the map source at full size (coverage anti-aliased along every boundary and round
-// the frame), then fills with lead any bit of glass cut off from the rest of its piece, so
+// the frame, and the grisaille when the plan has it), then fills with lead any bit of glass cut off from the rest of its piece, so
 // that every pixel is lead or belongs to exactly one connected piece.
 MapSource draw_map(const WindowPlan& plan, double variation, int threads);
 

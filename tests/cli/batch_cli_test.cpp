@@ -94,7 +94,7 @@ TEST(BatchCli, APhotoIsSegmentedOnceForADay) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(dir.entries(), (std::vector<std::string>{"c_00.png", "c_01.png", "c_02.png", "chelsea.exr"}));
   // The saved map relit at one of the day's times gives that frame again.
-  EXPECT_EQ(test::read_image(dir.file("chelsea.exr")).channels, 9);
+  EXPECT_EQ(test::read_image(dir.file("chelsea.exr")).channels, 10);
 }
 
 } // namespace

@@ -50,6 +50,7 @@ Params base_params(int threads = 0) {
   p.run.threads = threads;
   p.segment.tiles = 40;
   p.segment.lead_width_px = 4.0;
+  p.segment.paint = 0; // these tests measure the glass itself; paint has its own (grisaille_test)
   return p;
 }
 
@@ -381,7 +382,7 @@ TEST(GlassCharacter, CommandLine) {
   auto r = test::run_vitrail({"segment", photo_path, "-o", d.file("map.exr"), "--bubbles", "3", "--streaks", "0.5",
                               "--surface", "hammered", "--blown", "0.5", "--quiet"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_EQ(test::read_image(d.file("map.exr")).channels, 9);
+  EXPECT_EQ(test::read_image(d.file("map.exr")).channels, 10) << "the contract's channels, paint included";
   const std::string params = test::read_attribute(d.file("map.exr"), "vitrail:params");
   EXPECT_NE(params.find("\"surface\":\"hammered\""), std::string::npos) << params;
   EXPECT_NE(params.find("\"bubbles\":3"), std::string::npos) << params;

@@ -2,7 +2,8 @@
 // measures of issue 11 (tests/support/window_measures.hpp): the flat preview's and the lit
 // window's 24-block CIELAB ΔE (median and mean, over the glass), the mean lightness of the
 // photo and of the lit window over the glass, and the share of glass pixels the lit window
-// clips.  Prints one JSON object.
+// clips; and the grisaille's coverage, recall and precision (measure_paint).  Prints one
+// JSON object.
 //   vitrail-judge-window PHOTO MAP.exr PREVIEW.png LIT.png
 #include "mapsource/map_source.hpp"
 #include "support/window_measures.hpp"
@@ -40,7 +41,13 @@ int main(int argc, char** argv) {
   }
   const test::BlockDeltaE flat = test::block_delta_e(photo, preview, glass);
   const test::BlockDeltaE lit_de = test::block_delta_e(photo, lit, glass);
-  std::printf("{\"preview_block_de_median\":%.2f,\"preview_block_de_mean\":%.2f,\"lit_block_de_median\":%.2f,"
+  double lead_width = 2;
+  for (const auto& [k, v] : map->attributes)
+    if (k == "vitrail:lead_width_px") lead_width = std::stod(v);
+  const test::PaintMeasures paint = test::measure_paint(photo, *map, lead_width);
+  std::printf("{\"mean_paint\":%.4f,\"edge_recall\":%.3f,\"paint_precision\":%.3f,", paint.mean_paint,
+              paint.edge_recall, paint.paint_precision);
+  std::printf("\"preview_block_de_median\":%.2f,\"preview_block_de_mean\":%.2f,\"lit_block_de_median\":%.2f,"
               "\"lit_block_de_mean\":%.2f,\"photo_mean_L\":%.2f,\"lit_mean_L\":%.2f,\"preview_mean_L\":%.2f,"
               "\"clipped_fraction\":%.4f}\n",
               flat.median, flat.mean, lit_de.median, lit_de.mean, lit_de.mean_lightness_a, lit_de.mean_lightness_b,

@@ -68,12 +68,14 @@ TEST_P(LitAppearance, RelitAtTheDefaultsEachPieceShowsWhatThePreviewShows) {
     ASSERT_TRUE(r.ok()) << r.error().what();
     EXPECT_EQ(r->glass.model, model);
     const LinearRGB lit = relit_at_defaults(r->map, model);
+    // The preview, paint and all (the default --paint: the relit pieces carry it too).
+    const auto previewed = piece_means(r->map, flat_window(r->map, r->shown));
     int compared = 0;
     double worst = 0;
     for (const auto& [t, s] : piece_means(r->map, lit)) {
       if (s[3] < 30) continue;
-      const auto& want = r->shown[static_cast<std::size_t>(t)];
-      const seg::Lab a = seg::linear_rgb_to_lab(want[0], want[1], want[2]);
+      const auto& w = previewed.at(t);
+      const seg::Lab a = seg::linear_rgb_to_lab(w[0] / w[3], w[1] / w[3], w[2] / w[3]);
       const seg::Lab b = seg::linear_rgb_to_lab(s[0] / s[3], s[1] / s[3], s[2] / s[3]);
       worst = std::max(worst, seg::delta_e(a, b));
       ++compared;

@@ -45,7 +45,7 @@ TEST(SegmentCli, WritesMapWithAllChannelsAndParameters) {
                           "\"edge_on_lead_fraction\"", "\"timings\""})
     EXPECT_NE(r.out.find(key), std::string::npos) << key;
   const Image m = read_image(d.file("m.exr"));
-  ASSERT_EQ(m.channels, 9);
+  ASSERT_EQ(m.channels, 10); // paint included (on by default)
   EXPECT_EQ(m.width, 451);
   EXPECT_NE(read_attribute(d.file("m.exr"), "vitrail:params").find("\"palette\":\"cathedral\""), std::string::npos);
   const Image flat = read_image(d.file("flat.png"));
@@ -67,7 +67,7 @@ TEST(SegmentCli, RenderRelightsAndKeepsTheMap) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("\"tiling\""), std::string::npos);
   EXPECT_EQ(read_image(d.file("w.png")).width, 640);
-  EXPECT_EQ(read_image(d.file("m.exr")).channels, 9);
+  EXPECT_EQ(read_image(d.file("m.exr")).channels, 10);
 }
 
 TEST(SegmentCli, OddInputsWork) {

@@ -124,7 +124,7 @@ std::array<double, 3> reference_physical_pixel(const spectral::ColourSystem& cs,
   }
   const V3 V = s.perspective ? normalize(V3{s.eye[0] - p[0], s.eye[1] - p[1], s.eye[2] - p[2]}) : normalize(s.eye);
   const V3 N{map.planes.at(ch_nx, i, j), map.planes.at(ch_ny, i, j), map.planes.at(ch_nz, i, j)};
-  const double A = map.planes.at(ch_a, i, j);
+  const double A = map.planes.at(ch_a, i, j) * (1.0 - map.planes.at(ch_paint, i, j)); // A (1 - P)
   const double ratio = map.planes.at(ch_thickness, i, j) / s.ref_thickness;
   const V3 coeffs{prepared.at(pc_coeff0, i, j), prepared.at(pc_coeff1, i, j),
                   prepared.at(pc_coeff2, i, j)};

@@ -60,7 +60,8 @@ std::array<double, 3> reference_pixel(const MapSource& map, int i, int j, const 
   const V3 V = s.perspective ? normalize(V3{s.eye[0] - p[0], s.eye[1] - p[1], s.eye[2] - p[2]})
                              : normalize(s.eye);
   const V3 N{map.planes.at(ch_nx, i, j), map.planes.at(ch_ny, i, j), map.planes.at(ch_nz, i, j)};
-  const double A = map.planes.at(ch_a, i, j);
+  // design.md section 3: a pixel gives A (1 - P) C_final; lead and paint stop light alike.
+  const double A = map.planes.at(ch_a, i, j) * (1.0 - map.planes.at(ch_paint, i, j));
   const double d = map.planes.at(ch_thickness, i, j);
 
   const double cos1 = std::max(0.0, -dot(L, N));
@@ -108,7 +109,7 @@ std::array<double, 3> reference_beam(const MapSource& map, int i, int j, const R
   for (int c = 0; c < 3; ++c) {
     const double Cg = map.planes.at(ch_r + c, i, j);
     const double a = -std::log10(std::max(Cg, 1e-4)) / s.ref_thickness;
-    out[c] = map.planes.at(ch_a, i, j) * s.intensity * s.light_color[c] * Cg * (1 - F) * std::pow(10.0, -a * l);
+    out[c] = map.planes.at(ch_a, i, j) * (1.0 - map.planes.at(ch_paint, i, j)) * s.intensity * s.light_color[c] * Cg * (1 - F) * std::pow(10.0, -a * l);
   }
   return out;
 }

@@ -131,6 +131,14 @@ MapSource random_map(int width, int height, unsigned seed) {
       m.planes.at(ch_nz, x, y) = 1 / n;
       m.planes.at(ch_tile, x, y) = static_cast<float>(1 + (x / 8) + (y / 8) * 100);
     }
+  // Paint from a stream of its own, so that the other channels are what they always were:
+  // a third of the pixels unpainted, the rest anywhere in [0, 0.95].
+  std::mt19937 paint_rng(seed ^ 0x5eedu);
+  m.has_paint = true;
+  for (std::size_t i = 0; i < m.planes.pixels(); ++i) {
+    const float r = u01(paint_rng);
+    m.planes.plane(ch_paint)[i] = r < 0.33f ? 0.0f : 0.95f * u01(paint_rng);
+  }
   return m;
 }
 

@@ -65,8 +65,8 @@ bool gl_required(bool egl = false);
     GTEST_SKIP() << reason;                                                                       \
   } while (0)
 
-// A random but valid map source: every channel set, partial coverage on some pixels,
-// tilted normals, varied thickness.
+// A random but valid map source: every channel set (paint included), partial coverage on
+// some pixels, tilted normals, varied thickness.
 MapSource random_map(int width, int height, unsigned seed);
 
 } // namespace vitrail::test

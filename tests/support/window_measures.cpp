@@ -210,4 +210,60 @@ BlockDeltaE block_delta_e(const RgbImage& a, const RgbImage& b, const std::vecto
   return r;
 }
 
+PaintMeasures measure_paint(const RgbImage& photo, const MapSource& map, double lead_width) {
+  PaintMeasures m;
+  const int W = map.width(), H = map.height();
+  const float* cov = map.planes.plane(ch_a);
+  const float* paint = map.planes.plane(ch_paint);
+  cv::Mat1f L(H, W);
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x) {
+      const std::size_t i = static_cast<std::size_t>(y) * W + x;
+      L(y, x) = static_cast<float>(srgb8_to_lab(photo.rgb[3 * i], photo.rgb[3 * i + 1], photo.rgb[3 * i + 2])[0]);
+    }
+  cv::GaussianBlur(L, L, cv::Size(0, 0), 2.0);
+  cv::Mat1f gx, gy;
+  cv::Sobel(L, gx, CV_32F, 1, 0, 3, 1.0 / 8.0);
+  cv::Sobel(L, gy, CV_32F, 0, 1, 3, 1.0 / 8.0);
+  cv::Mat dx, dy, edges;
+  gx.convertTo(dx, CV_16S, 10.0);
+  gy.convertTo(dy, CV_16S, 10.0);
+  cv::Canny(dx, dy, edges, 20, 50, true);
+
+  // Distances (px) to lead, to paint >= 0.25 and to an edge.
+  cv::Mat1b not_lead(H, W), not_painted(H, W), not_edge(H, W);
+  double paint_sum = 0;
+  long long glass = 0;
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x) {
+      const std::size_t i = static_cast<std::size_t>(y) * W + x;
+      not_lead(y, x) = cov[i] < 0.5f ? 0 : 255;
+      not_painted(y, x) = paint[i] >= 0.25f ? 0 : 255;
+      not_edge(y, x) = edges.at<std::uint8_t>(y, x) ? 0 : 255;
+      if (cov[i] >= 0.5f) paint_sum += paint[i], ++glass;
+    }
+  cv::Mat1f to_lead, to_paint, to_edge;
+  cv::distanceTransform(not_lead, to_lead, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
+  cv::distanceTransform(not_painted, to_paint, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
+  cv::distanceTransform(not_edge, to_edge, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
+  m.mean_paint = glass ? paint_sum / static_cast<double>(glass) : 0.0;
+  long long recalled = 0, precise = 0;
+  const double far = 2.0 * lead_width;
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x) {
+      if (!(to_lead(y, x) > far)) continue;
+      if (!not_edge(y, x)) {
+        ++m.far_edges;
+        recalled += to_paint(y, x) <= 2.0f;
+      }
+      if (!not_painted(y, x)) {
+        ++m.far_painted;
+        precise += to_edge(y, x) <= 3.0f;
+      }
+    }
+  m.edge_recall = m.far_edges ? static_cast<double>(recalled) / static_cast<double>(m.far_edges) : NAN;
+  m.paint_precision = m.far_painted ? static_cast<double>(precise) / static_cast<double>(m.far_painted) : NAN;
+  return m;
+}
+
 } // namespace vitrail::test

@@ -10,7 +10,12 @@
 //                   the share of them within reach of lead;
 //   block ΔE        CIE76 ΔE between the means of 24 x 24 blocks of two images (e.g. the
 //                   photo and its window), lead left out, median and mean over the blocks;
-//   piece ΔE        the mean ΔE between the photo and each piece's mean photo colour.
+//   piece ΔE        the mean ΔE between the photo and each piece's mean photo colour;
+//   paint           issue 11's grisaille targets: the mean paint over the glass; of the
+//                   photo's Canny edges (lightness smoothed at sigma = 2 px, hysteresis at 2
+//                   and 5 L* per pixel) lying more than two lead widths from lead, the share
+//                   within 2 px of paint >= 0.25 (recall); of the pixels painted >= 0.25
+//                   there, the share within 3 px of such an edge (precision).
 #pragma once
 
 #include "mapsource/map_source.hpp"
@@ -44,6 +49,15 @@ struct WindowMeasures {
 
 // `photo` at the map's size (see resized); `reach` in pixels.
 WindowMeasures measure_window(const RgbImage& photo, const MapSource& map, double reach);
+
+struct PaintMeasures {
+  double mean_paint = 0;     // over the glass (coverage >= 0.5)
+  long long far_edges = 0;   // Canny edges more than two lead widths from lead
+  double edge_recall = 0;    // NaN without far edges
+  long long far_painted = 0; // pixels painted >= 0.25 more than two lead widths from lead
+  double paint_precision = 0; // NaN without far painted pixels
+};
+PaintMeasures measure_paint(const RgbImage& photo, const MapSource& map, double lead_width);
 
 // CIELAB of an sRGB-encoded colour (D65 white).
 std::array<double, 3> srgb8_to_lab(std::uint8_t r, std::uint8_t g, std::uint8_t b);

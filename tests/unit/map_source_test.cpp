@@ -48,7 +48,7 @@ TEST(MapSource, CanonicalExrRoundTrips) {
   ASSERT_TRUE(write_map_source(m, path, 4.5, 2.0, {{"vitrail:seed", "42"}}).ok());
   auto back = read(path);
   ASSERT_TRUE(back.ok()) << back.error().what();
-  EXPECT_TRUE(back->has_thickness && back->has_normals && back->has_tiles);
+  EXPECT_TRUE(back->has_thickness && back->has_normals && back->has_tiles && back->has_paint);
   EXPECT_DOUBLE_EQ(*back->ref_thickness_mm, 4.5);
   EXPECT_DOUBLE_EQ(*back->window_width_m, 2.0);
   bool seed_kept = false;
@@ -61,6 +61,35 @@ TEST(MapSource, CanonicalExrRoundTrips) {
       const float tol = (c == ch_thickness || c == ch_tile) ? 0.0f : 2e-3f;
       ASSERT_NEAR(got, want, tol) << map_channel_names[c] << " pixel " << i;
     }
+}
+
+// The paint channel (design.md section 1): written only when the map has paint, read by
+// name, 0 where absent; a value outside [0, 1] is clamped with a warning, since paint stops
+// a fraction of the light.
+TEST(MapSource, PaintIsWrittenWhenPresentAndReadAsZeroWhenAbsent) {
+  test::TempDir dir;
+  MapSource m = test::random_map(19, 13, 5);
+  m.has_paint = false;
+  ASSERT_TRUE(write_map_source(m, dir.file("plain.exr"), 3, 1, {}).ok());
+  auto plain = read(dir.file("plain.exr"));
+  ASSERT_TRUE(plain.ok()) << plain.error().what();
+  EXPECT_FALSE(plain->has_paint);
+  for (std::size_t i = 0; i < plain->planes.pixels(); ++i) ASSERT_EQ(plain->planes.plane(ch_paint)[i], 0.0f);
+  auto in = OIIO::ImageInput::open(dir.file("plain.exr"));
+  ASSERT_TRUE(in);
+  EXPECT_EQ(in->spec().nchannels, 9) << "no paint channel in a map without paint";
+
+  m.has_paint = true;
+  m.planes.plane(ch_paint)[0] = 1.5f;  // written as it is, clamped when read
+  m.planes.plane(ch_paint)[1] = -0.25f;
+  ASSERT_TRUE(write_map_source(m, dir.file("painted.exr"), 3, 1, {}).ok());
+  auto painted = read(dir.file("painted.exr"));
+  ASSERT_TRUE(painted.ok()) << painted.error().what();
+  EXPECT_TRUE(painted->has_paint);
+  EXPECT_EQ(painted->planes.plane(ch_paint)[0], 1.0f);
+  EXPECT_EQ(painted->planes.plane(ch_paint)[1], 0.0f);
+  ASSERT_EQ(painted->warnings.size(), 1u);
+  EXPECT_EQ(painted->warnings[0], "2 paint values outside [0,1] were clamped (paint stops a fraction of the light)");
 }
 
 // The half channels hold exactly what Imath's half(float) gives, round to nearest even,

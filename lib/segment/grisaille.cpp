@@ -1,0 +1,188 @@
+#include "segment/grisaille.hpp"
+
+#include "segment/window_plan.hpp"
+
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace vitrail::seg {
+namespace {
+
+// Lightness gradients, in L* per pixel of the photo smoothed at sigma = 2 full-size pixels
+// (at least 1 working pixel): the
+// trace follows edges stronger than `strong` and continues along them while they stay above
+// `weak` (Canny's hysteresis), so that a line runs the length of a contour instead of
+// breaking into dashes where it fades.
+constexpr double weak_edge = 2.0, strong_edge = 5.0;
+
+// Pieces of trace whose extent (the longer side of their bounding box) is under this fraction
+// of the working copy's side are texture (fur, seeds, grain, noise), not drawing: a painter
+// traces the form, not every hair.
+constexpr double min_trace_fraction = 0.02;
+
+// The matting wash: at most this opacity per unit of strength, so that it shades the glass
+// without ever reading as a line.
+constexpr double matting_cap = 0.2;
+
+cv::Mat1f lightness(const WorkingCopy& wc) {
+  cv::Mat ch[3];
+  cv::split(wc.photo_lab, ch);
+  return ch[0];
+}
+
+struct TraceStyle {
+  double sigma;      // working px
+  double weak, strong; // L* per working px
+  int min_extent;    // working px
+};
+
+// Canny's thin, connected edges of the lightness in `roi`, with the short ones dropped; each
+// kept edge pixel gets its line's opacity (darker for stronger edges) in `opacity`.
+void trace_edges(const cv::Mat1f& L, const cv::Rect& roi, const TraceStyle& style, double strength,
+                 cv::Mat1f& opacity) {
+  cv::Mat1f smooth;
+  cv::GaussianBlur(L(roi), smooth, cv::Size(), style.sigma, style.sigma, cv::BORDER_REPLICATE);
+  // Canny on 16-bit derivatives: L* x 16 keeps a tenth of a unit and stays in range (a
+  // Sobel of [0, 1600] is at most 6400); a 3x3 Sobel is 8 times the per-pixel gradient.
+  cv::Mat1s scaled;
+  smooth.convertTo(scaled, CV_16S, 16.0);
+  cv::Mat dx, dy;
+  cv::Sobel(scaled, dx, CV_16S, 1, 0, 3);
+  cv::Sobel(scaled, dy, CV_16S, 0, 1, 3);
+  cv::Mat1b edges;
+  const double unit = 16.0 * 8.0;
+  cv::Canny(dx, dy, edges, style.weak * unit, style.strong * unit, true);
+
+  cv::Mat1i parts;
+  cv::Mat stats, centroids;
+  const int n = cv::connectedComponentsWithStats(edges, parts, stats, centroids, 8, CV_32S);
+  for (int y = 0; y < roi.height; ++y)
+    for (int x = 0; x < roi.width; ++x) {
+      const int part = parts(y, x);
+      if (part == 0 || part >= n ||
+          std::max(stats.at<int>(part, cv::CC_STAT_WIDTH), stats.at<int>(part, cv::CC_STAT_HEIGHT)) < style.min_extent)
+        continue;
+      const double gx = dx.at<short>(y, x) / unit, gy = dy.at<short>(y, x) / unit;
+      const double g = std::sqrt(gx * gx + gy * gy);
+      // From 0.7 at the weakest traced edge to 0.92 at three times the strong threshold:
+      // trace paint is nearly opaque, and a weak edge is a lighter stroke, not a grey smear.
+      const double t = std::clamp((g - style.weak) / (3.0 * style.strong - style.weak), 0.0, 1.0);
+      opacity(roi.y + y, roi.x + x) = static_cast<float>(std::min(0.97, strength * (0.7 + 0.22 * t)));
+    }
+}
+
+cv::Mat1f trace_lines(const cv::Mat1f& L, double scale, const std::vector<cv::Rect>& faces, double strength) {
+  const double side = std::sqrt(static_cast<double>(L.total()));
+  cv::Mat1f opacity(L.size(), 0.0f);
+  const TraceStyle everywhere{std::max(1.0, 2.0 / scale), weak_edge, strong_edge,
+                              std::max(5, static_cast<int>(std::lround(min_trace_fraction * side)))};
+  trace_edges(L, cv::Rect(0, 0, L.cols, L.rows), everywhere, strength, opacity);
+  // A face is drawn finer: its features are small and soft-edged (an eye is a few percent of
+  // the face), and they are what makes it read.  Half the smoothing, half the thresholds,
+  // strokes down to a twelfth of the face.
+  for (const cv::Rect& face : faces) {
+    const cv::Rect roi = face & cv::Rect(0, 0, L.cols, L.rows);
+    if (roi.width < 8 || roi.height < 8) continue;
+    const TraceStyle fine{std::max(0.7, 1.0 / scale), 0.5 * weak_edge, 0.5 * strong_edge,
+                          std::max(3, roi.width / 12)};
+    cv::Mat1f face_opacity(L.size(), 0.0f);
+    trace_edges(L, roi, fine, strength, face_opacity);
+    opacity = cv::max(opacity, face_opacity);
+  }
+  return opacity;
+}
+
+} // namespace
+
+Grisaille design_grisaille(const WindowPlan& plan, const WorkingCopy& wc, const std::vector<cv::Rect>& faces,
+                            double strength) {
+  Grisaille g;
+  if (!(strength > 0)) return g;
+  g.on = true;
+  // Trace lines a little over half the came's width, as painters trace finer than the lead.
+  g.line_width = std::max(1.5, 0.6 * plan.lead_width);
+  const cv::Mat1f L = lightness(wc);
+  const cv::Mat1f edge_opacity = trace_lines(L, plan.scale, faces, strength);
+
+  // Distance to the nearest traced pixel, and that pixel's opacity spread to its Voronoi
+  // cell, so that the full-size drawing can find both anywhere.
+  cv::Mat1b not_edge;
+  cv::compare(edge_opacity, 0.0, not_edge, cv::CMP_LE);
+  cv::Mat1f dist;
+  cv::Mat1i nearest;
+  cv::distanceTransform(not_edge, dist, nearest, cv::DIST_L2, cv::DIST_MASK_5, cv::DIST_LABEL_PIXEL);
+  std::vector<float> label_opacity(1, 0.0f);
+  for (int y = 0; y < L.rows; ++y)
+    for (int x = 0; x < L.cols; ++x)
+      if (!not_edge(y, x)) {
+        const int label = nearest(y, x);
+        if (label >= static_cast<int>(label_opacity.size())) label_opacity.resize(label + 1, 0.0f);
+        label_opacity[label] = edge_opacity(y, x);
+      }
+  g.line_distance = dist;
+  g.line_opacity.create(L.size());
+  for (int y = 0; y < L.rows; ++y)
+    for (int x = 0; x < L.cols; ++x) {
+      const int label = nearest(y, x);
+      g.line_opacity(y, x) = label >= 0 && label < static_cast<int>(label_opacity.size()) ? label_opacity[label] : 0.0f;
+    }
+  if (cv::countNonZero(edge_opacity > 0.0f) == 0) g.line_distance.setTo(1e6f);
+
+  // Matting: where the photo, softly blurred, is darker than the lit part of its piece (the
+  // piece's 80th percentile of lightness), a wash that lets through what the photo shows
+  // there, Y / Y_ref, at most matting_cap per unit of strength.
+  const double side = std::sqrt(static_cast<double>(L.total()));
+  cv::Mat1f soft;
+  const double sigma = std::max(1.0, 0.004 * side);
+  cv::GaussianBlur(L, soft, cv::Size(), sigma, sigma, cv::BORDER_REPLICATE);
+  const int n = static_cast<int>(plan.pieces.size());
+  std::vector<std::vector<float>> values(static_cast<std::size_t>(std::max(n, 1)));
+  for (int y = 0; y < L.rows; ++y)
+    for (int x = 0; x < L.cols; ++x) {
+      const int l = plan.labels(y, x);
+      if (l > 0 && l < n) values[l].push_back(soft(y, x));
+    }
+  std::vector<float> reference(values.size(), 100.0f);
+  for (std::size_t l = 1; l < values.size(); ++l) {
+    auto& v = values[l];
+    if (v.empty()) continue;
+    auto at = v.begin() + static_cast<std::ptrdiff_t>(0.8 * static_cast<double>(v.size() - 1));
+    std::nth_element(v.begin(), at, v.end());
+    reference[l] = *at;
+  }
+  const double cap = std::min(0.9, matting_cap * strength);
+  g.matting.create(L.size());
+  for (int y = 0; y < L.rows; ++y)
+    for (int x = 0; x < L.cols; ++x) {
+      const int l = plan.labels(y, x);
+      const double ref = l > 0 && l < n ? reference[l] : 100.0;
+      const double ratio = (soft(y, x) + 16.0) / (ref + 16.0); // Y ~ ((L* + 16) / 116)^3
+      const double shade = 1.0 - std::min(1.0, ratio * ratio * ratio);
+      g.matting(y, x) = static_cast<float>(std::min(cap, 0.5 * strength * shade));
+    }
+  // The wash is brushed on: soft at its edges, never a hard step at a piece's boundary.
+  cv::GaussianBlur(g.matting, g.matting, cv::Size(), sigma, sigma, cv::BORDER_REPLICATE);
+  return g;
+}
+
+std::vector<double> paint_transmission(const WindowPlan& plan, const Grisaille& g) {
+  const std::size_t n = plan.pieces.size();
+  std::vector<double> sum(n, 0.0), count(n, 0.0);
+  if (!g.on) return std::vector<double>(n, 1.0);
+  const double s = plan.scale;
+  for (int y = 0; y < plan.labels.rows; ++y)
+    for (int x = 0; x < plan.labels.cols; ++x) {
+      const int l = plan.labels(y, x);
+      const double inside = plan.boundary(y, x) * s;
+      if (l <= 0 || static_cast<std::size_t>(l) >= n || inside < plan.lead_width / 2) continue;
+      const float p = paint_at(g, inside, plan.lead_width, s, [&](const cv::Mat1f& m) { return m(y, x); });
+      sum[l] += 1.0 - p;
+      count[l] += 1.0;
+    }
+  for (std::size_t l = 0; l < n; ++l) sum[l] = count[l] > 0 ? sum[l] / count[l] : 1.0;
+  return sum;
+}
+
+} // namespace vitrail::seg

@@ -1,0 +1,57 @@
+// Grisaille: the vitreous paint a glass painter fires onto the pieces (docs/segmentation.md,
+// "Painted detail").  Lead draws only the outlines of the pieces; what lies inside them (eyes,
+// a mouth, folds, feathers) is painted, as in Doyle and Mould's "Painted Stained Glass":
+//
+// - trace lines: thin, nearly opaque strokes along the photo's strong, connected fine edges
+//   inside the pieces (not along the lead, which already draws those);
+// - matting: a soft, light wash where the photo is darker than the lit part of its piece, so
+//   that a piece shows the shading of the form it covers.
+//
+// Both are designed on the working copy and drawn at full size by draw_map (lines keep their
+// full-size width and are anti-aliased there).  Paint stops light: the map's `paint` channel
+// is the fraction stopped, and a pixel gives A (1 - P) C_final in every model.
+#pragma once
+
+#include "segment/tiling.hpp"
+
+#include <opencv2/core.hpp>
+
+#include <vector>
+
+namespace vitrail::seg {
+
+struct WindowPlan;
+
+struct Grisaille {
+  bool on = false;          // --paint > 0
+  double line_width = 1.5;  // trace line width, full pixels
+  cv::Mat1f line_distance;  // working size: distance (working px) to the nearest trace line
+  cv::Mat1f line_opacity;   // working size: opacity of that nearest line, in [0, 1]
+  cv::Mat1f matting;        // working size: the wash's opacity, in [0, 1]
+};
+
+// Designs the paint of every piece of `plan` (labels, boundary) from the working copy at
+// strength `strength` (--paint; 0 leaves it off); `faces` (working pixels) are traced finer.
+Grisaille design_grisaille(const WindowPlan& plan, const WorkingCopy& wc, const std::vector<cv::Rect>& faces,
+                           double strength);
+
+// The paint of one full-size pixel: the trace line (its anti-aliased profile, faded out
+// within two lead widths of the piece's boundary, where the lead draws the contour) layered
+// with the matting.  (u, v): working coordinates; inside: full-size distance to the piece's
+// boundary; sample(field) the bilinear sample of a working-size field there.
+template <class Sample>
+float paint_at(const Grisaille& g, double inside, double lead_width, double scale, const Sample& sample) {
+  const double d = sample(g.line_distance) * scale;
+  double line = std::min(1.0, std::max(0.0, g.line_width / 2 + 0.5 - d));
+  const double fade = std::min(1.0, std::max(0.0, (inside - lead_width) / lead_width));
+  line *= fade * sample(g.line_opacity);
+  const double wash = sample(g.matting);
+  return static_cast<float>(1.0 - (1.0 - line) * (1.0 - wash));
+}
+
+// Per piece (by label), the mean of 1 - P over its working pixels: how much of its light the
+// paint lets through, so that its glass can be chosen a little lighter and the painted piece
+// still shows its colour on average.
+std::vector<double> paint_transmission(const WindowPlan& plan, const Grisaille& g);
+
+} // namespace vitrail::seg

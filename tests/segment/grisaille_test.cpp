@@ -1,0 +1,155 @@
+// Grisaille, the painted detail (issue 11 item 5, docs/segmentation.md): a pixel gives
+// A (1 - P) C_final in every model and every term; the default paint meets its targets
+// (coverage, and the photo's fine edges traced, and the paint on them), measured with the
+// tests' own code; --paint 0 paints nothing; a face is one piece with its features painted.
+#include "backend/backend.hpp"
+#include "params/param_table.hpp"
+#include "relight/model_frame.hpp"
+#include "support/json_reader.hpp"
+#include "support/synthetic_photos.hpp"
+#include "support/test_support.hpp"
+#include "support/window_measures.hpp"
+
+#include <gtest/gtest.h>
+
+#include <opencv2/imgproc.hpp>
+
+#include <cmath>
+#include <random>
+
+namespace vitrail {
+namespace {
+
+// The window under the sun and the sky, with `model`, linear, on the CPU.
+LinearRGB relit(const MapSource& map, const std::string& model) {
+  Params p = default_params();
+  p.model.model = model;
+  p.light.sky = {0.3, 0.4, 0.6};
+  auto pm = prepare_for_model(p, map, 3.0, 1.0, 2);
+  EXPECT_TRUE(pm.ok());
+  const FrameGeometry g{map.width(), map.height(), 1.0, static_cast<double>(map.height()) / map.width()};
+  auto mf = make_model_frame(p, g);
+  EXPECT_TRUE(mf.ok());
+  auto cpu = make_cpu_backend(2);
+  EXPECT_TRUE(cpu->load(*pm).ok());
+  LinearRGB out;
+  EXPECT_TRUE(render_model(*cpu, *mf, out).ok());
+  return out;
+}
+
+class PaintInTheModel : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(PaintInTheModel, StopsItsShareOfTheLightAtEveryPixel) {
+  MapSource painted = test::random_map(41, 29, 3);
+  MapSource bare = painted;
+  bare.has_paint = false;
+  std::fill_n(bare.planes.plane(ch_paint), bare.planes.pixels(), 0.0f);
+  const LinearRGB with = relit(painted, GetParam()), without = relit(bare, GetParam());
+  int lit = 0;
+  for (std::size_t i = 0; i < with.pixels(); ++i)
+    for (int c = 0; c < 3; ++c) {
+      const double want = (1.0 - painted.planes.plane(ch_paint)[i]) * without.plane(c)[i];
+      ASSERT_NEAR(with.plane(c)[i], want, 1e-5 * std::max(1e-3, want)) << "pixel " << i;
+      lit += without.plane(c)[i] > 0;
+    }
+  EXPECT_GT(lit, static_cast<int>(with.pixels())) << "the scene lights the glass";
+}
+INSTANTIATE_TEST_SUITE_P(Models, PaintInTheModel, ::testing::Values("paper", "physical"),
+                         [](const auto& param_info) { return param_info.param; });
+
+struct Painted {
+  MapSource map;
+  test::JsonValue json;
+};
+
+Painted segment(const std::string& photo, std::vector<std::string> extra = {}) {
+  test::TempDir dir;
+  std::vector<std::string> args = {"segment", photo, "-o", dir.file("map.exr"), "--json", "--quiet"};
+  args.insert(args.end(), extra.begin(), extra.end());
+  const auto r = test::run_vitrail(args);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  auto map = read_map_source(dir.file("map.exr"), MapReadOptions{});
+  EXPECT_TRUE(map.ok());
+  const auto j = test::parse_json_lines(r.out);
+  EXPECT_TRUE(j && j->size() == 1);
+  return {map.ok() ? std::move(*map) : MapSource{}, j && !j->empty() ? (*j)[0] : test::JsonValue{}};
+}
+
+double lead_width_of(const Painted& p) { return p.json.num("tiling.lead_width_px"); }
+
+void expect_targets(const std::string& photo_path, const std::string& what) {
+  const Painted p = segment(photo_path);
+  ASSERT_TRUE(p.map.has_paint) << what;
+  const test::RgbImage photo = test::resized(test::read_rgb(photo_path), p.map.width(), p.map.height());
+  const test::PaintMeasures m = test::measure_paint(photo, p.map, lead_width_of(p));
+  EXPECT_GE(m.mean_paint, 0.01) << what;
+  EXPECT_LE(m.mean_paint, 0.25) << what;
+  ASSERT_GT(m.far_edges, 0) << what << ": the photo has fine edges inside its pieces";
+  EXPECT_GE(m.edge_recall, 0.35) << what << ": fine edges traced";
+  ASSERT_GT(m.far_painted, 0) << what;
+  EXPECT_GE(m.paint_precision, 0.5) << what << ": paint on the photo's edges, not at random";
+  // --json reports the same quantities (its own code and CIELAB conversion, the same
+  // definitions: Canny's hysteresis makes small differences in lightness move a few edges).
+  EXPECT_NEAR(p.json.num("paint.mean_paint"), m.mean_paint, 0.01) << what;
+  EXPECT_NEAR(p.json.num("paint.edge_recall"), m.edge_recall, 0.08) << what;
+  EXPECT_NEAR(p.json.num("paint.paint_precision"), m.paint_precision, 0.08) << what;
+  std::printf("%s: mean paint %.3f, recall %.3f, precision %.3f\n", what.c_str(), m.mean_paint, m.edge_recall,
+              m.paint_precision);
+}
+
+class DefaultPaint : public ::testing::TestWithParam<const char*> {};
+TEST_P(DefaultPaint, MeetsItsTargets) { expect_targets(test::data_path(std::string("photos/") + GetParam()), GetParam()); }
+INSTANTIATE_TEST_SUITE_P(Shipped, DefaultPaint,
+                         ::testing::Values("astronaut.png", "chelsea.png", "coffee.png", "rocket.jpg"));
+
+// A drawing no test has seen: large soft fields of colour with thin dark strokes inside them
+// (curves, eyes, a mouth), detail too fine to be cut in lead, which the paint must trace.
+TEST(DefaultPaint, MeetsItsTargetsOnAnUnseenSketch) {
+  test::TempDir dir;
+  Photo photo = test::blob_photo(47, 480, 320);
+  cv::Mat img(photo.height, photo.width, CV_8UC3, photo.rgb.data());
+  std::mt19937 rng(5);
+  std::uniform_int_distribution<int> x(40, 440), y(40, 280), r(8, 30);
+  for (int k = 0; k < 14; ++k) {
+    const cv::Point c(x(rng), y(rng));
+    cv::ellipse(img, c, cv::Size(r(rng), r(rng) / 2 + 3), 15.0 * k, 0, 300, cv::Scalar(40, 30, 30), 2, cv::LINE_AA);
+    cv::circle(img, c, 3, cv::Scalar(25, 20, 20), cv::FILLED, cv::LINE_AA);
+  }
+  test::write_photo_png(photo, dir.file("sketch.png"));
+  expect_targets(dir.file("sketch.png"), "synthetic sketch");
+}
+
+TEST(Paint, ZeroPaintsNothingAndTwoPaintsDarker) {
+  const std::string photo = test::data_path("photos/coffee.png");
+  const Painted none = segment(photo, {"--paint", "0"});
+  EXPECT_FALSE(none.map.has_paint) << "no paint channel";
+  EXPECT_EQ(none.json.num("paint.mean_paint"), 0.0);
+  const Painted normal = segment(photo), strong = segment(photo, {"--paint", "2"});
+  EXPECT_GT(strong.json.num("paint.mean_paint"), 1.3 * normal.json.num("paint.mean_paint"));
+  // The tiling does not depend on the paint when there is no face to keep whole.
+  EXPECT_EQ(none.json.num("tiling.tile_count"), normal.json.num("tiling.tile_count"));
+}
+
+// The astronaut's face (data/photos/astronaut.png): one piece from eye to eye, and the eyes
+// and mouth painted, as a glass painter draws a face.
+TEST(Paint, AFaceIsOnePieceWithItsFeaturesPainted) {
+  const Painted p = segment(test::data_path("photos/astronaut.png"));
+  ASSERT_GE(p.json.num("paint.faces"), 1) << "opencv-data's cascades find the face (scripts/setup.sh)";
+  const MapSource& m = p.map;
+  const float left = m.planes.at(ch_tile, 203, 103), right = m.planes.at(ch_tile, 248, 103);
+  EXPECT_NE(left, 0.0f);
+  EXPECT_EQ(left, right) << "no lead between the eyes";
+  EXPECT_EQ(m.planes.at(ch_tile, 225, 150), left) << "the mouth is on the face's piece";
+  auto most_paint = [&](int cx, int cy, int r) {
+    float best = 0;
+    for (int y = cy - r; y <= cy + r; ++y)
+      for (int x = cx - r; x <= cx + r; ++x) best = std::max(best, m.planes.at(ch_paint, x, y));
+    return best;
+  };
+  EXPECT_GE(most_paint(203, 103, 5), 0.6f) << "the left eye is drawn";
+  EXPECT_GE(most_paint(248, 103, 5), 0.6f) << "the right eye is drawn";
+  EXPECT_GE(most_paint(225, 145, 8), 0.6f) << "the mouth is drawn";
+}
+
+} // namespace
+} // namespace vitrail
