@@ -29,18 +29,9 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "vitrail-judge-window: the images are not all %dx%d\n", W, H);
     return 1;
   }
-  std::vector<bool> glass(static_cast<std::size_t>(W) * H);
-  std::size_t glass_px = 0, clipped = 0;
-  for (std::size_t i = 0; i < glass.size(); ++i) {
-    glass[i] = map->planes.plane(ch_a)[i] >= 0.999f;
-    if (!glass[i]) continue;
-    ++glass_px;
-    bool clip = false;
-    for (int c = 0; c < 3; ++c) clip |= lit.rgb[3 * i + c] >= 255;
-    clipped += clip;
-  }
-  const test::BlockDeltaE flat = test::block_delta_e(photo, preview, glass);
-  const test::BlockDeltaE lit_de = test::block_delta_e(photo, lit, glass);
+  const test::GlassClipping g = test::glass_clipping(*map, lit);
+  const test::BlockDeltaE flat = test::block_delta_e(photo, preview, g.glass);
+  const test::BlockDeltaE lit_de = test::block_delta_e(photo, lit, g.glass);
   double lead_width = 2;
   for (const auto& [k, v] : map->attributes)
     if (k == "vitrail:lead_width_px") lead_width = std::stod(v);
@@ -51,6 +42,6 @@ int main(int argc, char** argv) {
               "\"lit_block_de_mean\":%.2f,\"photo_mean_L\":%.2f,\"lit_mean_L\":%.2f,\"preview_mean_L\":%.2f,"
               "\"clipped_fraction\":%.4f}\n",
               flat.median, flat.mean, lit_de.median, lit_de.mean, lit_de.mean_lightness_a, lit_de.mean_lightness_b,
-              flat.mean_lightness_b, glass_px ? static_cast<double>(clipped) / static_cast<double>(glass_px) : 0.0);
+              flat.mean_lightness_b, g.clipped_fraction());
   return 0;
 }

@@ -139,23 +139,16 @@ void expect_luminous(const std::string& photo_path, const std::string& what) {
   const int W = map->width(), H = map->height();
   const test::RgbImage photo = test::resized(test::read_rgb(photo_path), W, H);
   const test::RgbImage flat = test::read_rgb(dir.file("flat.png")), lit = test::read_rgb(dir.file("lit.png"));
-  std::vector<bool> glass(static_cast<std::size_t>(W) * H);
-  std::size_t n = 0, clipped = 0;
-  for (std::size_t i = 0; i < glass.size(); ++i) {
-    glass[i] = map->planes.plane(ch_a)[i] >= 0.999f;
-    if (!glass[i]) continue;
-    ++n;
-    clipped += lit.rgb[3 * i] == 255 || lit.rgb[3 * i + 1] == 255 || lit.rgb[3 * i + 2] == 255;
-  }
-  const test::BlockDeltaE f = test::block_delta_e(photo, flat, glass), l = test::block_delta_e(photo, lit, glass);
+  const test::GlassClipping g = test::glass_clipping(*map, lit);
+  const test::BlockDeltaE f = test::block_delta_e(photo, flat, g.glass), l = test::block_delta_e(photo, lit, g.glass);
   EXPECT_LE(f.median, 12) << what << ": the preview against the photo";
   EXPECT_LE(l.median, 12) << what << ": the lit window against the photo";
   EXPECT_LE(l.median, f.median + 2.5) << what << ": the lit window against its preview's";
   EXPECT_NEAR(l.mean_lightness_b, l.mean_lightness_a, 6) << what << ": mean L* of the lit glass and the photo";
-  EXPECT_LE(static_cast<double>(clipped), 0.01 * static_cast<double>(n)) << what << ": clipped glass";
+  EXPECT_LE(static_cast<double>(g.clipped), 0.01 * static_cast<double>(g.glass_px)) << what << ": clipped glass";
   std::printf("%s: preview %.2f, lit %.2f dE (24-block medians); L* photo %.1f lit %.1f; clipped %.3f%%\n",
               what.c_str(), f.median, l.median, l.mean_lightness_a, l.mean_lightness_b,
-              100.0 * static_cast<double>(clipped) / static_cast<double>(n));
+              100.0 * g.clipped_fraction());
   std::string why;
   const auto j = test::parse_json_lines(r.out, &why);
   ASSERT_TRUE(j && j->size() == 1) << why;

@@ -50,6 +50,20 @@ long long hull_area2(std::vector<Point> p) {
   return std::llabs(a);
 }
 
+// Canny's edges of a lightness image (L*, modified): smoothed by a Gaussian of `sigma` px,
+// gradients in L* per pixel, hysteresis at 2 and 5 L* per pixel.
+cv::Mat lightness_edges(cv::Mat1f& L, double sigma) {
+  cv::GaussianBlur(L, L, cv::Size(0, 0), sigma);
+  cv::Mat1f gx, gy;
+  cv::Sobel(L, gx, CV_32F, 1, 0, 3, 1.0 / 8.0); // 1/8: the 3x3 Sobel of a unit ramp is 8
+  cv::Sobel(L, gy, CV_32F, 0, 1, 3, 1.0 / 8.0);
+  cv::Mat dx, dy, edges;
+  gx.convertTo(dx, CV_16S, 10.0); // tenths of an L* unit per pixel
+  gy.convertTo(dy, CV_16S, 10.0);
+  cv::Canny(dx, dy, edges, 20, 50, true);
+  return edges;
+}
+
 } // namespace
 
 std::array<double, 3> srgb8_to_lab(std::uint8_t r8, std::uint8_t g8, std::uint8_t b8) {
@@ -135,15 +149,7 @@ WindowMeasures measure_window(const RgbImage& photo, const MapSource& map, doubl
       lab[i] = srgb8_to_lab(photo.rgb[3 * i], photo.rgb[3 * i + 1], photo.rgb[3 * i + 2]);
       L(y, x) = static_cast<float>(lab[i][0]);
     }
-  const double sigma = 0.0025 * std::hypot(W, H);
-  cv::GaussianBlur(L, L, cv::Size(0, 0), sigma);
-  cv::Mat1f gx, gy;
-  cv::Sobel(L, gx, CV_32F, 1, 0, 3, 1.0 / 8.0); // 1/8: the 3x3 Sobel of a unit ramp is 8
-  cv::Sobel(L, gy, CV_32F, 0, 1, 3, 1.0 / 8.0);
-  cv::Mat dx, dy, edges;
-  gx.convertTo(dx, CV_16S, 10.0); // tenths of an L* unit per pixel
-  gy.convertTo(dy, CV_16S, 10.0);
-  cv::Canny(dx, dy, edges, 20, 50, true);
+  const cv::Mat edges = lightness_edges(L, 0.0025 * std::hypot(W, H));
   cv::Mat1b not_lead(H, W);
   for (std::size_t i = 0; i < map.planes.pixels(); ++i) not_lead.data[i] = cov[i] < 0.5f ? 0 : 255;
   cv::Mat1f dist;
@@ -210,6 +216,18 @@ BlockDeltaE block_delta_e(const RgbImage& a, const RgbImage& b, const std::vecto
   return r;
 }
 
+GlassClipping glass_clipping(const MapSource& map, const RgbImage& lit) {
+  GlassClipping g;
+  g.glass.resize(map.planes.pixels());
+  for (std::size_t i = 0; i < g.glass.size(); ++i) {
+    g.glass[i] = map.planes.plane(ch_a)[i] >= 0.999f;
+    if (!g.glass[i]) continue;
+    ++g.glass_px;
+    g.clipped += lit.rgb[3 * i] == 255 || lit.rgb[3 * i + 1] == 255 || lit.rgb[3 * i + 2] == 255;
+  }
+  return g;
+}
+
 PaintMeasures measure_paint(const RgbImage& photo, const MapSource& map, double lead_width) {
   PaintMeasures m;
   const int W = map.width(), H = map.height();
@@ -221,14 +239,7 @@ PaintMeasures measure_paint(const RgbImage& photo, const MapSource& map, double 
       const std::size_t i = static_cast<std::size_t>(y) * W + x;
       L(y, x) = static_cast<float>(srgb8_to_lab(photo.rgb[3 * i], photo.rgb[3 * i + 1], photo.rgb[3 * i + 2])[0]);
     }
-  cv::GaussianBlur(L, L, cv::Size(0, 0), 2.0);
-  cv::Mat1f gx, gy;
-  cv::Sobel(L, gx, CV_32F, 1, 0, 3, 1.0 / 8.0);
-  cv::Sobel(L, gy, CV_32F, 0, 1, 3, 1.0 / 8.0);
-  cv::Mat dx, dy, edges;
-  gx.convertTo(dx, CV_16S, 10.0);
-  gy.convertTo(dy, CV_16S, 10.0);
-  cv::Canny(dx, dy, edges, 20, 50, true);
+  const cv::Mat edges = lightness_edges(L, 2.0);
 
   // Distances (px) to lead, to paint >= 0.25 and to an edge.
   cv::Mat1b not_lead(H, W), not_painted(H, W), not_edge(H, W);

@@ -50,6 +50,15 @@ struct WindowMeasures {
 // `photo` at the map's size (see resized); `reach` in pixels.
 WindowMeasures measure_window(const RgbImage& photo, const MapSource& map, double reach);
 
+// The pixels that are wholly glass (coverage >= 0.999), and how many of them an 8-bit lit
+// window clips (any channel at 255).
+struct GlassClipping {
+  std::vector<bool> glass;
+  std::size_t glass_px = 0, clipped = 0;
+  double clipped_fraction() const { return glass_px ? static_cast<double>(clipped) / static_cast<double>(glass_px) : 0.0; }
+};
+GlassClipping glass_clipping(const MapSource& map, const RgbImage& lit);
+
 struct PaintMeasures {
   double mean_paint = 0;     // over the glass (coverage >= 0.5)
   long long far_edges = 0;   // Canny edges more than two lead widths from lead
