@@ -1,9 +1,9 @@
 #include "relight/model_frame.hpp"
 
 #include "core/parallel.hpp"
+#include "core/timing.hpp"
 #include "spectral/colour_system.hpp"
 
-#include <chrono>
 #include <cmath>
 
 namespace vitrail {
@@ -53,7 +53,7 @@ Result<ModelFrame> make_model_frame(const Params& params, const FrameGeometry& g
 Result<PreparedMap> prepare_for_model(const Params& params, const MapSource& map, double ref_thickness_mm,
                                       double window_width_m, int threads, Json* stats) {
   if (model_kind(params) == ModelKind::paper) return prepare_map(map, ref_thickness_mm, window_width_m, threads);
-  const auto t0 = std::chrono::steady_clock::now();
+  const auto t0 = Clock::now();
   SpectralPrepStats s;
   auto pm = prepare_physical_map(map, ref_thickness_mm, window_width_m, threads, &s);
   if (!pm) return pm.error();
@@ -61,7 +61,7 @@ Result<PreparedMap> prepare_for_model(const Params& params, const MapSource& map
     Json j = Json::object();
     j.set("glass_colours", static_cast<long long>(s.distinct_colours));
     j.set("worst_fit_delta_e", s.worst_delta_e);
-    j.set("fit_ms", std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    j.set("fit_ms", ms_since(t0));
     *stats = std::move(j);
   }
   return pm;

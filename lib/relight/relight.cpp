@@ -3,21 +3,16 @@
 #include "backend/backend.hpp"
 #include "core/atomic_file.hpp"
 #include "core/parallel.hpp"
+#include "core/timing.hpp"
 #include "core/version.hpp"
 #include "params/param_table.hpp"
 #include "relight/model_frame.hpp"
 #include "relight/room_outputs.hpp"
 
 #include <algorithm>
-#include <chrono>
 
 namespace vitrail {
 namespace {
-
-using Clock = std::chrono::steady_clock;
-double ms_since(Clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
 
 // Mean and peak of the linear radiance: cheap statistics for --json.
 Json radiance_stats(const LinearRGB& img) {

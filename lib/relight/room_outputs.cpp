@@ -1,17 +1,14 @@
 #include "relight/room_outputs.hpp"
 
+#include "core/timing.hpp"
 #include "output/output_format.hpp"
 #include "room/light_pool.hpp"
 #include "room/room_geometry.hpp"
 #include "room/scene_view.hpp"
 
-#include <chrono>
 
 namespace vitrail {
 namespace {
-
-using Clock = std::chrono::steady_clock;
-double ms_since(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
 
 Vec3 to_vec(const glsl::vec3& v) { return {v.x, v.y, v.z}; }
 

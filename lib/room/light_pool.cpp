@@ -1,5 +1,6 @@
 #include "room/light_pool.hpp"
 
+#include "core/angles.hpp"
 #include "core/parallel.hpp"
 #include "room/vec_math.hpp"
 
@@ -10,7 +11,6 @@ namespace vitrail {
 namespace rm = room_math;
 namespace {
 
-constexpr double pi = 3.14159265358979323846;
 constexpr double golden_angle = 2.39996322972865332; // pi * (3 - sqrt(5))
 // The R2 sequence (Roberts 2018): the plastic number's 2D low-discrepancy lattice.
 constexpr double r2_a1 = 0.75487766624669276;

@@ -1,5 +1,6 @@
 #include "room/scene_view.hpp"
 
+#include "core/angles.hpp"
 #include "core/parallel.hpp"
 #include "room/vec_math.hpp"
 
@@ -10,8 +11,6 @@
 namespace vitrail {
 namespace rm = room_math;
 namespace {
-
-constexpr double pi = 3.14159265358979323846;
 
 struct Basis {
   Vec3 f, r, u;

@@ -1,5 +1,6 @@
 #include "segment/glass_character.hpp"
 
+#include "core/angles.hpp"
 #include "core/parallel.hpp"
 
 #include <algorithm>
@@ -11,7 +12,6 @@
 namespace vitrail::seg {
 namespace {
 
-constexpr double pi = 3.14159265358979323846;
 constexpr double deg = pi / 180.0;
 
 // Stream ids of this file's random numbers: uniform(seed, stream(id, n), k).  choose_glass

@@ -114,9 +114,11 @@ Grisaille design_grisaille(const WindowPlan& plan, const WorkingCopy& wc, const 
   cv::Mat1i nearest;
   cv::distanceTransform(not_edge, dist, nearest, cv::DIST_L2, cv::DIST_MASK_5, cv::DIST_LABEL_PIXEL);
   std::vector<float> label_opacity(1, 0.0f);
+  bool traced = false;
   for (int y = 0; y < L.rows; ++y)
     for (int x = 0; x < L.cols; ++x)
       if (!not_edge(y, x)) {
+        traced = true;
         const int label = nearest(y, x);
         if (label >= static_cast<int>(label_opacity.size())) label_opacity.resize(label + 1, 0.0f);
         label_opacity[label] = edge_opacity(y, x);
@@ -128,7 +130,7 @@ Grisaille design_grisaille(const WindowPlan& plan, const WorkingCopy& wc, const 
       const int label = nearest(y, x);
       g.line_opacity(y, x) = label >= 0 && label < static_cast<int>(label_opacity.size()) ? label_opacity[label] : 0.0f;
     }
-  if (cv::countNonZero(edge_opacity > 0.0f) == 0) g.line_distance.setTo(1e6f);
+  if (!traced) g.line_distance.setTo(1e6f); // no line anywhere
 
   // Matting: where the photo, softly blurred, is darker than the lit part of its piece (the
   // piece's 80th percentile of lightness), a wash that lets through what the photo shows

@@ -2,6 +2,7 @@
 
 #include "core/atomic_file.hpp"
 #include "core/parallel.hpp"
+#include "core/timing.hpp"
 #include "core/version.hpp"
 #include "model/paper_model.hpp"
 #include "output/write_output.hpp"
@@ -11,23 +12,17 @@
 #include "segment/faces.hpp"
 #include "segment/glass_character.hpp"
 #include "segment/lit_glass.hpp"
-#include "segment/palette.hpp"
 #include "segment/paint_metrics.hpp"
+#include "segment/palette.hpp"
 #include "segment/tiling_metrics.hpp"
 #include "segment/window_plan.hpp"
 
 #include <opencv2/core.hpp>
 
-#include <chrono>
 #include <cmath>
 
 namespace vitrail {
 namespace {
-
-using Clock = std::chrono::steady_clock;
-double ms_since(Clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
 
 constexpr double map_ref_thickness_mm = 3.0; // d_ref written into the map (docs/map-source.md)
 

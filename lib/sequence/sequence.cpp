@@ -3,6 +3,7 @@
 #include "backend/backend.hpp"
 #include "core/atomic_file.hpp"
 #include "core/parallel.hpp"
+#include "core/timing.hpp"
 #include "params/param_table.hpp"
 #include "relight/model_frame.hpp"
 #include "relight/relight.hpp"
@@ -14,15 +15,11 @@
 #include "sequence/writer_pool.hpp"
 
 #include <cctype>
-#include <chrono>
 #include <map>
 #include <memory>
 
 namespace vitrail {
 namespace {
-
-using Clock = std::chrono::steady_clock;
-double ms_since(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
 
 // A side output's first frame's path ("" when it is not asked for).
 std::string first_frame_path(const std::string& pattern) {

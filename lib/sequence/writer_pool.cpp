@@ -1,13 +1,8 @@
 #include "sequence/writer_pool.hpp"
 
+#include "core/timing.hpp"
+
 namespace vitrail {
-namespace {
-
-double ms_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-}
-
-} // namespace
 
 WriterPool::WriterPool(int workers, std::size_t capacity, WriteOptions options)
     : capacity_(capacity), options_(std::move(options)) {

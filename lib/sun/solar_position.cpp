@@ -1,5 +1,7 @@
 #include "sun/solar_position.hpp"
 
+#include "core/angles.hpp"
+
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -8,8 +10,6 @@
 namespace vitrail {
 namespace {
 
-constexpr double pi = 3.14159265358979323846;
-double rad(double d) { return d * pi / 180.0; }
 double deg(double r) { return r * 180.0 / pi; }
 double wrap360(double d) {
   d = std::fmod(d, 360.0);
@@ -70,12 +70,12 @@ double refraction_deg(double e) {
   if (e > 85.0) {
     arcsec = 0;
   } else if (e > 5.0) {
-    const double te = std::tan(rad(e));
+    const double te = std::tan(radians(e));
     arcsec = 58.1 / te - 0.07 / (te * te * te) + 0.000086 / std::pow(te, 5);
   } else if (e > -0.575) {
     arcsec = 1735.0 + e * (-518.2 + e * (103.4 + e * (-12.79 + e * 0.711)));
   } else {
-    arcsec = -20.772 / std::tan(rad(e));
+    arcsec = -20.772 / std::tan(radians(e));
   }
   return arcsec / 3600.0;
 }
@@ -87,37 +87,37 @@ SunPosition solar_position(const LocalTime& t, double lat, double lon) {
   const double L0 = wrap360(280.46646 + T * (36000.76983 + T * 0.0003032)); // mean longitude
   const double M = 357.52911 + T * (35999.05029 - 0.0001537 * T);           // mean anomaly
   const double e = 0.016708634 - T * (0.000042037 + 0.0000001267 * T);      // eccentricity
-  const double C = std::sin(rad(M)) * (1.914602 - T * (0.004817 + 0.000014 * T)) +
-                   std::sin(rad(2 * M)) * (0.019993 - 0.000101 * T) + std::sin(rad(3 * M)) * 0.000289;
+  const double C = std::sin(radians(M)) * (1.914602 - T * (0.004817 + 0.000014 * T)) +
+                   std::sin(radians(2 * M)) * (0.019993 - 0.000101 * T) + std::sin(radians(3 * M)) * 0.000289;
   const double true_long = L0 + C;
   const double omega = 125.04 - 1934.136 * T;
-  const double app_long = true_long - 0.00569 - 0.00478 * std::sin(rad(omega));
+  const double app_long = true_long - 0.00569 - 0.00478 * std::sin(radians(omega));
   const double eps0 = 23.0 + (26.0 + (21.448 - T * (46.815 + T * (0.00059 - T * 0.001813))) / 60.0) / 60.0;
-  const double eps = eps0 + 0.00256 * std::cos(rad(omega));
-  const double decl = deg(std::asin(std::sin(rad(eps)) * std::sin(rad(app_long))));
+  const double eps = eps0 + 0.00256 * std::cos(radians(omega));
+  const double decl = deg(std::asin(std::sin(radians(eps)) * std::sin(radians(app_long))));
 
-  const double y = std::pow(std::tan(rad(eps / 2)), 2);
-  const double eot = 4.0 * deg(y * std::sin(2 * rad(L0)) - 2 * e * std::sin(rad(M)) +
-                               4 * e * y * std::sin(rad(M)) * std::cos(2 * rad(L0)) -
-                               0.5 * y * y * std::sin(4 * rad(L0)) - 1.25 * e * e * std::sin(2 * rad(M)));
+  const double y = std::pow(std::tan(radians(eps / 2)), 2);
+  const double eot = 4.0 * deg(y * std::sin(2 * radians(L0)) - 2 * e * std::sin(radians(M)) +
+                               4 * e * y * std::sin(radians(M)) * std::cos(2 * radians(L0)) -
+                               0.5 * y * y * std::sin(4 * radians(L0)) - 1.25 * e * e * std::sin(2 * radians(M)));
 
   const double local_minutes = t.hour * 60.0 + t.minute + t.second / 60.0;
   double tst = std::fmod(local_minutes + eot + 4.0 * lon - t.utc_offset_minutes, 1440.0);
   if (tst < 0) tst += 1440.0;
   const double ha = tst / 4.0 < 0 ? tst / 4.0 + 180.0 : tst / 4.0 - 180.0;
 
-  const double cos_zen = std::sin(rad(lat)) * std::sin(rad(decl)) +
-                         std::cos(rad(lat)) * std::cos(rad(decl)) * std::cos(rad(ha));
+  const double cos_zen = std::sin(radians(lat)) * std::sin(radians(decl)) +
+                         std::cos(radians(lat)) * std::cos(radians(decl)) * std::cos(radians(ha));
   const double zen = deg(std::acos(std::fmax(-1.0, std::fmin(1.0, cos_zen))));
 
   // Azimuth from the zenith angle and the declination; at the poles and at the zenith the
   // formula is 0/0, where the hour angle alone decides.
   double az;
-  const double denom = std::cos(rad(lat)) * std::sin(rad(zen));
+  const double denom = std::cos(radians(lat)) * std::sin(radians(zen));
   if (std::fabs(denom) < 1e-12) {
     az = wrap360(ha + 180.0);
   } else {
-    const double c = (std::sin(rad(lat)) * std::cos(rad(zen)) - std::sin(rad(decl))) / denom;
+    const double c = (std::sin(radians(lat)) * std::cos(radians(zen)) - std::sin(radians(decl))) / denom;
     const double a = deg(std::acos(std::fmax(-1.0, std::fmin(1.0, c))));
     az = ha > 0 ? wrap360(a + 180.0) : wrap360(540.0 - a);
   }

@@ -1,13 +1,12 @@
 #include "sun/sun_light.hpp"
 
+#include "core/angles.hpp"
+
 #include <cmath>
 #include <limits>
 
 namespace vitrail {
 namespace {
-
-constexpr double pi = 3.14159265358979323846;
-double rad(double d) { return d * pi / 180.0; }
 
 // Piecewise Gaussian of the multi-lobe fit.
 double g(double l, double mu, double s1, double s2) {
@@ -66,7 +65,7 @@ Vec3 xyz_to_linear_srgb(const XYZ& c) {
 
 double kasten_young(double elevation_deg) {
   const double zen = 90.0 - elevation_deg;
-  return 1.0 / (std::cos(rad(zen)) + 0.50572 * std::pow(96.07995 - zen, -1.6364));
+  return 1.0 / (std::cos(radians(zen)) + 0.50572 * std::pow(96.07995 - zen, -1.6364));
 }
 
 } // namespace
@@ -79,11 +78,11 @@ double air_mass(double apparent_elevation_deg) {
 }
 
 Vec3 sun_vector_enu(double az, double el) {
-  return {std::sin(rad(az)) * std::cos(rad(el)), std::cos(rad(az)) * std::cos(rad(el)), std::sin(rad(el))};
+  return {std::sin(radians(az)) * std::cos(radians(el)), std::cos(radians(az)) * std::cos(radians(el)), std::sin(radians(el))};
 }
 
 Vec3 window_light_dir(const Vec3& s, double facing) {
-  const double a = rad(facing);
+  const double a = radians(facing);
   // x = (cos AZ, -sin AZ, 0), y = (0, 0, 1), z = -f = (-sin AZ, -cos AZ, 0)
   return {s.x * std::cos(a) - s.y * std::sin(a), s.z, -s.x * std::sin(a) - s.y * std::cos(a)};
 }
