@@ -3,10 +3,9 @@ include(GoogleTest)
 
 # What every test binary shares (tests/support): the one runner of vitrail (in-process forks
 # of the CLI's entry point, or the executable), temporary folders and image comparison, the
-# independent double-precision references of the models, a JSON reader, the measures of a
-# window against its photo, and main().  Built once, linked by all.
+# independent double-precision references of the models, a JSON reader and the measures of a
+# window against its photo.  Built once, linked by all, and by the tools that measure windows.
 add_library(vitrail_test_support STATIC
-  support/test_main.cpp
   support/vitrail_runner.cpp
   support/test_support.cpp
   support/reference_model.cpp
@@ -25,6 +24,11 @@ target_compile_definitions(vitrail_test_support PUBLIC
   VITRAIL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   VITRAIL_MAKE_WINDOW_EXE="$<TARGET_FILE:vitrail-make-window>")
 
+# main() of the test binaries (it starts the runner's zygote), compiled once; apart from the
+# support library so that a tool linking that library keeps its own main().
+add_library(vitrail_test_main OBJECT support/test_main.cpp)
+target_link_libraries(vitrail_test_main PRIVATE vitrail_test_support vitrail_warnings)
+
 # vitrail_add_test_binary(NAME SOURCES... [LABELS l] [TIMEOUT s] [ENVIRONMENT e] [COST c]): a GoogleTest
 # binary over the support library, one ctest test per gtest test (so that ctest -j spreads
 # them over the cores).  Binaries that run vitrail depend on the executable: the runner
@@ -32,7 +36,7 @@ target_compile_definitions(vitrail_test_support PUBLIC
 function(vitrail_add_test_binary name)
   cmake_parse_arguments(T "" "LABELS;TIMEOUT;ENVIRONMENT;COST" "SOURCES" ${ARGN})
   add_executable(${name} ${T_SOURCES})
-  target_link_libraries(${name} PRIVATE vitrail_test_support vitrail_warnings)
+  target_link_libraries(${name} PRIVATE vitrail_test_main vitrail_test_support vitrail_warnings)
   add_dependencies(${name} vitrail vitrail-make-window)
   set(props)
   if(T_LABELS)

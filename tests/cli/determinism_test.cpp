@@ -16,7 +16,7 @@ namespace {
 
 using test::run_vitrail;
 
-const std::string rose = test::data_path("rose_window.exr");
+using test::rose;
 const std::string chelsea = test::data_path("photos/chelsea.png");
 
 // Runs the command twice with the same paths (outputs name their paths in the metadata:

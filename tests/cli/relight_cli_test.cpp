@@ -18,7 +18,7 @@ namespace {
 namespace OIIO = OIIO_NAMESPACE;
 using test::run_vitrail;
 
-const std::string rose = test::data_path("rose_window.exr");
+using test::rose;
 
 TEST(RelightCli, RendersTheShippedWindowWithMetadata) {
   test::TempDir dir;

@@ -13,7 +13,7 @@ namespace vitrail {
 namespace {
 
 using test::run_vitrail;
-const std::string rose = test::data_path("rose_window.exr");
+using test::rose;
 
 TEST(RoomCli, RelightWritesTheWindowItsPoolAndTheRoom) {
   test::TempDir dir;

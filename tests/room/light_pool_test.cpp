@@ -16,15 +16,10 @@ namespace {
 using test::kPi;
 using test::make_beam;
 using test::room_of;
+using test::sun;
 using test::sun_dir;
 
 double sum3(const Vec3& c) { return c.x + c.y + c.z; }
-
-PoolLight sun(double elevation, double azimuth = 0) {
-  PoolLight l;
-  l.dir = sun_dir(elevation, azimuth);
-  return l;
-}
 
 // A 1 x 1 m window whose centre is 2 m above the floor (sill 1.5 m), in the default room
 // 4 x 7.5 x 2.8 m, with a bright 0.2 x 0.2 m square in its middle.

@@ -3,6 +3,7 @@
 
 #include "core/planes.hpp"
 #include "params/vec3.hpp"
+#include "room/light_pool.hpp"
 #include "room/room_geometry.hpp"
 #include "room/scene_view.hpp"
 
@@ -20,6 +21,13 @@ constexpr double kPi = 3.14159265358979323846;
 inline Vec3 sun_dir(double elevation_deg, double azimuth_off_deg = 0) {
   const double e = elevation_deg * kPi / 180, a = azimuth_off_deg * kPi / 180;
   return {std::cos(e) * std::sin(a), std::sin(e), -std::cos(e) * std::cos(a)};
+}
+
+// The sun there, as a pool's light.
+inline PoolLight sun(double elevation_deg, double azimuth_off_deg = 0) {
+  PoolLight l;
+  l.dir = sun_dir(elevation_deg, azimuth_off_deg);
+  return l;
 }
 
 // A beam of width x height pixels over a w x h window: value(x, y) at each pixel centre

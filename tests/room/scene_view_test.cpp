@@ -16,6 +16,7 @@ using test::kPi;
 using test::make_beam;
 using test::project_to_pixel;
 using test::room_of;
+using test::sun;
 using test::sun_dir;
 
 Vec3 pixel(const LinearRGB& img, int x, int y) {
@@ -27,12 +28,6 @@ Vec3 pixel_at(const LinearRGB& img, const SceneCamera& cam, const Vec3& p) {
   const int x = static_cast<int>(px), y = static_cast<int>(py);
   EXPECT_TRUE(x >= 0 && x < img.width() && y >= 0 && y < img.height()) << px << "," << py;
   return pixel(img, std::clamp(x, 0, img.width() - 1), std::clamp(y, 0, img.height() - 1));
-}
-
-PoolLight sun(double e, double a = 0) {
-  PoolLight l;
-  l.dir = sun_dir(e, a);
-  return l;
 }
 
 TEST(SceneCamera, DefaultsFrameTheWindowAndTheFloor) {

@@ -10,7 +10,7 @@ namespace vitrail {
 namespace {
 
 using test::run_vitrail;
-const std::string rose = test::data_path("rose_window.exr");
+using test::rose;
 
 TEST(PhysicalCli, RelightsTheShippedWindowAndRecordsTheModel) {
   test::TempDir dir;

@@ -1,21 +1,12 @@
 #include "support/reference_model.hpp"
 
 #include "params/param_table.hpp"
+#include "support/reference_vectors.hpp"
 
 #include <algorithm>
 #include <cmath>
 
 namespace vitrail::test {
-namespace {
-
-using V3 = std::array<double, 3>;
-double dot(const V3& a, const V3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-V3 normalize(const V3& a) {
-  const double l = std::sqrt(dot(a, a));
-  return {a[0] / l, a[1] / l, a[2] / l};
-}
-
-} // namespace
 
 Params scene_params(const RefScene& s) {
   Params p = default_params();

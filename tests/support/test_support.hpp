@@ -34,6 +34,8 @@ bool file_exists(const std::string& path);
 std::string read_file(const std::string& path);
 void write_file(const std::string& path, const std::string& bytes);
 std::string data_path(const std::string& name); // <source>/data/<name>
+// The shipped sample map, data/rose_window.exr (the CLI tests' usual input).
+inline const std::string rose = data_path("rose_window.exr");
 
 // An image read back as float, interleaved, with its channel count.
 struct Image {
