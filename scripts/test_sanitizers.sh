@@ -20,6 +20,10 @@ if [ ! -f "$build_dir/CMakeCache.txt" ]; then
   # -O1 keeps the sanitized suite quick to build and run; -g1 gives file:line in reports.
   # The CLI and the tests, whose speed matters little, are built at -O0 (half the build time);
   # they are still instrumented.
+  # A unity build (16 sources a unit) compiles the headers (OpenCV, OIIO, GoogleTest) once per
+  # batch instead of once per file: a third less time for the library, as much again for the
+  # tests.  The ordinary build stays one object per source (check_kernels_inline.sh reads
+  # the kernels' objects by name).
   # Asserts stay on (no NDEBUG): this is a checking build.  -march=native is kept: the
   # sanitizers do not care, and it is the code that ships.  No benchmarks: they time, not test.
   # -Wno-maybe-uninitialized: GCC warns falsely inside libstdc++ (<regex>) under ASan; GCC's
@@ -31,7 +35,8 @@ if [ ! -f "$build_dir/CMakeCache.txt" ]; then
     -DCMAKE_EXE_LINKER_FLAGS_SANITIZE="$sanitize" \
     -DCMAKE_SHARED_LINKER_FLAGS_SANITIZE="$sanitize" \
     -DVITRAIL_OUTER_COMPILE_OPTIONS=-O0 \
-    -DVITRAIL_BUILD_BENCH=OFF >"$build_dir/configure.log" 2>&1 ||
+    -DVITRAIL_BUILD_BENCH=OFF -DCMAKE_UNITY_BUILD=ON -DCMAKE_UNITY_BUILD_BATCH_SIZE=16 \
+    >"$build_dir/configure.log" 2>&1 ||
     { cat "$build_dir/configure.log" >&2; exit 1; }
 fi
 if ! cmake --build "$build_dir" -j"$(nproc)" >"$build_dir/build.log" 2>&1; then
@@ -61,7 +66,10 @@ export MESA_SHADER_CACHE_DISABLE=true
 #    parameter parser, which scripts/fuzz.sh's params target drives under the same two
 #    sanitizers with far more inputs;
 #  - the determinism tests (Determinism.*): the same runs repeated and compared byte for
-#    byte, which under ASan repeat the paths that other tests already run once.
+#    byte, which under ASan repeat the paths that other tests already run once;
+#  - the window-quality measures (DefaultRender.*, DefaultPaint.*, their Shipped/ photos, and
+#    Segment.GeneralisesToUnseenPhotos): default segment and render runs, the corpus's own
+#    paths (faces and paint included), repeated on more photos to grade how the window looks.
 cd "$build_dir"
 ctest --output-on-failure -j"$(nproc)" \
-  -E '^(GlFrames\.MemoryIsFlatOver(200Frames|RepeatedLoads)|Options\..*|Determinism\..*)$' "$@"
+  -E '^(GlFrames\.MemoryIsFlatOver(200Frames|RepeatedLoads)|Options\..*|Determinism\..*|(Shipped/)?Default(Render|Paint)\..*|Segment\.GeneralisesToUnseenPhotos)$' "$@"
