@@ -8,6 +8,7 @@ vitrail_add_test_binary(vitrail_segment_tests SOURCES
   segment/glass_character_test.cpp
   segment/lit_glass_test.cpp
   segment/grisaille_test.cpp
+  segment/piece_size_test.cpp
 )
 
 add_executable(vitrail-measure-window segment/measure_window.cpp)

@@ -35,7 +35,7 @@ void add_segment_params(std::vector<ParamDef>& t) {
        "is dropped, the rest regrown; nothing thinner than twice the radius survives",
        0.5, 4, nullptr, nullptr, +[](Params& p) -> double& { return p.segment.smooth; }});
   add({"min-tile-area", ParamType::real, cmd_from_photo, "Segmentation", nullptr,
-       "smallest piece of glass in square pixels of the photo; default a sixth of the mean "
+       "smallest piece of glass in square pixels of the photo; default a twelfth of the mean "
        "piece, at least (3*lead width)^2",
        1, 1e9, nullptr, nullptr,
        +[](Params& p) -> std::optional<double>& { return p.segment.min_tile_area; }});
@@ -52,6 +52,11 @@ void add_segment_params(std::vector<ParamDef>& t) {
        "along the photo's fine edges inside pieces (eyes, mouths, folds) and a light matting "
        "wash for shading; 0 paints nothing, 2 paints twice as dark",
        0, 2, nullptr, nullptr, +[](Params& p) -> double& { return p.segment.paint; }});
+  add({"focus", ParamType::real, cmd_from_photo, "Segmentation", "1",
+       "how much the pieces follow the subject: smaller where the photo has form, detail and "
+       "faces (down to --min-tile-area), larger in plain background (up to six mean pieces); "
+       "0 cuts pieces of about one size everywhere",
+       0, 2, nullptr, nullptr, +[](Params& p) -> double& { return p.segment.focus; }});
   add({"bubbles", ParamType::real, cmd_from_photo, "Segmentation", "0",
        "seedy glass: mean number of small air bubbles per piece (more in larger pieces), each a "
        "tiny lens with a dark rim",

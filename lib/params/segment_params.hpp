@@ -19,6 +19,7 @@ struct SegmentParams {
   std::int64_t seed = 0;                // --seed: glass texture and tie-breaking
   double glass_variation = 1;           // --glass-variation: thickness/normal variation scale
   double paint = 1;                     // --paint: grisaille strength, 0 none
+  double focus = 1;                     // --focus: pieces smaller on the subject, 0 even
   double bubbles = 0;                   // --bubbles: mean seeds (air bubbles) per piece
   double streaks = 0;                   // --streaks: streaky glass, 0..1
   std::string surface;                  // --surface: ream|hammered|rippled

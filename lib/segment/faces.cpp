@@ -53,7 +53,9 @@ FaceSearch find_faces(const WorkingCopy& wc) {
     std::lock_guard<std::mutex> hold(search_lock);
     for (auto& c : d.cascades) {
       std::vector<cv::Rect> found;
-      c.detectMultiScale(grey, found, 1.1, 5, 0, cv::Size(smallest, smallest));
+      // 10 neighbours: at OpenCV's customary 3-5, a crowd and a striped shirt gave false faces
+      // (a footballer's photo had three, two false), which are then cut as one piece.
+      c.detectMultiScale(grey, found, 1.1, 10, 0, cv::Size(smallest, smallest));
       out.faces.insert(out.faces.end(), found.begin(), found.end());
     }
   }

@@ -7,28 +7,48 @@
 
 namespace vitrail::seg {
 
-cv::Mat1i oversegment(const WorkingCopy& wc, int count) {
+cv::Mat1i oversegment(const WorkingCopy& wc, int count, const cv::Mat1f& density) {
   const int W = wc.lab.cols, H = wc.lab.rows;
   const double step = std::max(3.0, std::sqrt(static_cast<double>(W) * H / std::max(1, count)));
-  const int nx = std::max(1, static_cast<int>(std::lround(W / step)));
-  const int ny = std::max(1, static_cast<int>(std::lround(H / step)));
   cv::Mat1i markers(H, W, 0);
   const cv::Mat1f grad = wc.grad;
-  // Seeds on a grid, each moved to the gradient minimum of its neighbourhood (as SLIC
-  // does) so that no seed sits on an edge.
-  const int jitter = std::max(1, static_cast<int>(step / 4));
-  int id = 0;
+  // Seeds spread by error diffusion (Floyd-Steinberg, serpentine) over cells of half a step:
+  // a cell expects density * (cell / step)^2 seeds, so the seeds are as dense as the pieces
+  // should be and evenly spaced at any density.  Each seed sits at the gradient minimum of its
+  // cell (as SLIC moves its seeds), so that none starts on an edge.
+  const int cell = std::max(2, static_cast<int>(step / 2));
+  const int nx = (W + cell - 1) / cell, ny = (H + cell - 1) / cell;
+  std::vector<double> expect(static_cast<std::size_t>(nx) * ny, 0);
   for (int j = 0; j < ny; ++j)
     for (int i = 0; i < nx; ++i) {
-      const int cx = std::min(W - 1, static_cast<int>((i + 0.5) * W / nx));
-      const int cy = std::min(H - 1, static_cast<int>((j + 0.5) * H / ny));
-      int bx = cx, by = cy;
-      float best = grad(cy, cx);
-      for (int y = std::max(0, cy - jitter); y <= std::min(H - 1, cy + jitter); ++y)
-        for (int x = std::max(0, cx - jitter); x <= std::min(W - 1, cx + jitter); ++x)
+      const cv::Rect r(i * cell, j * cell, std::min(cell, W - i * cell), std::min(cell, H - j * cell));
+      const double d = density.empty() ? 1.0 : cv::mean(density(r))[0];
+      expect[static_cast<std::size_t>(j) * nx + i] = d * r.area() / (step * step);
+    }
+  int id = 0;
+  for (int j = 0; j < ny; ++j) {
+    const bool rtl = j % 2 == 1;
+    for (int k = 0; k < nx; ++k) {
+      const int i = rtl ? nx - 1 - k : k;
+      const double e = expect[static_cast<std::size_t>(j) * nx + i];
+      const double put = e >= 0.5 ? 1.0 : 0.0;
+      const double err = e - put;
+      const int fwd = rtl ? -1 : 1;
+      auto spread = [&](int di, int dj, double w) {
+        const int a = i + di, b = j + dj;
+        if (a >= 0 && a < nx && b < ny) expect[static_cast<std::size_t>(b) * nx + a] += err * w;
+      };
+      spread(fwd, 0, 7.0 / 16), spread(-fwd, 1, 3.0 / 16), spread(0, 1, 5.0 / 16), spread(fwd, 1, 1.0 / 16);
+      if (put == 0.0) continue;
+      int bx = std::min(W - 1, i * cell + cell / 2), by = std::min(H - 1, j * cell + cell / 2);
+      float best = grad(by, bx);
+      for (int y = j * cell; y < std::min(H, (j + 1) * cell); ++y)
+        for (int x = i * cell; x < std::min(W, (i + 1) * cell); ++x)
           if (grad(y, x) < best) best = grad(y, x), bx = x, by = y;
       markers(by, bx) = ++id;
     }
+  }
+  if (id == 0) markers(H / 2, W / 2) = ++id;
   cv::Mat bgr;
   cv::cvtColor(wc.simplified, bgr, cv::COLOR_RGB2BGR);
   cv::watershed(bgr, markers);

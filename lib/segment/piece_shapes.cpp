@@ -160,16 +160,26 @@ std::vector<double> solidities(const cv::Mat1i& labels, int n) {
   return out;
 }
 
-void split_pieces(cv::Mat1i& labels, double max_area, double min_solidity, double min_area) {
+void split_pieces(cv::Mat1i& labels, double max_area, double min_solidity, double min_area,
+                  const cv::Mat1f& density, double max_area_any) {
   for (int pass = 0; pass < 8; ++pass) {
     const int n = relabel(labels);
     const auto px = pixels_of(labels, n + 1);
     const auto sol = solidities(labels, n);
+    std::vector<double> dens(static_cast<std::size_t>(n) + 1, 1.0);
+    if (!density.empty()) {
+      const float* d = density.ptr<float>(0);
+      for (int l = 1; l <= n; ++l) {
+        double sum = 0;
+        for (int i : px[l]) sum += d[i];
+        if (!px[l].empty()) dens[l] = sum / static_cast<double>(px[l].size());
+      }
+    }
     int next = n + 1;
     bool changed = false;
     for (int l = 1; l <= n; ++l) {
       const double area = static_cast<double>(px[l].size());
-      const bool oversized = area > max_area;
+      const bool oversized = area * dens[l] > max_area || area > max_area_any;
       const bool concave = sol[l] < min_solidity;
       if ((oversized || concave) && area >= 2.2 * min_area) {
         split_two(labels, px[l], next++);

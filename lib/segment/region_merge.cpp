@@ -90,10 +90,11 @@ namespace {
 using Entry = std::tuple<double, int, int, int, int>;
 using Heap = std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>>;
 
-// Mumford-Shah merging cost, raised on boundaries that run along strong gradients so that
-// contours of the photo stay lead lines even between regions of similar mean colour.
+// Mumford-Shah merging cost (areas weighted by the piece density), raised on boundaries that
+// run along strong gradients so that contours of the photo stay lead lines even between
+// regions of similar mean colour.
 double merge_cost(const RegionGraph& g, int a, int b, const Boundary& e) {
-  const double na = g.area(a), nb = g.area(b);
+  const double na = g.weight(a), nb = g.weight(b);
   const double mean_grad = e.grad_sum / e.length;
   const double ward = na * nb / (na + nb) * (g.colour_distance2(a, b) + 1.0);
   return ward / e.length * (1.0 + mean_grad * mean_grad / 2.0);
@@ -101,10 +102,12 @@ double merge_cost(const RegionGraph& g, int a, int b, const Boundary& e) {
 
 } // namespace
 
-void merge_regions(cv::Mat1i& labels, const WorkingCopy& wc, int target) {
-  RegionGraph g(labels, wc);
+void merge_regions(cv::Mat1i& labels, const WorkingCopy& wc, int target, const cv::Mat1f& density) {
+  RegionGraph g(labels, wc, density);
   int alive = 0;
-  for (int r = 0; r < g.size(); ++r) alive += g.alive(r);
+  double total = 0;
+  for (int r = 0; r < g.size(); ++r) alive += g.alive(r), total += g.alive(r) ? g.weight(r) : 0.0;
+  const double mean_weight = total / std::max(1, target);
   Heap heap;
   auto push_all = [&](int a) {
     for (const auto& [b, e] : g.neighbours(a)) {
@@ -116,11 +119,27 @@ void merge_regions(cv::Mat1i& labels, const WorkingCopy& wc, int target) {
     if (g.alive(r))
       for (const auto& [b, e] : g.neighbours(r))
         if (b > r) heap.emplace(merge_cost(g, r, b, e), r, b, g.stamp(r), g.stamp(b));
-  while (alive > target && !heap.empty()) {
-    const auto [cost, a, b, sa, sb] = heap.top();
+  // No region grows past 1.5 mean regions (density-weighted) while others can still merge:
+  // colour alone would let a contrasty subject keep many regions and a busy but even
+  // background few, whatever the density.  When no merge is left under the cap, it rises.
+  double cap = 1.5 * mean_weight;
+  std::vector<Entry> deferred;
+  while (alive > target) {
+    if (heap.empty()) {
+      if (deferred.empty()) break;
+      cap *= 1.25;
+      for (const Entry& d : deferred) heap.push(d);
+      deferred.clear();
+    }
+    const Entry top = heap.top();
+    const auto [cost, a, b, sa, sb] = top;
     heap.pop();
     (void)cost;
     if (!g.alive(a) || !g.alive(b) || g.stamp(a) != sa || g.stamp(b) != sb) continue;
+    if (g.weight(a) + g.weight(b) > cap) {
+      deferred.push_back(top);
+      continue;
+    }
     // Keep the larger region's id so that the adjacency maps that move are the small ones.
     const bool a_big = g.area(a) >= g.area(b);
     const int keep = a_big ? a : b, gone = a_big ? b : a;

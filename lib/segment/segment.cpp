@@ -14,6 +14,7 @@
 #include "segment/lit_glass.hpp"
 #include "segment/paint_metrics.hpp"
 #include "segment/palette.hpp"
+#include "segment/piece_density.hpp"
 #include "segment/tiling_metrics.hpp"
 #include "segment/window_plan.hpp"
 
@@ -87,7 +88,8 @@ TilingTargets tiling_targets(const SegmentParams& p, int width, int height) {
   if (p.tile_size_px) tiles = static_cast<double>(width) * height / (*p.tile_size_px * *p.tile_size_px);
   t.tiles = static_cast<int>(std::clamp(std::lround(tiles), 1L, 100000L));
   const double mean = interior / t.tiles;
-  t.min_area = p.min_tile_area.value_or(std::max(mean / 6.0, 9.0 * t.lead_width * t.lead_width));
+  // A twelfth of the mean piece: the subject's pieces are smaller than the mean (--focus).
+  t.min_area = p.min_tile_area.value_or(std::max(mean / 12.0, 9.0 * t.lead_width * t.lead_width));
   // One piece of the minimum area, and three lead widths across, inside the frame.
   const double side = std::max({16.0, 5.0 * t.lead_width, std::sqrt(t.min_area) + 2 * t.lead_width});
   t.min_side = static_cast<int>(std::ceil(side));
@@ -145,9 +147,9 @@ Result<SegmentResult> segment_photo_unguarded(const Photo& photo, const Params& 
            " (working copy " + std::to_string(wc.rgb8.cols) + "x" + std::to_string(wc.rgb8.rows) +
            ") into about " + std::to_string(t.tiles) + " pieces, lead " + format_number(t.lead_width) + " px");
 
-  // Faces, for the painter: found only when there is paint to draw them with.
+  // Faces, for the painter and for the piece density: found only when one of them is on.
   seg::FaceSearch faces;
-  if (sp.paint > 0) {
+  if (sp.paint > 0 || sp.focus > 0) {
     t0 = Clock::now();
     faces = seg::find_faces(wc);
     if (!faces.missing.empty()) log.note(faces.missing + ": faces are cut and painted like any other detail");
@@ -159,17 +161,18 @@ Result<SegmentResult> segment_photo_unguarded(const Photo& photo, const Params& 
   t0 = Clock::now();
   const int superpixels = static_cast<int>(std::clamp(8.0 * t.tiles, t.tiles + 1.0,
                                                       std::max(t.tiles + 1.0, static_cast<double>(wc.rgb8.total()) / 30.0)));
-  cv::Mat1i labels = seg::oversegment(wc, superpixels);
+  const cv::Mat1f density = seg::piece_density(wc, faces.faces, sp.focus);
+  cv::Mat1i labels = seg::oversegment(wc, superpixels, density);
   out.timings.set("oversegment_ms", ms_since(t0));
   t0 = Clock::now();
-  seg::merge_regions(labels, wc, t.tiles);
+  seg::merge_regions(labels, wc, t.tiles, density);
   out.timings.set("merge_ms", ms_since(t0));
 
   // Cuttable pieces: split oversized plain areas and deep concavities, smooth the outlines
   // with Mould's disc (which also cuts slivers and necks), then fold away what is too
   // small once the lead has taken its share of each piece.
   t0 = Clock::now();
-  seg::split_pieces(labels, 3.0 * mean_area, 0.78, min_area);
+  seg::split_pieces(labels, 3.0 * mean_area, 0.78, min_area, density, 6.0 * mean_area);
   const double radius = std::max(1.0, sp.smooth * lead);
   seg::mould_smooth(labels, wc.grad, radius, 0.3 * min_area);
   // Regrowth along contours can hollow a piece out again: cut what is still concave.
@@ -192,6 +195,14 @@ Result<SegmentResult> segment_photo_unguarded(const Photo& photo, const Params& 
     seg::merge_face_pieces(labels, faces.faces);
     seg::relabel(labels);
   }
+  // Splitting for cuttability leaves more pieces than asked for: the cheapest neighbours
+  // join again (never across a contour) until the count is back.
+  seg::JoinRule join;
+  join.target = t.tiles;
+  join.max_weight = 2.0 * mean_area;
+  join.max_area = 6.0 * mean_area;
+  join.contour = seg::contour_field(wc, std::max(1.0, lead));
+  seg::join_pieces(labels, wc, density, join);
   out.timings.set("shape_ms", ms_since(t0));
 
   t0 = Clock::now();
@@ -204,6 +215,22 @@ Result<SegmentResult> segment_photo_unguarded(const Photo& photo, const Params& 
   plan.boundary = seg::boundary_distance(labels);
   const auto seed = static_cast<std::uint64_t>(sp.seed);
   seg::choose_glass(plan, wc, *palette, seed, sp.glass_variation);
+  {
+    // Neighbours given the same glass are one sheet unless lead must draw their boundary.
+    std::vector<int> sheet(plan.pieces.size(), -1);
+    for (std::size_t l = 1; l < plan.pieces.size(); ++l) sheet[l] = plan.pieces[l].glass;
+    seg::JoinRule same;
+    same.glass = &sheet;
+    same.max_on_contour = join.max_on_contour;
+    same.contour = join.contour;
+    same.max_weight = join.max_weight;
+    same.max_area = join.max_area;
+    if (seg::join_pieces(plan.labels, wc, density, same) > 0) {
+      plan.boundary = seg::boundary_distance(plan.labels);
+      seg::choose_glass(plan, wc, *palette, seed, sp.glass_variation);
+    }
+    labels = plan.labels;
+  }
   const auto t_paint = Clock::now();
   plan.paint = seg::design_grisaille(plan, wc, faces.faces, sp.paint);
   if (plan.paint.on) {

@@ -8,6 +8,7 @@
 #include <opencv2/core.hpp>
 
 #include <cstdint>
+#include <vector>
 
 namespace vitrail::seg {
 
@@ -26,24 +27,50 @@ WorkingCopy make_working_copy(const Photo& photo, std::int64_t work_pixels);
 // The edge-preserving simplification alone (the edge metric needs it for any window).
 cv::Mat simplify_photo(const cv::Mat& rgb8);
 
-// Over-segmentation: marker watershed on the simplified photo from a jittered grid of about
-// `count` seeds placed at gradient minima.  Every pixel gets a label (no boundary pixels).
-cv::Mat1i oversegment(const WorkingCopy& wc, int count);
+// Over-segmentation: marker watershed on the simplified photo from about `count` seeds,
+// spread in proportion to `density` (piece_density.hpp; empty: even) and placed at gradient
+// minima.  Every pixel gets a label (no boundary pixels).
+cv::Mat1i oversegment(const WorkingCopy& wc, int count, const cv::Mat1f& density = {});
 
 // Region merging on the adjacency graph (Koepfler, Lopez & Morel's Mumford-Shah merging):
 // the pair with the least (na nb / (na + nb)) dE^2 / shared boundary, raised where the
 // shared boundary lies on a strong gradient, merges first, until `target` regions remain.
-void merge_regions(cv::Mat1i& labels, const WorkingCopy& wc, int target);
+// Areas are weighted by `density` (empty: 1), so that pieces end smaller where it is high.
+void merge_regions(cv::Mat1i& labels, const WorkingCopy& wc, int target, const cv::Mat1f& density = {});
 
 // Merges every region whose `area_of` (glass area) is under `min_area` into the neighbour
 // of nearest colour; repeats until none is left or one region remains.
 void absorb_small(cv::Mat1i& labels, const WorkingCopy& wc, const cv::Mat1f& glass_weight,
                   double min_area);
 
-// Cuttable pieces: splits regions larger than `max_area`, and regions of solidity under
-// `min_solidity` (deep concavities), in two along their principal axis (2-means on the
+// Joins neighbouring pieces that a glazier would cut as one sheet, the cheapest pair first
+// (small pieces, by `density`-weighted area, of near colour across a weak boundary; pieces of
+// the same glass before any other): pairs join while more than `target` pieces remain, and
+// pairs of the same glass (`glass`, per label; -1 none) join at any count; never across a
+// boundary of which more than `max_on_contour` lies on `contour` (a contour of the photo
+// stays lead), nor into a piece heavier than `max_weight`, larger than `max_area` or of
+// solidity under `min_solidity`.  Returns the number of joins; labels end renumbered 1..n.
+struct JoinRule {
+  int target = 0;               // 0: no joins by count, only by glass
+  const std::vector<int>* glass = nullptr;
+  cv::Mat1f contour;            // 1 on (or within reach of) a strong edge, else 0
+  double max_on_contour = 0.3;
+  double slack = 1.15;          // more than slack * target left: cross weaker contours too
+  double max_weight = 1e300;    // density-weighted working pixels
+  double max_area = 1e300;      // working pixels
+  double min_solidity = 0.7;
+};
+// The photo's strong edges (the tiling metric's Canny on the simplified photo), widened by
+// `reach` working pixels: 1 there, 0 elsewhere.
+cv::Mat1f contour_field(const WorkingCopy& wc, double reach);
+int join_pieces(cv::Mat1i& labels, const WorkingCopy& wc, const cv::Mat1f& density, const JoinRule& rule);
+
+// Cuttable pieces: splits regions larger than `max_area` (divided by their mean `density`,
+// when one is given) or than `max_area_any` whatever their density, and regions of solidity
+// under `min_solidity` (deep concavities), in two along their principal axis (2-means on the
 // pixel positions), while the halves stay above `min_area`.
-void split_pieces(cv::Mat1i& labels, double max_area, double min_solidity, double min_area);
+void split_pieces(cv::Mat1i& labels, double max_area, double min_solidity, double min_area,
+                  const cv::Mat1f& density = {}, double max_area_any = 1e300);
 
 // Mould's smoothing: erodes each region with a disc of `radius`, drops the fragments that
 // keep less than `min_keep` pixels (and regions that vanish), and regrows the survivors into

@@ -49,6 +49,60 @@ int count_disconnected(const TilingView& v, int n) {
   return static_cast<int>(std::count(split.begin(), split.end(), 1));
 }
 
+// Ranks 1..n, ties the mean of the ranks they span.
+std::vector<double> ranks_of(const std::vector<double>& v) {
+  std::vector<std::size_t> order(v.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return v[a] < v[b]; });
+  std::vector<double> r(v.size());
+  for (std::size_t i = 0; i < order.size();) {
+    std::size_t j = i;
+    while (j + 1 < order.size() && v[order[j + 1]] == v[order[i]]) ++j;
+    for (std::size_t k = i; k <= j; ++k) r[order[k]] = 0.5 * static_cast<double>(i + j) + 1.0;
+    i = j + 1;
+  }
+  return r;
+}
+
+// Spearman's rho over 6 x 6 blocks between the pieces whose centroid lies in a block and the
+// block's mean lightness gradient (Gaussian sigma 1% of the longer side); NaN when either is
+// constant.
+double detail_rho(const seg::WorkingCopy& wc, const TilingView& v, int n) {
+  constexpr int blocks = 6;
+  cv::Mat1f L;
+  cv::extractChannel(wc.photo_lab, L, 0);
+  cv::GaussianBlur(L, L, cv::Size(0, 0), std::max(0.5, 0.01 * std::max(L.cols, L.rows)));
+  cv::Mat1f gx, gy, mag;
+  cv::Sobel(L, gx, CV_32F, 1, 0, 3, 1.0 / 8.0);
+  cv::Sobel(L, gy, CV_32F, 0, 1, 3, 1.0 / 8.0);
+  cv::magnitude(gx, gy, mag);
+  std::vector<double> detail(blocks * blocks, 0), px(blocks * blocks, 0), pieces(blocks * blocks, 0);
+  for (int y = 0; y < mag.rows; ++y)
+    for (int x = 0; x < mag.cols; ++x) {
+      const int b = (y * blocks / mag.rows) * blocks + x * blocks / mag.cols;
+      detail[b] += mag(y, x), px[b] += 1;
+    }
+  std::vector<double> sx(static_cast<std::size_t>(n) + 1, 0), sy(sx.size(), 0), area(sx.size(), 0);
+  for (int y = 0; y < v.height; ++y)
+    for (int x = 0; x < v.width; ++x) {
+      const int t = v.tiles[static_cast<std::size_t>(y) * v.width + x];
+      if (t > 0) sx[t] += x + 0.5, sy[t] += y + 0.5, area[t] += 1;
+    }
+  for (int t = 1; t <= n; ++t) {
+    if (area[t] <= 0) continue;
+    const int bx = std::min(blocks - 1, static_cast<int>(sx[t] / area[t] * blocks / v.width));
+    const int by = std::min(blocks - 1, static_cast<int>(sy[t] / area[t] * blocks / v.height));
+    pieces[static_cast<std::size_t>(by) * blocks + bx] += 1;
+  }
+  for (std::size_t b = 0; b < detail.size(); ++b) detail[b] /= std::max(1.0, px[b]);
+  const std::vector<double> a = ranks_of(pieces), d = ranks_of(detail);
+  const double mean = (blocks * blocks + 1) / 2.0;
+  double sad = 0, saa = 0, sdd = 0;
+  for (std::size_t b = 0; b < a.size(); ++b)
+    sad += (a[b] - mean) * (d[b] - mean), saa += (a[b] - mean) * (a[b] - mean), sdd += (d[b] - mean) * (d[b] - mean);
+  return saa > 0 && sdd > 0 ? sad / std::sqrt(saa * sdd) : NAN;
+}
+
 } // namespace
 
 Json tiling_metrics(const Photo& photo, const TilingView& v, double lead_width,
@@ -159,6 +213,9 @@ Json tiling_metrics(const seg::WorkingCopy& wc, const TilingView& v, double lead
   // null, not a perfect score, when the photo has no strong edge to follow.
   j.set("edge_on_lead_fraction", strong > 0 ? Json(near / strong) : Json());
   j.set("disconnected_tiles", count_disconnected(v, n));
+  // Issue 11's piece-size target: do the pieces follow the photo's detail?
+  const double rho = detail_rho(wc, v, n);
+  j.set("detail_rho", std::isfinite(rho) ? Json(rho) : Json());
   return j;
 }
 

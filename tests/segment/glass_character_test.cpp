@@ -372,8 +372,23 @@ TEST(GlassCharacter, BlownGlassVariesOnlyTheThicknessSmoothly) {
   double spread = 0;
   for (const auto& [t, r] : range) spread += r.second - r.first;
   EXPECT_GT(spread / static_cast<double>(range.size()), 0.25) << "mean thickness range over a piece";
-  // Relit: thicker glass is darker, thinner lighter.
-  EXPECT_GT(within_piece_variance(m, relit(m, overhead)), 2.5 * within_piece_variance(p, relit(p, overhead)) + 1e-5);
+  // Relit: thicker glass is darker, thinner lighter: within each piece the lit value falls as
+  // the thickness rises (Bouguer-Lambert), and the blown window varies more than the plain.
+  const std::vector<double> lit = relit(m, overhead);
+  const std::vector<double> thick = channel(m, ch_thickness);
+  std::map<int, std::array<double, 6>> acc; // n, sum t, sum v, sum tt, sum vv, sum tv
+  for (std::size_t i = 0; i < lit.size(); ++i) {
+    if (a[i] != 1.0f) continue;
+    auto& s = acc[static_cast<int>(tile[i])];
+    s[0] += 1, s[1] += thick[i], s[2] += lit[i], s[3] += thick[i] * thick[i], s[4] += lit[i] * lit[i],
+        s[5] += thick[i] * lit[i];
+  }
+  double ctv = 0, ctt = 0, cvv = 0;
+  for (const auto& [t, s] : acc) {
+    ctv += s[5] - s[1] * s[2] / s[0], ctt += s[3] - s[1] * s[1] / s[0], cvv += s[4] - s[2] * s[2] / s[0];
+  }
+  EXPECT_LT(ctv / std::sqrt(ctt * cvv), -0.5) << "within pieces, lit value against thickness";
+  EXPECT_GT(within_piece_variance(m, lit), 1.5 * within_piece_variance(p, relit(p, overhead)) + 1e-5);
 }
 
 TEST(GlassCharacter, CommandLine) {

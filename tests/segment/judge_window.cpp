@@ -36,7 +36,11 @@ int main(int argc, char** argv) {
   for (const auto& [k, v] : map->attributes)
     if (k == "vitrail:lead_width_px") lead_width = std::stod(v);
   const test::PaintMeasures paint = test::measure_paint(photo, *map, lead_width);
-  std::printf("{\"mean_paint\":%.4f,\"edge_recall\":%.3f,\"paint_precision\":%.3f,", paint.mean_paint,
+  const test::WindowMeasures w = test::measure_window(photo, *map, 1.5 * lead_width);
+  std::printf("{\"pieces\":%d,\"solidity_p05\":%.3f,\"lead_fraction\":%.3f,\"edge_on_lead\":%.3f,"
+              "\"detail_rho\":%.3f,",
+              w.pieces, w.solidity_p05, w.lead_fraction, w.edge_on_lead, test::detail_correlation(photo, *map));
+  std::printf("\"mean_paint\":%.4f,\"edge_recall\":%.3f,\"paint_precision\":%.3f,", paint.mean_paint,
               paint.edge_recall, paint.paint_precision);
   std::printf("\"preview_block_de_median\":%.2f,\"preview_block_de_mean\":%.2f,\"lit_block_de_median\":%.2f,"
               "\"lit_block_de_mean\":%.2f,\"photo_mean_L\":%.2f,\"lit_mean_L\":%.2f,\"preview_mean_L\":%.2f,"

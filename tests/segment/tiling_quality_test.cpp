@@ -100,9 +100,14 @@ void expect_quality(const SegmentResult& r, const test::RgbImage& photo_any_size
   EXPECT_GE(m.edge_on_lead, 0.6) << what << " (" << m.strong_edge_px << " strong edge pixels)";
   // Each piece one colour close to the photo's under it.
   EXPECT_LE(m.piece_delta_e, 14) << what;
-  std::printf("%s: %d pieces, solidity p05 %.3f, lead %.3f, strong edges %lld px, on lead %.3f, piece dE %.2f\n",
+  // Pieces follow the subject: more of them where the photo has more detail (issue 11).
+  const double rho = test::detail_correlation(photo, r.map);
+  EXPECT_GE(rho, 0.5) << what;
+  EXPECT_NEAR(json_number(s, "detail_rho"), rho, 0.12) << what; // --json measures the working copy
+  std::printf("%s: %d pieces, solidity p05 %.3f, lead %.3f, strong edges %lld px, on lead %.3f, piece dE %.2f, "
+              "detail rho %.3f\n",
               what.c_str(), m.pieces, m.solidity_p05, m.lead_fraction, m.strong_edge_px, m.edge_on_lead,
-              m.piece_delta_e);
+              m.piece_delta_e, rho);
   // What --json says is what is measured here.
   EXPECT_EQ(json_number(s, "tile_count"), m.pieces) << what;
   EXPECT_NEAR(json_number(s, "p05"), m.solidity_p05, 0.03) << what;

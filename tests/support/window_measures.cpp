@@ -64,7 +64,67 @@ cv::Mat lightness_edges(cv::Mat1f& L, double sigma) {
   return edges;
 }
 
+// Ranks 1..n, ties given the mean of the ranks they span.
+std::vector<double> ranks(const std::vector<double>& v) {
+  std::vector<std::size_t> order(v.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return v[a] < v[b]; });
+  std::vector<double> r(v.size());
+  for (std::size_t i = 0; i < order.size();) {
+    std::size_t j = i;
+    while (j + 1 < order.size() && v[order[j + 1]] == v[order[i]]) ++j;
+    for (std::size_t k = i; k <= j; ++k) r[order[k]] = 0.5 * static_cast<double>(i + j) + 1.0;
+    i = j + 1;
+  }
+  return r;
+}
+
+double pearson(const std::vector<double>& a, const std::vector<double>& b) {
+  const double n = static_cast<double>(a.size());
+  const double ma = std::accumulate(a.begin(), a.end(), 0.0) / n, mb = std::accumulate(b.begin(), b.end(), 0.0) / n;
+  double sab = 0, saa = 0, sbb = 0;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    sab += (a[i] - ma) * (b[i] - mb), saa += (a[i] - ma) * (a[i] - ma), sbb += (b[i] - mb) * (b[i] - mb);
+  return saa > 0 && sbb > 0 ? sab / std::sqrt(saa * sbb) : NAN;
+}
+
 } // namespace
+
+double detail_correlation(const RgbImage& photo, const MapSource& map, int blocks) {
+  const int W = map.width(), H = map.height();
+  cv::Mat1f L(H, W);
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x) {
+      const std::size_t i = static_cast<std::size_t>(y) * W + x;
+      L(y, x) = static_cast<float>(srgb8_to_lab(photo.rgb[3 * i], photo.rgb[3 * i + 1], photo.rgb[3 * i + 2])[0]);
+    }
+  cv::GaussianBlur(L, L, cv::Size(0, 0), 0.01 * std::max(W, H));
+  cv::Mat1f gx, gy, mag;
+  cv::Sobel(L, gx, CV_32F, 1, 0, 3, 1.0 / 8.0);
+  cv::Sobel(L, gy, CV_32F, 0, 1, 3, 1.0 / 8.0);
+  cv::magnitude(gx, gy, mag);
+  const std::size_t nb = static_cast<std::size_t>(blocks) * blocks;
+  std::vector<double> detail(nb, 0), px(nb, 0), pieces(nb, 0);
+  const float* tile = map.planes.plane(ch_tile);
+  int n = 0;
+  for (std::size_t i = 0; i < map.planes.pixels(); ++i) n = std::max(n, static_cast<int>(tile[i]));
+  std::vector<double> sx(n + 1, 0), sy(n + 1, 0), area(n + 1, 0);
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x) {
+      const std::size_t b = static_cast<std::size_t>(y * blocks / H) * blocks + x * blocks / W;
+      detail[b] += mag(y, x), px[b] += 1;
+      const int t = static_cast<int>(tile[static_cast<std::size_t>(y) * W + x]);
+      if (t > 0) sx[t] += x + 0.5, sy[t] += y + 0.5, area[t] += 1;
+    }
+  for (int t = 1; t <= n; ++t) {
+    if (area[t] <= 0) continue;
+    const int bx = std::min(blocks - 1, static_cast<int>(sx[t] / area[t] * blocks / W));
+    const int by = std::min(blocks - 1, static_cast<int>(sy[t] / area[t] * blocks / H));
+    pieces[static_cast<std::size_t>(by) * blocks + bx] += 1;
+  }
+  for (std::size_t b = 0; b < nb; ++b) detail[b] /= std::max(1.0, px[b]);
+  return pearson(ranks(pieces), ranks(detail));
+}
 
 std::array<double, 3> srgb8_to_lab(std::uint8_t r8, std::uint8_t g8, std::uint8_t b8) {
   const double r = srgb_to_linear(r8 / 255.0), g = srgb_to_linear(g8 / 255.0), b = srgb_to_linear(b8 / 255.0);

@@ -15,7 +15,12 @@
 //                   photo's Canny edges (lightness smoothed at sigma = 2 px, hysteresis at 2
 //                   and 5 L* per pixel) lying more than two lead widths from lead, the share
 //                   within 2 px of paint >= 0.25 (recall); of the pixels painted >= 0.25
-//                   there, the share within 3 px of such an edge (precision).
+//                   there, the share within 3 px of such an edge (precision);
+//   detail rho      issue 11's piece-size target: over 6 x 6 blocks of the window, Spearman's
+//                   rank correlation (ties ranked by their mean) between the number of pieces
+//                   whose centroid lies in a block and the block's mean gradient magnitude
+//                   of the photo's CIELAB lightness, smoothed by a Gaussian of sigma 1% of
+//                   the photo's longer side.
 #pragma once
 
 #include "mapsource/map_source.hpp"
@@ -67,6 +72,10 @@ struct PaintMeasures {
   double paint_precision = 0; // NaN without far painted pixels
 };
 PaintMeasures measure_paint(const RgbImage& photo, const MapSource& map, double lead_width);
+
+// Spearman's rho of pieces per block against the photo's detail per block (NaN where either
+// is constant over the blocks).
+double detail_correlation(const RgbImage& photo, const MapSource& map, int blocks = 6);
 
 // CIELAB of an sRGB-encoded colour (D65 white).
 std::array<double, 3> srgb8_to_lab(std::uint8_t r, std::uint8_t g, std::uint8_t b);

@@ -1,0 +1,76 @@
+#include "segment/piece_density.hpp"
+
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace vitrail::seg {
+namespace {
+
+// A field divided by its mean (flat 1 when it has none).
+cv::Mat1f normalised(const cv::Mat1f& f) {
+  const double m = cv::mean(f)[0];
+  cv::Mat1f out(f.size(), 1.0f);
+  if (m > 1e-12) f.convertTo(out, CV_32F, 1.0 / m);
+  return out;
+}
+
+// Lightness detail at the scale of pieces.
+cv::Mat1f form_detail(const WorkingCopy& wc) {
+  cv::Mat1f L;
+  cv::extractChannel(wc.photo_lab, L, 0);
+  const double sigma = 0.01 * std::max(L.cols, L.rows);
+  cv::GaussianBlur(L, L, cv::Size(0, 0), std::max(0.5, sigma));
+  cv::Mat1f gx, gy, mag;
+  cv::Sobel(L, gx, CV_32F, 1, 0, 3, 1.0 / 8.0);
+  cv::Sobel(L, gy, CV_32F, 0, 1, 3, 1.0 / 8.0);
+  cv::magnitude(gx, gy, mag);
+  return normalised(mag);
+}
+
+} // namespace
+
+cv::Mat1f piece_density(const WorkingCopy& wc, const std::vector<cv::Rect>& faces, double focus) {
+  const cv::Size size = wc.rgb8.size();
+  if (focus <= 0) return cv::Mat1f(size, 1.0f);
+  cv::Mat1f raw = form_detail(wc);
+  // Round a face: the head, about twice the detector's box, its inner two thirds as detailed
+  // as the busiest part of the photo.
+  for (const cv::Rect& f : faces) {
+    const double cx = f.x + 0.5 * f.width, cy = f.y + 0.55 * f.height;
+    const double rx = 1.0 * f.width, ry = 1.1 * f.height;
+    for (int y = std::max(0, static_cast<int>(cy - ry)); y < std::min(size.height, static_cast<int>(cy + ry) + 1); ++y)
+      for (int x = std::max(0, static_cast<int>(cx - rx)); x < std::min(size.width, static_cast<int>(cx + rx) + 1); ++x) {
+        const auto dx = static_cast<float>((x - cx) / rx), dy = static_cast<float>((y - cy) / ry);
+        const float r2 = dx * dx + dy * dy;
+        if (r2 < 1.0f) raw(y, x) = std::max(raw(y, x), 2.5f * (1.0f - r2 * r2));
+      }
+  }
+  // Detail from half to twice the mean, raised to the 5th power at focus 1: a steep contrast,
+  // since the tiling realises a density only roughly (colour decides where the boundaries go)
+  // and a gentle one was lost in that noise (measured on 16 unseen photos: the rank
+  // correlation of pieces to detail fell below 0.5 on busy photos).  The pieces' sizes stay
+  // bounded by the tiling itself: no smaller than the minimum piece, no larger than six mean
+  // pieces.
+  const float lo = 0.5f, hi = 2.0f;
+  const float gamma = static_cast<float>(5.0 * focus);
+  cv::Mat1f d(size);
+  for (int y = 0; y < size.height; ++y)
+    for (int x = 0; x < size.width; ++x) d(y, x) = std::pow(std::clamp(raw(y, x), lo, hi), gamma);
+  return normalised(d);
+}
+
+std::vector<double> mean_density(const cv::Mat1i& labels, const cv::Mat1f& density, int n) {
+  std::vector<double> sum(static_cast<std::size_t>(n) + 1, 0), count(static_cast<std::size_t>(n) + 1, 0);
+  for (int y = 0; y < labels.rows; ++y)
+    for (int x = 0; x < labels.cols; ++x) {
+      const int l = labels(y, x);
+      if (l < 0 || l > n) continue;
+      sum[l] += density(y, x), count[l] += 1;
+    }
+  for (std::size_t l = 0; l < sum.size(); ++l) sum[l] = count[l] > 0 ? sum[l] / count[l] : 1.0;
+  return sum;
+}
+
+} // namespace vitrail::seg

@@ -1,0 +1,27 @@
+// Where the window needs small pieces: a glazier spends pieces on the subject (its form, its
+// detail, its faces) and cuts the plain background in large sheets.  The density is a field
+// over the working copy, mean 1, that the tiling's seeds, merging and splitting follow: a
+// region of density 2 ends in pieces of about half the mean area.
+#pragma once
+
+#include "segment/tiling.hpp"
+
+#include <opencv2/core.hpp>
+
+#include <vector>
+
+namespace vitrail::seg {
+
+// The detail of the photo at the scale of pieces (the gradient magnitude of its CIELAB
+// lightness, smoothed by a Gaussian of sigma 1% of the longer side: form, not texture),
+// raised round each face (hair, ears, collar: the head's silhouette).  Contrib's
+// spectral-residual saliency was tried as a further term and lowered the correlation of
+// pieces with detail on busy photos (a footballer before a crowd), so it is not used.
+// `focus` (--focus) is the strength: 0 gives a flat field of 1s; the contrast grows with it.
+// Deterministic, independent of the thread count.
+cv::Mat1f piece_density(const WorkingCopy& wc, const std::vector<cv::Rect>& faces, double focus);
+
+// The mean of `density` over each label 0..n (labels as in tiling.hpp).
+std::vector<double> mean_density(const cv::Mat1i& labels, const cv::Mat1f& density, int n);
+
+} // namespace vitrail::seg
