@@ -18,7 +18,11 @@ Tonemap tonemap_from_name(const std::string& name) {
   return Tonemap::none;
 }
 
-float apply_tonemap(Tonemap t, float x) {
+namespace {
+
+// Forced inline: the encoder's loop calls these per sample, and an out-of-line call there
+// keeps the loop scalar (a 12 MP PNG spent 0.5 s of a render's 4 s in them).
+VT_INLINE float tone_of(Tonemap t, float x) {
   x = x > 0.0f ? x : 0.0f; // NaN-safe: NaN compares false and becomes 0
   switch (t) {
   case Tonemap::none: break;
@@ -38,15 +42,13 @@ float apply_tonemap(Tonemap t, float x) {
 
 // sRGB encoding with the vectorisable exp2/log2 of the model's math layer; accurate to
 // about 1e-6, far below half a step of 16-bit output.
-float encode_srgb(float v) {
+VT_INLINE float srgb_of(float v) {
   const float lin = 12.92f * v;
   const float curve = 1.055f * glsl::exp2(glsl::log2(v > 1e-30f ? v : 1e-30f) * (1.0f / 2.4f)) - 0.055f;
   return v <= 0.0031308f ? lin : curve;
 }
 
-namespace {
-
-template <Tonemap T> inline float tonemapped(float x) { return apply_tonemap(T, x); }
+template <Tonemap T> VT_INLINE float tonemapped(float x) { return tone_of(T, x); }
 
 template <Tonemap T, class Out>
 void encode_rows(const LinearRGB& in, float gain, float scale, Out* out, int y0, int y1) {
@@ -58,7 +60,7 @@ void encode_rows(const LinearRGB& in, float gain, float scale, Out* out, int y0,
       const float* s = in.row(c, y);
       float* e = encoded.data() + static_cast<std::size_t>(c) * W;
 #pragma omp simd
-      for (int x = 0; x < W; ++x) e[x] = encode_srgb(tonemapped<T>(s[x] * gain)) * scale + 0.5f;
+      for (int x = 0; x < W; ++x) e[x] = srgb_of(tonemapped<T>(s[x] * gain)) * scale + 0.5f;
     }
     Out* dst = out + static_cast<std::size_t>(y) * W * 3;
     const float* e0 = encoded.data();
@@ -128,5 +130,8 @@ EncodedImage encode_image(const LinearRGB& in, const EncodeOptions& o) {
   }
   return img;
 }
+
+float apply_tonemap(Tonemap t, float x) { return tone_of(t, x); }
+float encode_srgb(float v) { return srgb_of(v); }
 
 } // namespace vitrail

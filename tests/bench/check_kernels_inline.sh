@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Build-time guard (ctest, label `speed`, Release builds): the per-pixel code of the CPU
-# kernels must be inlined into their vectorised loops.  It disassembles the kernels' object
+# kernels and of the output encoder must be inlined into their vectorised loops.  It disassembles the kernels' object
 # files and fails if a kernel function calls anything but what is allowed below.  When GCC
 # stopped inlining lib/model/paper_model.glsl into paper_kernel_row, each pixel became one
 # scalar out-of-line call and the kernel 25-30x slower (issue 16); this catches that without
@@ -15,6 +15,9 @@ declare -A allowed=(
   ["vitrail::paper_kernel_row("]='^$'
   ["vitrail::physical_kernel_row("]='accumulate_bands|^memset$|^memcpy$'
   ["vitrail::(anonymous namespace)::accumulate_bands("]='^$'
+  # The output encoder's rows (tone map and sRGB per sample): an out-of-line call there cost
+  # a 12 MP render half a second.
+  ["std::_Function_handler<void (int, int), vitrail::(anonymous namespace)::encode_int<"]='^memset$|^memcpy$|^memmove$|^operator new|^operator delete|__throw_length_error'
 )
 # The kernels' objects: given directly, or taken out of the library archive.
 scratch=$(mktemp -d)
@@ -23,13 +26,13 @@ objects=()
 for f in "$@"; do
   case $f in
   *.a)
-    for m in paper_kernel.cpp.o physical_kernel.cpp.o; do
+    for m in paper_kernel.cpp.o physical_kernel.cpp.o encode.cpp.o; do
       if ar t "$f" | grep -qx "$m"; then
         ar p "$f" "$m" >"$scratch/$m"
         objects+=("$scratch/$m")
       fi
     done ;;
-  */paper_kernel.cpp.o | */physical_kernel.cpp.o) objects+=("$f") ;;
+  */paper_kernel.cpp.o | */physical_kernel.cpp.o | */encode.cpp.o) objects+=("$f") ;;
   esac
 done
 declare -A seen=()
