@@ -9,6 +9,7 @@ vitrail_add_test_binary(vitrail_segment_tests SOURCES
   segment/lit_glass_test.cpp
   segment/grisaille_test.cpp
   segment/piece_size_test.cpp
+  segment/lead_edge_test.cpp
 )
 
 add_executable(vitrail-measure-window segment/measure_window.cpp)

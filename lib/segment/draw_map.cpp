@@ -28,6 +28,25 @@ struct Bilinear {
   }
 };
 
+// Cubic B-spline weights at offset t in [0, 1) for the taps at -1, 0, 1, 2.  The B-spline
+// approximates rather than interpolates: it smooths the working copy's staircase away while
+// reproducing a linear field exactly, so a straight boundary stays where it was.
+struct BSplineTaps {
+  int col[4] = {}; // the taps, `knot` apart and clamped to [0, n)
+  float w[4] = {};
+  BSplineTaps() = default;
+  BSplineTaps(double u, int n, int knot) {
+    const double f = std::floor(u / knot);
+    const auto t = static_cast<float>(u / knot - f);
+    for (int k = 0; k < 4; ++k) col[k] = std::clamp((static_cast<int>(f) + k - 1) * knot, 0, n - 1);
+    const float t2 = t * t, t3 = t2 * t;
+    w[0] = (1 - t) * (1 - t) * (1 - t) / 6;
+    w[1] = (3 * t3 - 6 * t2 + 4) / 6;
+    w[2] = (-3 * t3 + 3 * t2 + 3 * t + 1) / 6;
+    w[3] = t3 / 6;
+  }
+};
+
 // Union-find over pixel indices for the connectivity check.
 int find_root(std::vector<int>& parent, int i) {
   while (parent[i] != i) i = parent[i] = parent[parent[i]];
@@ -109,10 +128,25 @@ MapSource draw_map(const WindowPlan& plan, double variation, int threads) {
   map.ref_thickness_mm = plan.ref_thickness_mm;
   const float ream_depth = static_cast<float>(0.06 * variation * plan.ref_thickness_mm);
 
+  // Above 1.5 full pixels per working pixel, the lead's edge is drawn from a cubic B-spline
+  // of the signed distance with knots two working pixels apart (16 taps, a smoothing of
+  // sigma about 1.2 working pixels) instead of its bilinear interpolation: bilinear, the
+  // working copy's pixel staircase showed as beads and waves along every came at 12 MP.
+  const bool smooth_edges = s > 1.5;
+  constexpr int knot = 2;
+  std::vector<BSplineTaps> xtaps(smooth_edges ? W : 0);
+  std::vector<BSplineTaps> xtaps1(smooth_edges && plan.paint.on ? W : 0);
+  for (int x = 0; x < static_cast<int>(xtaps.size()); ++x) xtaps[x] = BSplineTaps((x + 0.5) / s - 0.5, w, knot);
+  for (int x = 0; x < static_cast<int>(xtaps1.size()); ++x) xtaps1[x] = BSplineTaps((x + 0.5) / s - 0.5, w, 1);
   parallel_rows(H, threads, [&](int y0, int y1) {
     for (int y = y0; y < y1; ++y) {
       const std::size_t row = static_cast<std::size_t>(y) * W;
       const double v = (y + 0.5) / s - 0.5;
+      const BSplineTaps ytaps = smooth_edges ? BSplineTaps(v, h, knot) : BSplineTaps();
+      const BSplineTaps ytaps1 = smooth_edges ? BSplineTaps(v, h, 1) : BSplineTaps();
+      const int* yrows[4];
+      const float* ydist[4];
+      for (int j = 0; j < 4; ++j) yrows[j] = plan.labels[ytaps.col[j]], ydist[j] = plan.boundary[ytaps.col[j]];
       const int ny = std::min(h - 1, static_cast<int>((y + 0.5) / s));
       const double fy = std::min(y + 0.5, H - y - 0.5);
       for (int x = 0; x < W; ++x) {
@@ -130,10 +164,28 @@ MapSource draw_map(const WindowPlan& plan, double variation, int threads) {
         const float a0 = sd(b.y0, b.x0) + b.fx * (sd(b.y0, b.x1) - sd(b.y0, b.x0));
         const float a1 = sd(b.y1, b.x0) + b.fx * (sd(b.y1, b.x1) - sd(b.y1, b.x0));
         const double inside = (a0 + b.fy * (a1 - a0)) * s;
+        // The came's edge, smoothed where it is near (the B-spline differs from the bilinear
+        // value by under a knot there; farther in, both say glass).
+        double edge = inside;
+        if (smooth_edges && inside < half + (2.0 * knot + 1.0) * s) {
+          const BSplineTaps& tx = xtaps[x];
+          float acc = 0;
+          for (int j = 0; j < 4; ++j) {
+            const int* lr = yrows[j];
+            const float* br = ydist[j];
+            float r = 0;
+            for (int k = 0; k < 4; ++k) {
+              const int c = tx.col[k];
+              r += tx.w[k] * (lr[c] == label ? br[c] : -br[c]);
+            }
+            acc += ytaps.w[j] * r;
+          }
+          edge = acc * s;
+        }
         const double frame = std::min(fy, std::min(x + 0.5, W - x - 0.5));
         // Coverage: a one-pixel ramp at the came's edge (the fraction of the pixel that is
         // glass), for a came of width w centred on each boundary and round the frame.
-        const double cov = std::clamp(std::min(inside - half, frame - plan.lead_width) + 0.5, 0.0, 1.0);
+        const double cov = std::clamp(std::min(edge - half, frame - plan.lead_width) + 0.5, 0.0, 1.0);
         if (cov <= 0.0) {
           map.planes.plane(ch_a)[i] = 0;
           map.planes.plane(ch_r)[i] = map.planes.plane(ch_g)[i] = map.planes.plane(ch_b)[i] = 0;
@@ -145,7 +197,23 @@ MapSource draw_map(const WindowPlan& plan, double variation, int threads) {
         map.planes.plane(ch_g)[i] = g.rgb[1];
         map.planes.plane(ch_b)[i] = g.rgb[2];
         map.planes.plane(ch_tile)[i] = static_cast<float>(label);
-        if (plan.paint.on) map.planes.plane(ch_paint)[i] = paint_at(plan.paint, inside, plan.lead_width, s, b);
+        if (plan.paint.on) {
+          // The trace lines' edges are smoothed too, near a line (a B-spline with knots one
+          // working pixel apart: wider would thin the lines).
+          float line_d = b(plan.paint.line_distance);
+          if (smooth_edges && line_d * s < plan.paint.line_width + 2.0 * s) {
+            const BSplineTaps& tx = xtaps1[x];
+            float acc = 0;
+            for (int j = 0; j < 4; ++j) {
+              const float* lr = plan.paint.line_distance[ytaps1.col[j]];
+              acc += ytaps1.w[j] * (tx.w[0] * lr[tx.col[0]] + tx.w[1] * lr[tx.col[1]] + tx.w[2] * lr[tx.col[2]] +
+                                    tx.w[3] * lr[tx.col[3]]);
+            }
+            line_d = acc;
+          }
+          auto sample = [&](const cv::Mat1f& f) { return &f == &plan.paint.line_distance ? line_d : b(f); };
+          map.planes.plane(ch_paint)[i] = paint_at(plan.paint, inside, plan.lead_width, s, sample);
+        }
         map.planes.plane(ch_thickness)[i] = std::max(0.2f, g.thickness_mm + ream_depth * b(plan.ream));
         // Image y runs down, window y up: a slope down the image tilts the normal up.
         const float sx = g.tilt_x + b(plan.ream_dx), sy = g.tilt_y - b(plan.ream_dy);

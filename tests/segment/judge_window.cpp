@@ -37,7 +37,8 @@ int main(int argc, char** argv) {
     if (k == "vitrail:lead_width_px") lead_width = std::stod(v);
   const test::PaintMeasures paint = test::measure_paint(photo, *map, lead_width);
   const test::WindowMeasures w = test::measure_window(photo, *map, 1.5 * lead_width);
-  std::printf("{\"pieces\":%d,\"solidity_p05\":%.3f,\"lead_fraction\":%.3f,\"edge_on_lead\":%.3f,"
+  std::printf("{\"roughness_px\":%.3f,", test::outline_roughness(*map, 4.0));
+  std::printf("\"pieces\":%d,\"solidity_p05\":%.3f,\"lead_fraction\":%.3f,\"edge_on_lead\":%.3f,"
               "\"detail_rho\":%.3f,",
               w.pieces, w.solidity_p05, w.lead_fraction, w.edge_on_lead, test::detail_correlation(photo, *map));
   std::printf("\"mean_paint\":%.4f,\"edge_recall\":%.3f,\"paint_precision\":%.3f,", paint.mean_paint,

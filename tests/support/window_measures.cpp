@@ -126,6 +126,56 @@ double detail_correlation(const RgbImage& photo, const MapSource& map, int block
   return pearson(ranks(pieces), ranks(detail));
 }
 
+double outline_roughness(const MapSource& map, double sigma) {
+  const int W = map.width(), H = map.height();
+  const float* tile = map.planes.plane(ch_tile);
+  const float* cov = map.planes.plane(ch_a);
+  int n = 0;
+  for (std::size_t i = 0; i < map.planes.pixels(); ++i) n = std::max(n, static_cast<int>(tile[i]));
+  // Each piece's bounding box, so that its mask is cut out small.
+  std::vector<cv::Rect> box(static_cast<std::size_t>(n) + 1);
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x) {
+      const int t = static_cast<int>(tile[static_cast<std::size_t>(y) * W + x]);
+      if (t > 0) box[t] |= cv::Rect(x, y, 1, 1);
+    }
+  const int radius = static_cast<int>(std::ceil(3 * sigma));
+  std::vector<double> kernel(2 * radius + 1);
+  for (int k = -radius; k <= radius; ++k) kernel[k + radius] = std::exp(-0.5 * k * k / (sigma * sigma));
+  std::vector<double> per_piece;
+  for (int t = 1; t <= n; ++t) {
+    if (box[t].area() == 0) continue;
+    const cv::Rect r(box[t].x - 1, box[t].y - 1, box[t].width + 2, box[t].height + 2);
+    cv::Mat1b mask(r.size(), static_cast<std::uint8_t>(0));
+    for (int y = std::max(0, r.y); y < std::min(H, r.y + r.height); ++y)
+      for (int x = std::max(0, r.x); x < std::min(W, r.x + r.width); ++x) {
+        const std::size_t i = static_cast<std::size_t>(y) * W + x;
+        if (static_cast<int>(tile[i]) == t && cov[i] >= 0.5f) mask(y - r.y, x - r.x) = 255;
+      }
+    std::vector<std::vector<cv::Point>> contours;
+    cv::findContours(mask, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
+    if (contours.empty()) continue;
+    const auto& c = *std::max_element(contours.begin(), contours.end(),
+                                      [](const auto& a, const auto& b) { return a.size() < b.size(); });
+    const int m = static_cast<int>(c.size());
+    if (m < 4 * radius) continue; // too small to smooth at this scale
+    std::vector<double> dev(m);
+    for (int i = 0; i < m; ++i) {
+      double sx = 0, sy = 0, sw = 0;
+      for (int k = -radius; k <= radius; ++k) {
+        const cv::Point& q = c[static_cast<std::size_t>(((i + k) % m + m) % m)];
+        sx += kernel[k + radius] * q.x, sy += kernel[k + radius] * q.y, sw += kernel[k + radius];
+      }
+      dev[i] = std::hypot(c[i].x - sx / sw, c[i].y - sy / sw);
+    }
+    std::nth_element(dev.begin(), dev.begin() + m / 2, dev.end());
+    per_piece.push_back(dev[m / 2]);
+  }
+  if (per_piece.empty()) return NAN;
+  std::nth_element(per_piece.begin(), per_piece.begin() + per_piece.size() / 2, per_piece.end());
+  return per_piece[per_piece.size() / 2];
+}
+
 std::array<double, 3> srgb8_to_lab(std::uint8_t r8, std::uint8_t g8, std::uint8_t b8) {
   const double r = srgb_to_linear(r8 / 255.0), g = srgb_to_linear(g8 / 255.0), b = srgb_to_linear(b8 / 255.0);
   // IEC 61966-2-1 (sRGB, D65) to XYZ, then CIELAB against D65's white.

@@ -77,6 +77,13 @@ PaintMeasures measure_paint(const RgbImage& photo, const MapSource& map, double 
 // is constant over the blocks).
 double detail_correlation(const RgbImage& photo, const MapSource& map, int blocks = 6);
 
+// How far the came's edge wanders at the scale of a few pixels (beads, steps, notches): each
+// piece's outer outline (its glass, coverage >= 0.5) is smoothed along its length by a
+// Gaussian of `sigma` pixels, and the median distance of its points from the smoothed
+// outline is taken; the result is the median over the pieces, in pixels.  A smooth came gives
+// the pixel grid's own quarter pixel or so.
+double outline_roughness(const MapSource& map, double sigma);
+
 // CIELAB of an sRGB-encoded colour (D65 white).
 std::array<double, 3> srgb8_to_lab(std::uint8_t r, std::uint8_t g, std::uint8_t b);
 
