@@ -138,6 +138,26 @@ MapSource draw_map(const WindowPlan& plan, double variation, int threads) {
   std::vector<BSplineTaps> xtaps1(smooth_edges && plan.paint.on ? W : 0);
   for (int x = 0; x < static_cast<int>(xtaps.size()); ++x) xtaps[x] = BSplineTaps((x + 0.5) / s - 0.5, w, knot);
   for (int x = 0; x < static_cast<int>(xtaps1.size()); ++x) xtaps1[x] = BSplineTaps((x + 0.5) / s - 0.5, w, 1);
+  // The bilinear taps of each column, once (the same arithmetic as Bilinear).
+  struct Column {
+    int x0, x1, nx;
+    float fx;
+  };
+  std::vector<Column> cols(W);
+  for (int x = 0; x < W; ++x) {
+    const Bilinear b((x + 0.5) / s - 0.5, 0.0, w, h);
+    cols[x] = {b.x0, b.x1, std::min(w - 1, static_cast<int>((x + 0.5) / s)), b.fx};
+  }
+  float* const out_a = map.planes.plane(ch_a);
+  float* const out_r = map.planes.plane(ch_r);
+  float* const out_g = map.planes.plane(ch_g);
+  float* const out_b = map.planes.plane(ch_b);
+  float* const out_tile = map.planes.plane(ch_tile);
+  float* const out_paint = map.planes.plane(ch_paint);
+  float* const out_thick = map.planes.plane(ch_thickness);
+  float* const out_nx = map.planes.plane(ch_nx);
+  float* const out_ny = map.planes.plane(ch_ny);
+  float* const out_nz = map.planes.plane(ch_nz);
   parallel_rows(H, threads, [&](int y0, int y1) {
     for (int y = y0; y < y1; ++y) {
       const std::size_t row = static_cast<std::size_t>(y) * W;
@@ -149,25 +169,37 @@ MapSource draw_map(const WindowPlan& plan, double variation, int threads) {
       for (int j = 0; j < 4; ++j) yrows[j] = plan.labels[ytaps.col[j]], ydist[j] = plan.boundary[ytaps.col[j]];
       const int ny = std::min(h - 1, static_cast<int>((y + 0.5) / s));
       const double fy = std::min(y + 0.5, H - y - 0.5);
+      const Bilinear by(0.0, v, w, h);
+      const int* label_row = plan.labels[ny];
+      const int* l0 = plan.labels[by.y0];
+      const int* l1 = plan.labels[by.y1];
+      const float* d0 = plan.boundary[by.y0];
+      const float* d1 = plan.boundary[by.y1];
+      // A working-size field's bilinear sample at this row and column c.
+      auto at = [&](const cv::Mat1f& f, const Column& c) {
+        const float* r0 = f[by.y0];
+        const float* r1 = f[by.y1];
+        const float a = r0[c.x0] + c.fx * (r0[c.x1] - r0[c.x0]);
+        const float b = r1[c.x0] + c.fx * (r1[c.x1] - r1[c.x0]);
+        return a + by.fy * (b - a);
+      };
       for (int x = 0; x < W; ++x) {
         const std::size_t i = row + x;
-        const double u = (x + 0.5) / s - 0.5;
-        const int nx = std::min(w - 1, static_cast<int>((x + 0.5) / s));
-        const int label = plan.labels(ny, nx);
-        const Bilinear b(u, v, w, h);
+        const Column& c = cols[x];
+        const int label = label_row[c.nx];
         // Signed distance to the boundary of this pixel's piece: positive inside, negative
         // across, so the zero crossing is the midline between pieces at any scale.
-        auto sd = [&](int yy, int xx) {
-          const float d = plan.boundary(yy, xx);
-          return plan.labels(yy, xx) == label ? d : -d;
-        };
-        const float a0 = sd(b.y0, b.x0) + b.fx * (sd(b.y0, b.x1) - sd(b.y0, b.x0));
-        const float a1 = sd(b.y1, b.x0) + b.fx * (sd(b.y1, b.x1) - sd(b.y1, b.x0));
-        const double inside = (a0 + b.fy * (a1 - a0)) * s;
-        // The came's edge, smoothed where it is near (the B-spline differs from the bilinear
-        // value by under a knot there; farther in, both say glass).
+        auto sd = [label](const int* l, const float* d, int xx) { return l[xx] == label ? d[xx] : -d[xx]; };
+        const float s00 = sd(l0, d0, c.x0), s01 = sd(l0, d0, c.x1), s10 = sd(l1, d1, c.x0), s11 = sd(l1, d1, c.x1);
+        const float a0 = s00 + c.fx * (s01 - s00);
+        const float a1 = s10 + c.fx * (s11 - s10);
+        const double inside = (a0 + by.fy * (a1 - a0)) * s;
+        // The came's edge, smoothed where it is near.  Farther in, both say glass: the
+        // B-spline stays within 1.5 working pixels of the bilinear value (a map of 12 MP drawn
+        // with a margin of five knots and with this one is the same map; half a working pixel
+        // changed 809 pixels).
         double edge = inside;
-        if (smooth_edges && inside < half + (2.0 * knot + 1.0) * s) {
+        if (smooth_edges && inside < half + 1.0 + 1.5 * s) {
           const BSplineTaps& tx = xtaps[x];
           float acc = 0;
           for (int j = 0; j < 4; ++j) {
@@ -175,8 +207,8 @@ MapSource draw_map(const WindowPlan& plan, double variation, int threads) {
             const float* br = ydist[j];
             float r = 0;
             for (int k = 0; k < 4; ++k) {
-              const int c = tx.col[k];
-              r += tx.w[k] * (lr[c] == label ? br[c] : -br[c]);
+              const int cc = tx.col[k];
+              r += tx.w[k] * (lr[cc] == label ? br[cc] : -br[cc]);
             }
             acc += ytaps.w[j] * r;
           }
@@ -187,20 +219,20 @@ MapSource draw_map(const WindowPlan& plan, double variation, int threads) {
         // glass), for a came of width w centred on each boundary and round the frame.
         const double cov = std::clamp(std::min(edge - half, frame - plan.lead_width) + 0.5, 0.0, 1.0);
         if (cov <= 0.0) {
-          map.planes.plane(ch_a)[i] = 0;
-          map.planes.plane(ch_r)[i] = map.planes.plane(ch_g)[i] = map.planes.plane(ch_b)[i] = 0;
+          out_a[i] = 0;
+          out_r[i] = out_g[i] = out_b[i] = 0;
           continue; // lead: tile 0, flat, reference thickness
         }
         const PieceGlass& g = plan.pieces[label];
-        map.planes.plane(ch_a)[i] = static_cast<float>(cov);
-        map.planes.plane(ch_r)[i] = g.rgb[0];
-        map.planes.plane(ch_g)[i] = g.rgb[1];
-        map.planes.plane(ch_b)[i] = g.rgb[2];
-        map.planes.plane(ch_tile)[i] = static_cast<float>(label);
+        out_a[i] = static_cast<float>(cov);
+        out_r[i] = g.rgb[0];
+        out_g[i] = g.rgb[1];
+        out_b[i] = g.rgb[2];
+        out_tile[i] = static_cast<float>(label);
         if (plan.paint.on) {
           // The trace lines' edges are smoothed too, near a line (a B-spline with knots one
           // working pixel apart: wider would thin the lines).
-          float line_d = b(plan.paint.line_distance);
+          float line_d = at(plan.paint.line_distance, c);
           if (smooth_edges && line_d * s < plan.paint.line_width + 2.0 * s) {
             const BSplineTaps& tx = xtaps1[x];
             float acc = 0;
@@ -211,16 +243,16 @@ MapSource draw_map(const WindowPlan& plan, double variation, int threads) {
             }
             line_d = acc;
           }
-          auto sample = [&](const cv::Mat1f& f) { return &f == &plan.paint.line_distance ? line_d : b(f); };
-          map.planes.plane(ch_paint)[i] = paint_at(plan.paint, inside, plan.lead_width, s, sample);
+          auto sample = [&](const cv::Mat1f& f) { return &f == &plan.paint.line_distance ? line_d : at(f, c); };
+          out_paint[i] = paint_at(plan.paint, inside, plan.lead_width, s, sample);
         }
-        map.planes.plane(ch_thickness)[i] = std::max(0.2f, g.thickness_mm + ream_depth * b(plan.ream));
+        out_thick[i] = std::max(0.2f, g.thickness_mm + ream_depth * at(plan.ream, c));
         // Image y runs down, window y up: a slope down the image tilts the normal up.
-        const float sx = g.tilt_x + b(plan.ream_dx), sy = g.tilt_y - b(plan.ream_dy);
+        const float sx = g.tilt_x + at(plan.ream_dx, c), sy = g.tilt_y - at(plan.ream_dy, c);
         const float len = std::sqrt(sx * sx + sy * sy + 1.0f);
-        map.planes.plane(ch_nx)[i] = -sx / len;
-        map.planes.plane(ch_ny)[i] = -sy / len;
-        map.planes.plane(ch_nz)[i] = 1.0f / len;
+        out_nx[i] = -sx / len;
+        out_ny[i] = -sy / len;
+        out_nz[i] = 1.0f / len;
       }
     }
   });

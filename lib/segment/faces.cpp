@@ -40,13 +40,13 @@ std::mutex search_lock;
 
 } // namespace
 
-FaceSearch find_faces(const WorkingCopy& wc) {
+FaceSearch find_faces(const cv::Mat& rgb8) {
   FaceSearch out;
   Detectors& d = detectors();
   out.missing = d.missing;
   if (d.cascades.empty()) return out;
   cv::Mat grey;
-  cv::cvtColor(wc.rgb8, grey, cv::COLOR_RGB2GRAY);
+  cv::cvtColor(rgb8, grey, cv::COLOR_RGB2GRAY);
   // Faces a painter would draw: at least 6% of the shorter side (smaller ones are crowd).
   // The search runs on a copy scaled so that such a face is 24 px, the cascades' own window:
   // the same faces, in a third of the time at the default working size.

@@ -19,7 +19,9 @@ struct FaceSearch {
   std::string missing;         // why no search ran (no cascade files), else empty
 };
 
-FaceSearch find_faces(const WorkingCopy& wc);
+// Searches the working copy's RGB photo (WorkingCopy::rgb8); it needs nothing else of the
+// working copy, so segment runs it beside the simplification.
+FaceSearch find_faces(const cv::Mat& rgb8);
 
 // A face is one piece of glass, as glaziers cut it, with its features painted: for each face,
 // the piece under its centre and every piece joined to it that lies mostly (over half its

@@ -31,6 +31,7 @@ void choose_glass(WindowPlan& plan, const WorkingCopy& wc, const Palette& palett
       count[l] += 1;
     }
   plan.pieces.assign(static_cast<std::size_t>(n) + 1, PieceGlass{});
+  const SheetTable sheets = palette.from_photo ? SheetTable{} : sheet_table(palette, plan.ref_thickness_mm);
   constexpr double deg = 3.14159265358979323846 / 180.0;
   for (int l = 1; l <= n; ++l) {
     PieceGlass& g = plan.pieces[l];
@@ -44,7 +45,7 @@ void choose_glass(WindowPlan& plan, const WorkingCopy& wc, const Palette& palett
       g.thickness_mm = static_cast<float>(plan.ref_thickness_mm * spread);
       for (int c = 0; c < 3; ++c) g.shown[c] = static_cast<float>(std::clamp(lin[l][c] * k, 0.0, 1.0));
     } else {
-      const GlassChoice sheet = choose_sheet(palette, g.mean, plan.ref_thickness_mm);
+      const GlassChoice sheet = choose_sheet(palette, sheets, g.mean);
       g.glass = static_cast<int>(sheet.glass);
       g.thickness_mm = static_cast<float>(std::clamp(sheet.thickness_mm * spread, min_sheet_mm, max_sheet_mm));
       const double e = g.thickness_mm / plan.ref_thickness_mm;

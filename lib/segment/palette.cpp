@@ -203,30 +203,41 @@ constexpr double neutral_region_chroma = 5, neutral_glass_chroma = 6;
 
 } // namespace
 
-GlassChoice choose_sheet(const Palette& palette, const Lab& lab, double ref_thickness_mm) {
+SheetTable sheet_table(const Palette& palette, double ref_thickness_mm) {
+  SheetTable t;
+  for (std::size_t k = 0; k < palette.glasses.size(); ++k) {
+    const Glass& g = palette.glasses[k];
+    for (double d = min_sheet_mm; d <= max_sheet_mm + 1e-9; d += 0.1) {
+      const double e = d / ref_thickness_mm;
+      GlassChoice c;
+      c.glass = k;
+      c.thickness_mm = d;
+      for (int ch = 0; ch < 3; ++ch) c.shown[ch] = static_cast<float>(std::pow(static_cast<double>(g.linear[ch]), e));
+      t.sheets.push_back(c);
+      t.lab.push_back(linear_rgb_to_lab(c.shown[0], c.shown[1], c.shown[2]));
+    }
+  }
+  return t;
+}
+
+GlassChoice choose_sheet(const Palette& palette, const SheetTable& table, const Lab& lab) {
   GlassChoice best;
   double best_d = 1e300;
   const bool coloured = chroma(lab) >= neutral_region_chroma;
   for (int pass = 0; pass < 2 && best_d == 1e300; ++pass) {
-    for (std::size_t k = 0; k < palette.glasses.size(); ++k) {
-      const Glass& g = palette.glasses[k];
+    for (std::size_t i = 0; i < table.sheets.size(); ++i) {
+      const GlassChoice& c = table.sheets[i];
       // First pass: a coloured region considers coloured glass only (unless there is none).
-      if (pass == 0 && coloured && chroma(g.lab) < neutral_glass_chroma) continue;
-      for (double d = min_sheet_mm; d <= max_sheet_mm + 1e-9; d += 0.1) {
-        const double e = d / ref_thickness_mm;
-        float shown[3];
-        for (int c = 0; c < 3; ++c) shown[c] = static_cast<float>(std::pow(static_cast<double>(g.linear[c]), e));
-        const double dist = match_distance(lab, linear_rgb_to_lab(shown[0], shown[1], shown[2]));
-        if (dist < best_d) {
-          best_d = dist;
-          best.glass = k;
-          best.thickness_mm = d;
-          for (int c = 0; c < 3; ++c) best.shown[c] = shown[c];
-        }
-      }
+      if (pass == 0 && coloured && chroma(palette.glasses[c.glass].lab) < neutral_glass_chroma) continue;
+      const double dist = match_distance(lab, table.lab[i]);
+      if (dist < best_d) best_d = dist, best = c;
     }
   }
   return best;
+}
+
+GlassChoice choose_sheet(const Palette& palette, const Lab& lab, double ref_thickness_mm) {
+  return choose_sheet(palette, sheet_table(palette, ref_thickness_mm), lab);
 }
 
 std::size_t nearest_glass(const Palette& palette, const Lab& lab) { return choose_sheet(palette, lab, 3.0).glass; }

@@ -47,6 +47,16 @@ struct GlassChoice {
 constexpr double min_sheet_mm = 2, max_sheet_mm = 6;
 GlassChoice choose_sheet(const Palette& palette, const Lab& lab, double ref_thickness_mm);
 
+// Every sheet choose_sheet considers (each glass at 2-6 mm in steps of 0.1 mm, in that order)
+// with its CIELAB, computed once for a window's many pieces.
+struct SheetTable {
+  std::vector<GlassChoice> sheets;
+  std::vector<Lab> lab;
+};
+SheetTable sheet_table(const Palette& palette, double ref_thickness_mm);
+// The same choice as choose_sheet, from the table.
+GlassChoice choose_sheet(const Palette& palette, const SheetTable& table, const Lab& lab);
+
 // The glass of choose_sheet (what a piece of colour `lab` is made of).
 std::size_t nearest_glass(const Palette& palette, const Lab& lab);
 

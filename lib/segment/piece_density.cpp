@@ -35,8 +35,8 @@ cv::Mat1f piece_density(const WorkingCopy& wc, const std::vector<cv::Rect>& face
   const cv::Size size = wc.rgb8.size();
   if (focus <= 0) return cv::Mat1f(size, 1.0f);
   cv::Mat1f raw = form_detail(wc);
-  // Round a face: the head, about twice the detector's box, its inner two thirds as detailed
-  // as the busiest part of the photo.
+  // Round a face: the head, about twice the detector's box, at least as detailed as a busy
+  // part of the photo (1.5 times the mean detail at its centre).
   for (const cv::Rect& f : faces) {
     const double cx = f.x + 0.5 * f.width, cy = f.y + 0.55 * f.height;
     const double rx = 1.0 * f.width, ry = 1.1 * f.height;
@@ -44,7 +44,7 @@ cv::Mat1f piece_density(const WorkingCopy& wc, const std::vector<cv::Rect>& face
       for (int x = std::max(0, static_cast<int>(cx - rx)); x < std::min(size.width, static_cast<int>(cx + rx) + 1); ++x) {
         const auto dx = static_cast<float>((x - cx) / rx), dy = static_cast<float>((y - cy) / ry);
         const float r2 = dx * dx + dy * dy;
-        if (r2 < 1.0f) raw(y, x) = std::max(raw(y, x), 2.5f * (1.0f - r2 * r2));
+        if (r2 < 1.0f) raw(y, x) = std::max(raw(y, x), 1.5f * (1.0f - r2 * r2));
       }
   }
   // Detail from half to twice the mean, raised to the 5th power at focus 1: a steep contrast,

@@ -21,6 +21,7 @@
 #include <opencv2/core.hpp>
 
 #include <cmath>
+#include <future>
 
 namespace vitrail {
 namespace {
@@ -135,7 +136,13 @@ Result<SegmentResult> segment_photo_unguarded(const Photo& photo, const Params& 
   out.timings = Json::object();
 
   auto t0 = Clock::now();
-  const seg::WorkingCopy wc = seg::make_working_copy(photo, sp.work_pixels);
+  // Faces, for the painter and for the piece density (found only when one of them is on),
+  // are searched on the resized photo while it is simplified, when there are two threads.
+  const cv::Mat rgb8 = seg::working_rgb(photo, sp.work_pixels);
+  const bool want_faces = sp.paint > 0 || sp.focus > 0;
+  std::future<seg::FaceSearch> face_search;
+  if (want_faces && threads > 1) face_search = std::async(std::launch::async, [&rgb8] { return seg::find_faces(rgb8); });
+  const seg::WorkingCopy wc = seg::make_working_copy(rgb8, photo.width);
   out.work_width = wc.rgb8.cols, out.work_height = wc.rgb8.rows;
   out.timings.set("simplify_ms", ms_since(t0));
   const double s = wc.scale, s2 = s * s;
@@ -147,11 +154,10 @@ Result<SegmentResult> segment_photo_unguarded(const Photo& photo, const Params& 
            " (working copy " + std::to_string(wc.rgb8.cols) + "x" + std::to_string(wc.rgb8.rows) +
            ") into about " + std::to_string(t.tiles) + " pieces, lead " + format_number(t.lead_width) + " px");
 
-  // Faces, for the painter and for the piece density: found only when one of them is on.
   seg::FaceSearch faces;
-  if (sp.paint > 0 || sp.focus > 0) {
-    t0 = Clock::now();
-    faces = seg::find_faces(wc);
+  if (want_faces) {
+    t0 = Clock::now(); // the wait for the search, or the search itself on one thread
+    faces = face_search.valid() ? face_search.get() : seg::find_faces(rgb8);
     if (!faces.missing.empty()) log.note(faces.missing + ": faces are cut and painted like any other detail");
     out.timings.set("faces_ms", ms_since(t0));
   }

@@ -23,6 +23,10 @@ struct WorkingCopy {
 
 // Resizes the photo to at most `work_pixels` (never up) and simplifies it.
 WorkingCopy make_working_copy(const Photo& photo, std::int64_t work_pixels);
+// The two halves of that: the resized photo (RGB 8-bit), and the working copy made from it for
+// a photo `full_width` pixels wide.
+cv::Mat working_rgb(const Photo& photo, std::int64_t work_pixels);
+WorkingCopy make_working_copy(const cv::Mat& rgb8, int full_width);
 
 // The edge-preserving simplification alone (the edge metric needs it for any window).
 cv::Mat simplify_photo(const cv::Mat& rgb8);

@@ -35,20 +35,30 @@ static cv::Mat lab_of(const cv::Mat& rgb8) {
   return lab;
 }
 
-WorkingCopy make_working_copy(const Photo& photo, std::int64_t work_pixels) {
-  WorkingCopy wc;
+cv::Mat working_rgb(const Photo& photo, std::int64_t work_pixels) {
   const cv::Mat full(photo.height, photo.width, CV_8UC3, const_cast<std::uint8_t*>(photo.rgb.data()));
   const double pixels = static_cast<double>(photo.width) * photo.height;
   const double budget = static_cast<double>(work_pixels);
   const double k = pixels > budget ? std::sqrt(budget / pixels) : 1.0;
+  cv::Mat out;
   if (k < 1.0) {
     const int w = std::max(8, static_cast<int>(std::lround(photo.width * k)));
     const int h = std::max(8, static_cast<int>(std::lround(photo.height * k)));
-    cv::resize(full, wc.rgb8, cv::Size(w, h), 0, 0, cv::INTER_AREA);
+    cv::resize(full, out, cv::Size(w, h), 0, 0, cv::INTER_AREA);
   } else {
-    wc.rgb8 = full.clone();
+    out = full.clone();
   }
-  wc.scale = static_cast<double>(photo.width) / wc.rgb8.cols;
+  return out;
+}
+
+WorkingCopy make_working_copy(const Photo& photo, std::int64_t work_pixels) {
+  return make_working_copy(working_rgb(photo, work_pixels), photo.width);
+}
+
+WorkingCopy make_working_copy(const cv::Mat& rgb8, int full_width) {
+  WorkingCopy wc;
+  wc.rgb8 = rgb8;
+  wc.scale = static_cast<double>(full_width) / wc.rgb8.cols;
   wc.simplified = simplify_photo(wc.rgb8);
   wc.lab = lab_of(wc.simplified);
   wc.photo_lab = lab_of(wc.rgb8);
