@@ -3,6 +3,9 @@
 #pragma once
 
 #include <cstddef>
+#include <algorithm>
+#include <memory>
+#include <utility>
 #include <vector>
 
 namespace vitrail {
@@ -12,7 +15,16 @@ public:
   Planes() = default;
   Planes(int width, int height, int channels, float fill = 0.0f)
       : width_(width), height_(height), channels_(channels),
-        data_(static_cast<std::size_t>(width) * height * channels, fill) {}
+        data_(static_cast<std::size_t>(width) * height * channels) {
+    std::fill(data_.begin(), data_.end(), fill);
+  }
+  // Storage left unwritten, for a producer that writes every sample itself (in parallel,
+  // so that the pages are first touched by the threads that fill them): a 12 MP map is
+  // 480 MB that would otherwise be filled once for nothing.
+  struct Unwritten {};
+  Planes(int width, int height, int channels, Unwritten)
+      : width_(width), height_(height), channels_(channels),
+        data_(static_cast<std::size_t>(width) * height * channels) {}
 
   int width() const { return width_; }
   int height() const { return height_; }
@@ -29,7 +41,14 @@ public:
 
 private:
   int width_ = 0, height_ = 0, channels_ = 0;
-  std::vector<float> data_;
+  // An allocator that default-initialises (leaves floats unwritten) instead of zeroing.
+  template <class T> struct DefaultInit : std::allocator<T> {
+    template <class U> struct rebind { using other = DefaultInit<U>; };
+    using std::allocator<T>::allocator;
+    template <class U> void construct(U* p) noexcept { ::new (static_cast<void*>(p)) U; }
+    template <class U, class... A> void construct(U* p, A&&... a) { ::new (static_cast<void*>(p)) U(std::forward<A>(a)...); }
+  };
+  std::vector<float, DefaultInit<float>> data_;
 };
 
 // A linear RGB radiance image, planar: what every back end produces and the output stage

@@ -122,7 +122,10 @@ MapSource draw_map(const WindowPlan& plan, double variation, int threads) {
   const int W = plan.width, H = plan.height;
   const int w = plan.labels.cols, h = plan.labels.rows;
   const double s = plan.scale, half = plan.lead_width / 2.0;
-  MapSource map = make_blank_map(W, H, static_cast<float>(plan.ref_thickness_mm));
+  // Every sample of every plane is written below, in parallel.
+  MapSource map;
+  map.planes = Planes(W, H, map_channel_count, Planes::Unwritten{});
+  const auto lead_thickness = static_cast<float>(plan.ref_thickness_mm);
   map.has_thickness = map.has_normals = map.has_tiles = true;
   map.has_paint = plan.paint.on;
   map.ref_thickness_mm = plan.ref_thickness_mm;
@@ -218,10 +221,12 @@ MapSource draw_map(const WindowPlan& plan, double variation, int threads) {
         // Coverage: a one-pixel ramp at the came's edge (the fraction of the pixel that is
         // glass), for a came of width w centred on each boundary and round the frame.
         const double cov = std::clamp(std::min(edge - half, frame - plan.lead_width) + 0.5, 0.0, 1.0);
-        if (cov <= 0.0) {
-          out_a[i] = 0;
-          out_r[i] = out_g[i] = out_b[i] = 0;
-          continue; // lead: tile 0, flat, reference thickness
+        if (cov <= 0.0) { // lead: opaque, tile 0, unpainted, flat, the reference thickness
+          out_a[i] = out_r[i] = out_g[i] = out_b[i] = out_tile[i] = out_paint[i] = 0;
+          out_thick[i] = lead_thickness;
+          out_nx[i] = out_ny[i] = 0;
+          out_nz[i] = 1;
+          continue;
         }
         const PieceGlass& g = plan.pieces[label];
         out_a[i] = static_cast<float>(cov);
@@ -245,6 +250,8 @@ MapSource draw_map(const WindowPlan& plan, double variation, int threads) {
           }
           auto sample = [&](const cv::Mat1f& f) { return &f == &plan.paint.line_distance ? line_d : at(f, c); };
           out_paint[i] = paint_at(plan.paint, inside, plan.lead_width, s, sample);
+        } else {
+          out_paint[i] = 0;
         }
         out_thick[i] = std::max(0.2f, g.thickness_mm + ream_depth * at(plan.ream, c));
         // Image y runs down, window y up: a slope down the image tilts the normal up.
