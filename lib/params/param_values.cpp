@@ -147,7 +147,9 @@ Status set_param(Params& params, const ParamDef& def, std::string_view text) {
               if (text.empty()) return void(err = bad("expects a value"));
               if (def.text_check) {
                 const std::string why = def.text_check(std::string(text));
-                if (!why.empty()) return void(err = bad(why));
+                // A parser's own message may already quote the value: quote it once.
+                if (!why.empty())
+                  return void(err = why.find("(got '") != std::string::npos ? Error::usage(opt, why) : bad(why));
               }
               return void(f(params) = std::string(text));
             }

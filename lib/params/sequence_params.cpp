@@ -55,6 +55,10 @@ void add_sequence_params(std::vector<ParamDef>& t) {
   add_text({"every", ParamType::text, seq, "Sun", "10m", "time between frames: 10m, 1h, 90s", unbounded_lo,
             unbounded_hi, nullptr, nullptr, +[](Params& p) -> std::string& { return p.sequence.every; }},
            check_every);
+  add({"max-frames", ParamType::integer, seq, "Sun", "2000",
+       "the most frames a sequence may have; a day of --every 1s is 54,001 frames, far more than "
+       "anyone means by accident, so more than this is refused unless this is raised",
+       1, 10000000, nullptr, nullptr, +[](Params& p) -> std::int64_t& { return p.sequence.max_frames; }});
   add_text({"utc-offset", ParamType::text, seq, "Sun", "+00:00",
             "offset of the local times from UTC, +HH:MM or -HH:MM", unbounded_lo, unbounded_hi, nullptr, nullptr,
             +[](Params& p) -> std::string& { return p.sequence.utc_offset; }},

@@ -112,6 +112,14 @@ Result<Json> relight(const MapSource& map, MapSource* owned, const std::string& 
   auto model_frame = make_model_frame(params, geom);
   if (!model_frame) return model_frame.error();
   const FrameConstants* frame = &model_frame->frame;
+  // A light on the room side (z > 0; outside is z < 0) sends nothing through the glass: a
+  // legitimate frame, but one a user asks for by mistake far more often than on purpose.
+  if (frame->light.z > 0) {
+    const bool sky = frame->sky.x > 0 || frame->sky.y > 0 || frame->sky.z > 0;
+    log.warn(std::string(frame->light_is_point > 0.5f ? "--light-pos" : "--light-dir") +
+             " puts the light on the room side of the window (z > 0; outside is z < 0): " +
+             (sky ? "only the sky lights the glass" : "no light comes through, and the window is black"));
+  }
 
   auto t0 = Clock::now();
   Json spectral_stats;

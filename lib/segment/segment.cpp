@@ -21,6 +21,7 @@
 #include <opencv2/core.hpp>
 
 #include <cmath>
+#include <filesystem>
 #include <future>
 
 namespace vitrail {
@@ -45,6 +46,32 @@ Attributes map_attributes(const Params& params, unsigned command, const std::str
 
 Status check_optional_destination(const std::string& path) {
   return path.empty() ? Status{} : check_destination(path);
+}
+
+// Options that cannot both hold: one would silently win over the other.
+Status check_segment_options(const SegmentParams& sp) {
+  if (sp.tiles > 0 && sp.tile_size_px)
+    return Error::usage("--tile-size", "cannot be given with --tiles: one sets the number of pieces, the other "
+                                       "their size (give one)");
+  return {};
+}
+
+// Two outputs of one command naming the same file: the later would replace the earlier.
+Status check_distinct_outputs(const std::vector<std::pair<std::string, std::string>>& outputs) {
+  namespace fs = std::filesystem;
+  auto key = [](const std::string& p) {
+    std::error_code ec;
+    const fs::path c = fs::weakly_canonical(fs::path(p), ec);
+    return ec ? fs::path(p).lexically_normal().string() : c.string();
+  };
+  for (std::size_t i = 0; i < outputs.size(); ++i)
+    for (std::size_t j = i + 1; j < outputs.size(); ++j) {
+      if (outputs[i].second.empty() || outputs[j].second.empty()) continue;
+      if (key(outputs[i].second) == key(outputs[j].second))
+        return Error::usage(outputs[j].first, "names the same file as " + outputs[i].first + " ('" +
+                                                  outputs[j].second + "'): one would replace the other");
+    }
+  return {};
 }
 
 Status write_preview(const SegmentResult& r, const std::string& path, const Params& params,
@@ -117,6 +144,7 @@ Result<SegmentResult> segment_photo_unguarded(const Photo& photo, const Params& 
 
 Result<SegmentResult> segment_photo(const Photo& photo, const Params& params, const Log& log,
                                     bool with_stats) {
+  VT_TRY(check_segment_options(params.segment));
   // OpenCV reports failures by throwing; they end here as an Error.
   return without_exceptions("segmentation", [&] { return segment_photo_unguarded(photo, params, log, with_stats); });
 }
@@ -299,7 +327,8 @@ Result<SegmentResult> segment_photo_unguarded(const Photo& photo, const Params& 
 
 Result<SegmentResult> segment_photo_file(const std::string& photo_path, const Params& params,
                                          const Log& log, bool with_stats) {
-  // The palette and the sizes are checked before the photo is decoded.
+  // The options, the palette and the sizes are checked before the photo is decoded.
+  VT_TRY(check_segment_options(params.segment));
   auto palette = seg::load_palette(params.segment.palette);
   if (!palette) return palette.error();
   auto size = photo_size(photo_path);
@@ -324,6 +353,7 @@ Result<SegmentResult> segment_photo_file(const std::string& photo_path, const Pa
 Result<Json> segment_file(const std::string& photo_path, const std::string& map_path,
                           const Params& params, const Log& log) {
   // Fail on the outputs before spending time on the input.
+  VT_TRY(check_distinct_outputs({{"-o", map_path}, {"--preview", params.segment.preview}}));
   VT_TRY(check_destination(map_path));
   VT_TRY(check_optional_destination(params.segment.preview));
   if (!params.segment.preview.empty()) {
@@ -365,6 +395,8 @@ Result<Json> render_file(const std::string& photo_path, const std::string& out_p
                          const Params& params, const Log& log) {
   auto wopt = output_options(params, out_path);
   if (!wopt) return wopt.error();
+  VT_TRY(check_distinct_outputs({{"-o", out_path}, {"--save-map", params.segment.save_map},
+                                 {"--preview", params.segment.preview}}));
   VT_TRY(check_room_paths(params, params.room.floor, params.room.scene, out_path));
   VT_TRY(check_optional_destination(params.segment.save_map));
   VT_TRY(check_optional_destination(params.segment.preview));

@@ -95,8 +95,10 @@ Result<std::vector<PlannedFrame>> plan_frames(const Params& params, const std::s
   if (*to < *from) return Error::usage("--to", "is before --from (" + q.to + " < " + q.from + ")");
   const double span = *to - *from;
   const long count = static_cast<long>(std::floor(span / *every + 1e-9)) + 1;
-  if (count > 100000)
-    return Error::usage("--every", "gives " + std::to_string(count) + " frames; at most 100000");
+  if (count > q.max_frames)
+    return Error::usage("--every", q.every + " from " + q.from + " to " + q.to + " gives " + std::to_string(count) +
+                                       " frames, more than --max-frames " + std::to_string(q.max_frames) +
+                                       " (raise it if that many are meant)");
 
   const double facing = q.facing.value_or(180.0);
   const bool colour = q.sun_color != "off";

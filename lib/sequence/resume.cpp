@@ -36,7 +36,7 @@ std::string hex(std::uint64_t h) {
 
 std::string sequence_base_key(const Params& params, const MapSource& map) {
   // Options that choose which frames exist or what else is written, not what a frame holds.
-  static const std::set<std::string> not_in_key = {"from", "to", "every", "contact-sheet", "video", "fps"};
+  static const std::set<std::string> not_in_key = {"from", "to", "every", "max-frames", "contact-sheet", "video", "fps"};
   Json p = Json::object();
   for (const auto& def : param_table()) {
     if (!(def.commands & cmd_sequence) || def.type == ParamType::flag || !def.recorded) continue;

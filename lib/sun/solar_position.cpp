@@ -177,13 +177,18 @@ Result<double> parse_duration_minutes(const std::string& s, const std::string& o
     return Error::usage(option, "expects a duration like 10m, 1h, 90s or 2.5m (got '" + s + "')");
   };
   if (s.empty()) return bad();
-  double scale = 1.0; // minutes when no unit is given
-  std::string num = s;
+  // A unit is required: "10" was once taken as minutes without a word, and a user who meant
+  // seconds got a day of 91 frames instead of 5,401.
   const char unit = s.back();
-  if (unit == 's' || unit == 'm' || unit == 'h') {
-    scale = unit == 's' ? 1.0 / 60.0 : (unit == 'h' ? 60.0 : 1.0);
-    num = s.substr(0, s.size() - 1);
+  if (unit != 's' && unit != 'm' && unit != 'h') {
+    char* end = nullptr;
+    (void)std::strtod(s.c_str(), &end);
+    if (end == s.c_str() + s.size())
+      return Error::usage(option, "needs a unit: s, m or h, as in 10m, 1h or 90s (got '" + s + "')");
+    return bad();
   }
+  const double scale = unit == 's' ? 1.0 / 60.0 : (unit == 'h' ? 60.0 : 1.0);
+  const std::string num = s.substr(0, s.size() - 1);
   if (num.empty()) return bad();
   char* end = nullptr;
   const double v = std::strtod(num.c_str(), &end);

@@ -40,7 +40,7 @@ Result<LocalTime> parse_iso_time(const std::string& text, const std::string& opt
 Result<int> parse_utc_offset(const std::string& text, const std::string& option);      // -07:00, +5:30, Z
 Result<LocalTime> parse_date(const std::string& text, const std::string& option);      // 2003-10-17
 Result<int> parse_clock_minutes(const std::string& text, const std::string& option);   // 06:30 -> 390
-Result<double> parse_duration_minutes(const std::string& text, const std::string& option); // 10m 1h 90s 5
+Result<double> parse_duration_minutes(const std::string& text, const std::string& option); // 10m 1h 90s (a unit is required)
 
 // Adds minutes to a local time, with calendar carry (the offset stays).
 LocalTime add_minutes(const LocalTime& t, double minutes);

@@ -41,6 +41,29 @@ TEST(RelightCli, RendersTheShippedWindowWithMetadata) {
   EXPECT_EQ(dir.entries(), std::vector<std::string>{"rose.png"}) << "no temporary file left";
 }
 
+// Issue 13: a light on the room side is a legitimate frame, but a silent black one was a trap.
+TEST(RelightCli, ALightOnTheRoomSideIsNamedInAWarning) {
+  test::TempDir dir;
+  for (const std::vector<std::string>& light : {std::vector<std::string>{"--light-dir", "0,0,1"},
+                                                std::vector<std::string>{"--light-pos", "0,0,2"}}) {
+    std::vector<std::string> args = {"relight", rose, "-o", dir.file("room.exr"), "--backend", "cpu", "--sky", "0,0,0"};
+    args.insert(args.end(), light.begin(), light.end());
+    const auto r = run_vitrail(args);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_NE(r.err.find(light[0] + " puts the light on the room side of the window"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("the window is black"), std::string::npos) << r.err;
+    double sum = 0;
+    for (float v : test::read_image(dir.file("room.exr")).px) sum += v;
+    EXPECT_EQ(sum, 0.0) << "and it is black";
+  }
+  // With sky, it says what lights the window; from outside, nothing is said.
+  auto sky = run_vitrail({"relight", rose, "-o", dir.file("sky.exr"), "--backend", "cpu", "--light-dir", "0,0,1",
+                          "--sky", "0.2,0.2,0.3"});
+  EXPECT_NE(sky.err.find("only the sky lights the glass"), std::string::npos) << sky.err;
+  auto outside = run_vitrail({"relight", rose, "-o", dir.file("out.exr"), "--backend", "cpu", "--light-dir", "0,0,-1"});
+  EXPECT_EQ(outside.err.find("room side"), std::string::npos) << outside.err;
+}
+
 TEST(RelightCli, ExrOutputMatchesTheIndependentReference) {
   test::TempDir dir;
   const MapSource map = test::random_map(48, 32, 21);

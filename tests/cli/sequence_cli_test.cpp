@@ -65,6 +65,37 @@ TEST(SequenceCli, SixToNineHourlyIsSixteenFramesIndexedFromZero) {
   EXPECT_NE(lines[16].find("\"rendered\":16"), std::string::npos);
 }
 
+// Issue 13: --every without a unit, a bound on the frames, and each value quoted once.
+TEST(SequenceCli, EveryNeedsAUnitAndMoreFramesThanTheBoundAreRefused) {
+  test::TempDir dir;
+  struct Case {
+    std::vector<std::string> extra;
+    std::string needle;
+  };
+  const std::vector<Case> cases = {
+      {{"--every", "10"}, "--every: needs a unit: s, m or h, as in 10m, 1h or 90s (got '10')"},
+      {{"--every", "0m"}, "--every: must be a positive duration (got '0m')"},
+      {{"--every", "1s"}, "gives 54001 frames, more than --max-frames 2000"},
+      {{"--from", "10:00", "--to", "10:05", "--every", "10s", "--max-frames", "30"}, "gives 31 frames"},
+  };
+  for (const auto& c : cases) {
+    auto args = day_args(dir.file("f_%05d.png"));
+    args.insert(args.end(), c.extra.begin(), c.extra.end());
+    const auto r = run_vitrail(args);
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    ASSERT_EQ(r.err_lines().size(), 1u) << r.err;
+    EXPECT_NE(r.err.find(c.needle), std::string::npos) << r.err;
+    EXPECT_EQ(r.err.find("(got", r.err.find("(got") + 1), std::string::npos) << "the value quoted twice: " << r.err;
+    EXPECT_TRUE(dir.entries().empty()) << c.needle;
+  }
+  // Raised, the same day renders.
+  auto args = day_args(dir.file("f_%05d.png"));
+  args.insert(args.end(), {"--from", "10:00", "--to", "10:05", "--every", "10s", "--max-frames", "31"});
+  const auto r = run_vitrail(args);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(dir.entries().size(), 31u);
+}
+
 TEST(SequenceCli, NightAndBackLitFramesAreRenderedDark) {
   test::TempDir dir;
   auto args = day_args(dir.file("f_%02d.exr"));

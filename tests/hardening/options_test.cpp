@@ -58,6 +58,7 @@ const std::map<std::string, Expect> at_bound_fails = {
     {"max-pixels=1", fails(1, "more than --max-pixels 1")},
     {"lead-width=1000", fails(1, "too small")},
     {"min-tile-area=1000000000", fails(1, "too small")},
+    {"max-frames=1", fails(2, "more than --max-frames 1")}, // the sweep's day has two frames
 };
 
 struct OptionRun {

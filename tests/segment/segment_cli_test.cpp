@@ -105,6 +105,15 @@ TEST(SegmentCli, FailuresNameTheirCauseAndWriteNothing) {
       {{"segment", d.file("missing.png"), "-o", out}, 1, "missing.png"},
       {{"segment", photo("coffee.png"), "-o", d.file("no/such/dir/m.exr")}, 1, "no/such/dir"},
       {{"render", photo("coffee.png"), "-o", d.file("w.png"), "--ior", "0.5"}, 2, "--ior"},
+      // Options one of which would silently win (issue 13): a usage error naming both.
+      {{"segment", photo("coffee.png"), "-o", out, "--tiles", "100", "--tile-size", "20"}, 2,
+       "--tile-size: cannot be given with --tiles"},
+      {{"render", photo("coffee.png"), "-o", d.file("a.png"), "--preview", d.file("a.png")}, 2,
+       "--preview: names the same file as -o"},
+      {{"render", photo("coffee.png"), "-o", d.file("a.png"), "--save-map", d.file("m.exr"), "--preview",
+        d.file("./m.exr")},
+       2, "--preview: names the same file as --save-map"},
+      {{"segment", photo("coffee.png"), "-o", out, "--preview", out}, 2, "--preview: names the same file as -o"},
   };
   for (const auto& c : cases) {
     const auto before = d.entries();

@@ -109,6 +109,7 @@ TEST(TimeParsing, FormsAndErrors) {
   EXPECT_FALSE(parse_duration_minutes("0m", "--every").ok());
   EXPECT_FALSE(parse_duration_minutes("-5m", "--every").ok());
   EXPECT_FALSE(parse_duration_minutes("often", "--every").ok());
+  EXPECT_FALSE(parse_duration_minutes("10", "--every").ok()) << "a unit is required (issue 13)";
 }
 
 TEST(TimeParsing, AddMinutesCarriesAcrossDaysMonthsAndYears) {
