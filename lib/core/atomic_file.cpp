@@ -1,5 +1,7 @@
 #include "core/atomic_file.hpp"
 
+#include <filesystem>
+
 #include <atomic>
 #include <cerrno>
 #include <csignal>
@@ -114,7 +116,14 @@ Status commit_all(PendingFiles& files) {
   return {};
 }
 
-Status check_destination(const std::string& path) {
+Status make_output_folders(const std::string& path) {
+  std::error_code ec;
+  std::filesystem::create_directories(folder_of(path), ec);
+  if (ec) return Error::output(path, "cannot create folder '" + folder_of(path) + "': " + ec.message());
+  return {};
+}
+
+Status check_destination(const std::string& path, bool folders_may_be_made) {
   if (path.empty()) return Error::usage("-o", "the output path is empty");
   struct stat st {};
   if (::stat(path.c_str(), &st) == 0) {
@@ -125,10 +134,17 @@ Status check_destination(const std::string& path) {
       return Error::output(path, "is not a regular file (a device, pipe or socket); write to standard output "
                                  "with '-o -' instead");
   }
-  const std::string folder = folder_of(path);
+  std::string folder = folder_of(path);
   if (::stat(folder.c_str(), &st) != 0) {
     if (errno == ENOTDIR) return Error::output(path, "folder '" + folder + "' is not a folder (part of it is a file)");
-    return Error::output(path, "folder '" + folder + "' does not exist");
+    if (!folders_may_be_made) return Error::output(path, "folder '" + folder + "' does not exist");
+    // The folders will be made: what must exist, and be writable, is the nearest ancestor.
+    while (::stat(folder.c_str(), &st) != 0) {
+      if (errno == ENOTDIR) return Error::output(path, "folder '" + folder + "' is not a folder (part of it is a file)");
+      const std::string up = folder_of(folder);
+      if (up == folder) return Error::output(path, "folder '" + folder + "' does not exist");
+      folder = up;
+    }
   }
   if (!S_ISDIR(st.st_mode)) return Error::output(path, "folder '" + folder + "' is not a folder (it is a file)");
   if (::access(folder.c_str(), W_OK) != 0)

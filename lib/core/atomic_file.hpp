@@ -39,7 +39,12 @@ Status commit_all(PendingFiles& files);
 // Checks, before any work is done, that `path` can be created: its folder exists and is
 // writable, and it is neither a folder nor a device, pipe or socket (outputs are renamed
 // into place).  Errors name the path.
-Status check_destination(const std::string& path);
+// With `folders_may_be_made` (an output template's folders, design.md section 4), a folder
+// that does not exist yet is fine if its nearest existing ancestor is a writable folder.
+Status check_destination(const std::string& path, bool folders_may_be_made = false);
+
+// Creates the folders of `path` that do not exist yet (mkdir -p); errors name the path.
+Status make_output_folders(const std::string& path);
 
 // Installs SIGINT/SIGTERM/SIGHUP handlers that delete every live AtomicFile's temporary
 // file and then end the process with the signal's usual status (signals that were ignored

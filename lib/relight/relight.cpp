@@ -50,12 +50,12 @@ MapReadOptions map_read_options(const Params& params) {
   return o;
 }
 
-Result<WriteOptions> output_options(const Params& params, const std::string& out_path) {
+Result<WriteOptions> output_options(const Params& params, const std::string& out_path, bool template_folders) {
   auto format = resolve_output_format(out_path, params.output.format, params.output.bit_depth);
   if (!format) return format.error();
   if (out_path == "-" && params.run.json)
     return Error::usage("--json", "cannot be combined with -o - (both would write to standard output)");
-  if (out_path != "-") VT_TRY(check_destination(out_path));
+  if (out_path != "-") VT_TRY(check_destination(out_path, template_folders));
   WriteOptions w;
   w.format = *format;
   w.encode.exposure_ev = params.output.exposure;

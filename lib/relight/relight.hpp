@@ -26,7 +26,9 @@ MapSettings resolve_map_settings(const Params& params, const MapSource& map);
 MapReadOptions map_read_options(const Params& params);
 
 // Resolves and checks everything about the output before any work is done.
-Result<WriteOptions> output_options(const Params& params, const std::string& out_path);
+// `template_folders`: the path is a sequence's frame, whose folders are made before the first
+// frame is written (design.md section 4), so they need not exist yet.
+Result<WriteOptions> output_options(const Params& params, const std::string& out_path, bool template_folders = false);
 
 // Metadata stored in every output: version, command, back end, parameters, frame.
 Attributes output_metadata(const std::string& command, const std::string& backend,

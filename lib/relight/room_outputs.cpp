@@ -55,7 +55,7 @@ Result<OutputFormat> room_output_format(const Params& params, const std::string&
 }
 
 Status check_room_paths(const Params& params, const std::string& floor_path, const std::string& scene_path,
-                        const std::string& main_path) {
+                        const std::string& main_path, bool template_folders) {
   const std::pair<const char*, const std::string*> outs[] = {{"--floor", &floor_path}, {"--scene", &scene_path}};
   for (const auto& [option, path] : outs) {
     if (path->empty()) continue;
@@ -63,7 +63,7 @@ Status check_room_paths(const Params& params, const std::string& floor_path, con
     if (*path == main_path) return Error::usage(option, "names the same file as -o ('" + *path + "')");
     auto f = room_output_format(params, *path);
     if (!f) return Error::usage(option, f.error().message);
-    VT_TRY(check_destination(*path));
+    VT_TRY(check_destination(*path, template_folders));
   }
   if (!floor_path.empty() && floor_path == scene_path)
     return Error::usage("--scene", "names the same file as --floor ('" + scene_path + "')");

@@ -23,7 +23,7 @@ bool wants_room(const Params& params);
 // file.  The pool and the scene take their format from their own extension (--format is
 // -o's) and the other output options (--bit-depth, --exposure, --tonemap) from the window's.
 Status check_room_paths(const Params& params, const std::string& floor_path, const std::string& scene_path,
-                        const std::string& main_path = "");
+                        const std::string& main_path = "", bool template_folders = false);
 Result<OutputFormat> room_output_format(const Params& params, const std::string& path);
 // Once the window's size is known: the room and the camera resolve too.
 Status check_room_outputs(const Params& params, const std::string& floor_path, const std::string& scene_path,

@@ -17,6 +17,7 @@
 #include <cctype>
 #include <map>
 #include <memory>
+#include <set>
 
 namespace vitrail {
 namespace {
@@ -42,7 +43,7 @@ Result<SequencePlan> plan_sequence(const Params& params, const std::string& out_
   auto shard = parse_shard(params.sequence.shard);
   if (!shard) return shard.error();
   plan.shard = *shard;
-  auto w = output_options(params, plan.frames.front().path);
+  auto w = output_options(params, plan.frames.front().path, true);
   if (!w) return w.error();
   plan.write = std::move(*w);
   if (!params.sequence.contact_sheet.empty()) VT_TRY(check_contact_sheet_path(params.sequence.contact_sheet));
@@ -52,7 +53,7 @@ Result<SequencePlan> plan_sequence(const Params& params, const std::string& out_
     if (Status t = check_frame_template(*pattern); !t.ok()) return Error::usage(option, t.error().message);
   }
   VT_TRY(check_room_paths(params, first_frame_path(params.room.floor), first_frame_path(params.room.scene),
-                          first_frame_path(out_pattern)));
+                          first_frame_path(out_pattern), true));
   if (params.model.model == "physical" && params.sequence.sun_color == "off" && params.light.spectrum == "sun")
     return Error::usage("--light-spectrum", "sun follows the sun's elevation, which --sun-color off turns off; "
                                             "choose a fixed spectrum");
@@ -224,6 +225,19 @@ Result<Json> run_planned(SequencePlan& plan, const MapSource& map, const std::st
   if (!setup) return setup.error();
   SequenceSetup& s = *setup;
   Backend& backend = *s.choice.backend;
+  // Everything is checked and the input read: now the templates' folders are made (once per
+  // folder: the frame number may be in a folder's name).
+  {
+    std::set<std::string> made;
+    for (const PlannedFrame* f : plan.mine)
+      for (const std::string* pattern : {&f->path, &params.room.floor, &params.room.scene}) {
+        if (pattern->empty()) continue;
+        const std::string path = pattern == &f->path ? f->path : expand_frame_template(*pattern, f->index);
+        const auto slash = path.find_last_of('/');
+        if (slash == std::string::npos || !made.insert(path.substr(0, slash)).second) continue;
+        VT_TRY(make_output_folders(path));
+      }
+  }
 
   // Which frames are already done (--resume): same key in their metadata.
   std::vector<bool> skip(plan.frames.size(), false);

@@ -96,6 +96,29 @@ TEST(SequenceCli, EveryNeedsAUnitAndMoreFramesThanTheBoundAreRefused) {
   EXPECT_EQ(dir.entries().size(), 31u);
 }
 
+// Issue 13 / design.md section 4: a template's folders are made, once the day is checked.
+TEST(SequenceCli, ATemplatesFoldersAreMadeButNotForABadDay) {
+  test::TempDir dir;
+  auto bad = day_args(dir.file("frames/day_%04d.png"));
+  bad.insert(bad.end(), {"--from", "10:00", "--to", "11:00", "--every", "1h", "--lat", "95"});
+  const auto refused = run_vitrail(bad);
+  EXPECT_EQ(refused.exit_code, 2) << refused.err;
+  EXPECT_TRUE(dir.entries().empty()) << "no folder for a refused day";
+  auto args = day_args(dir.file("frames/day_%04d/window.png"));
+  args.insert(args.end(), {"--from", "10:00", "--to", "11:00", "--every", "1h"});
+  const auto r = run_vitrail(args);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(test::file_exists(dir.file("frames/day_0000/window.png")));
+  EXPECT_TRUE(test::file_exists(dir.file("frames/day_0001/window.png")));
+  // A folder that cannot be made is named.
+  test::write_file(dir.file("plain"), "not a folder");
+  auto blocked = day_args(dir.file("plain/sub/day_%04d.png"));
+  blocked.insert(blocked.end(), {"--from", "10:00", "--to", "11:00", "--every", "1h"});
+  const auto no = run_vitrail(blocked);
+  EXPECT_EQ(no.exit_code, 1) << no.err;
+  EXPECT_NE(no.err.find("is not a folder"), std::string::npos) << no.err;
+}
+
 TEST(SequenceCli, NightAndBackLitFramesAreRenderedDark) {
   test::TempDir dir;
   auto args = day_args(dir.file("f_%02d.exr"));
@@ -257,7 +280,7 @@ TEST(SequenceCli, BadOptionsNameThemselvesAndWriteNothing) {
       {{"--from", "18:00", "--to", "06:00"}, 2, "--to"},
       {{"--video", dir.file("day.avi")}, 2, "--video"},
       {{"--contact-sheet", dir.file("sheet.xyz")}, 2, "--contact-sheet"},
-      {{"-o", dir.file("missing/x_%d.png")}, 1, "does not exist"},
+      // (a template's missing folder is made: ATemplatesFoldersAreMadeButNotForABadDay)
   };
   for (const auto& c : cases) {
     auto args = day_args(ok_pattern);
