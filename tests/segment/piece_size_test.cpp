@@ -60,13 +60,6 @@ std::pair<int, int> pieces_by_half(const MapSource& m) {
   return {left, right};
 }
 
-test::RgbImage as_rgb(const Photo& p) {
-  test::RgbImage img;
-  img.width = p.width, img.height = p.height;
-  img.rgb = p.rgb;
-  return img;
-}
-
 } // namespace
 
 TEST(PieceSize, TheBusyHalfGetsThePiecesAndFocusZeroEvensThemOut) {
@@ -81,7 +74,7 @@ TEST(PieceSize, TheBusyHalfGetsThePiecesAndFocusZeroEvensThemOut) {
   std::printf("focus 1: %d left, %d right; focus 0: %d left, %d right\n", fl, fr, el, er);
   EXPECT_GE(fl, 4 * std::max(1, fr)) << "the busy half must hold most of the pieces";
   EXPECT_GT(static_cast<double>(fl) / std::max(1, fr), 1.5 * el / std::max(1, er)) << "--focus must matter";
-  const double rho = test::detail_correlation(as_rgb(photo), focused->map);
+  const double rho = test::detail_correlation(test::as_rgb(photo), focused->map);
   EXPECT_GE(rho, 0.5);
 }
 

@@ -76,13 +76,6 @@ void expect_pixel_contract(const MapSource& m, double min_area, const std::strin
   for (int x = 0; x < W; ++x) EXPECT_EQ(a[x], 0.0f) << what << ": no lead on the top frame";
 }
 
-test::RgbImage as_rgb(const Photo& p) {
-  test::RgbImage img;
-  img.width = p.width, img.height = p.height;
-  img.rgb = p.rgb;
-  return img;
-}
-
 // The contract, measured against the photo by the tests' own code (support/window_measures),
 // and the figures that `segment --json` reports held to the same measurements.
 void expect_quality(const SegmentResult& r, const test::RgbImage& photo_any_size, const std::string& what) {
@@ -139,7 +132,7 @@ TEST(Segment, GeneralisesToUnseenPhotos) {
     const Photo photo = test::blob_photo(seed, sizes[seed - 1][0], sizes[seed - 1][1]);
     auto r = segment_photo(photo, quiet_defaults(), Log{}, true);
     ASSERT_TRUE(r.ok()) << r.error().what();
-    expect_quality(*r, as_rgb(photo), "synthetic photo " + std::to_string(seed));
+    expect_quality(*r, test::as_rgb(photo), "synthetic photo " + std::to_string(seed));
   }
 }
 

@@ -92,4 +92,11 @@ void write_photo_png(const Photo& photo, const std::string& path) {
   out->close();
 }
 
+RgbImage as_rgb(const Photo& photo) {
+  RgbImage img;
+  img.width = photo.width, img.height = photo.height;
+  img.rgb = photo.rgb;
+  return img;
+}
+
 } // namespace vitrail::test

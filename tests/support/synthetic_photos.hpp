@@ -4,6 +4,7 @@
 #pragma once
 
 #include "segment/photo.hpp"
+#include "support/window_measures.hpp"
 
 #include <string>
 #include <vector>
@@ -20,6 +21,9 @@ struct DarkPatch {
   double L, a, b;     // its CIELAB colour
 };
 Photo dark_photo(int width, int height, std::vector<DarkPatch>* patches = nullptr);
+
+// A photo as the window measures take it.
+RgbImage as_rgb(const Photo& photo);
 
 // Writes a photo as a PNG (for the command line).
 void write_photo_png(const Photo& photo, const std::string& path);
