@@ -68,8 +68,8 @@ export MESA_SHADER_CACHE_DISABLE=true
 #  - the determinism tests (Determinism.*): the same runs repeated and compared byte for
 #    byte, which under ASan repeat the paths that other tests already run once;
 #  - the window-quality measures (DefaultRender.*, DefaultPaint.*, their Shipped/ photos, and
-#    Segment.GeneralisesToUnseenPhotos): default segment and render runs, the corpus's own
+#    Segment.GeneralisesToUnseenPhotos, PieceSize.*, FullSizeLead.*): default segment and render runs, the corpus's own
 #    paths (faces and paint included), repeated on more photos to grade how the window looks.
 cd "$build_dir"
 ctest --output-on-failure -j"$(nproc)" \
-  -E '^(GlFrames\.MemoryIsFlatOver(200Frames|RepeatedLoads)|Options\..*|Determinism\..*|(Shipped/)?Default(Render|Paint)\..*|Segment\.GeneralisesToUnseenPhotos)$' "$@"
+  -E '^(GlFrames\.MemoryIsFlatOver(200Frames|RepeatedLoads)|Options\..*|Determinism\..*|(Shipped/)?Default(Render|Paint)\..*|Segment\.GeneralisesToUnseenPhotos|PieceSize\..*|FullSizeLead\..*)$' "$@"
