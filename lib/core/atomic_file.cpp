@@ -116,6 +116,23 @@ Status commit_all(PendingFiles& files) {
   return {};
 }
 
+Status check_distinct_outputs(const std::vector<std::pair<std::string, std::string>>& outputs) {
+  namespace fs = std::filesystem;
+  auto key = [](const std::string& p) {
+    std::error_code ec;
+    const fs::path c = fs::weakly_canonical(fs::path(p), ec);
+    return ec ? fs::path(p).lexically_normal().string() : c.string();
+  };
+  for (std::size_t i = 0; i < outputs.size(); ++i)
+    for (std::size_t j = i + 1; j < outputs.size(); ++j) {
+      if (outputs[i].second.empty() || outputs[j].second.empty()) continue;
+      if (key(outputs[i].second) == key(outputs[j].second))
+        return Error::usage(outputs[j].first, "names the same file as " + outputs[i].first + " ('" +
+                                                  outputs[j].second + "'): one would replace the other");
+    }
+  return {};
+}
+
 Status make_output_folders(const std::string& path) {
   std::error_code ec;
   std::filesystem::create_directories(folder_of(path), ec);

@@ -7,6 +7,7 @@
 
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace vitrail {
@@ -42,6 +43,11 @@ Status commit_all(PendingFiles& files);
 // With `folders_may_be_made` (an output template's folders, design.md section 4), a folder
 // that does not exist yet is fine if its nearest existing ancestor is a writable folder.
 Status check_destination(const std::string& path, bool folders_may_be_made = false);
+
+// Two outputs of one command naming the same file (after resolving "." and links), where the
+// later would replace the earlier: a usage error naming both options.  Pairs of (option,
+// path); empty paths are skipped.
+Status check_distinct_outputs(const std::vector<std::pair<std::string, std::string>>& outputs);
 
 // Creates the folders of `path` that do not exist yet (mkdir -p); errors name the path.
 Status make_output_folders(const std::string& path);

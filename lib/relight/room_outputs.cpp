@@ -60,14 +60,11 @@ Status check_room_paths(const Params& params, const std::string& floor_path, con
   for (const auto& [option, path] : outs) {
     if (path->empty()) continue;
     if (*path == "-") return Error::usage(option, "cannot write to standard output (only -o can)");
-    if (*path == main_path) return Error::usage(option, "names the same file as -o ('" + *path + "')");
     auto f = room_output_format(params, *path);
     if (!f) return Error::usage(option, f.error().message);
     VT_TRY(check_destination(*path, template_folders));
   }
-  if (!floor_path.empty() && floor_path == scene_path)
-    return Error::usage("--scene", "names the same file as --floor ('" + scene_path + "')");
-  return {};
+  return check_distinct_outputs({{"-o", main_path}, {"--floor", floor_path}, {"--scene", scene_path}});
 }
 
 Result<RoomImages> render_room(const Params& params, const PreparedMap& map, const ModelFrame& mf, Backend& backend,

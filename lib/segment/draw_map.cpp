@@ -47,6 +47,18 @@ struct BSplineTaps {
   }
 };
 
+// The B-spline's sum over its 4 x 4 taps of tap(j, column) (j the row tap).
+template <class Tap>
+float bspline_sum(const BSplineTaps& tx, const BSplineTaps& ty, const Tap& tap) {
+  float acc = 0;
+  for (int j = 0; j < 4; ++j) {
+    float r = 0;
+    for (int k = 0; k < 4; ++k) r += tx.w[k] * tap(j, tx.col[k]);
+    acc += ty.w[j] * r;
+  }
+  return acc;
+}
+
 // Union-find over pixel indices for the connectivity check.
 int find_root(std::vector<int>& parent, int i) {
   while (parent[i] != i) i = parent[i] = parent[parent[i]];
@@ -202,21 +214,8 @@ MapSource draw_map(const WindowPlan& plan, double variation, int threads) {
         // with a margin of five knots and with this one is the same map; half a working pixel
         // changed 809 pixels).
         double edge = inside;
-        if (smooth_edges && inside < half + 1.0 + 1.5 * s) {
-          const BSplineTaps& tx = xtaps[x];
-          float acc = 0;
-          for (int j = 0; j < 4; ++j) {
-            const int* lr = yrows[j];
-            const float* br = ydist[j];
-            float r = 0;
-            for (int k = 0; k < 4; ++k) {
-              const int cc = tx.col[k];
-              r += tx.w[k] * (lr[cc] == label ? br[cc] : -br[cc]);
-            }
-            acc += ytaps.w[j] * r;
-          }
-          edge = acc * s;
-        }
+        if (smooth_edges && inside < half + 1.0 + 1.5 * s)
+          edge = bspline_sum(xtaps[x], ytaps, [&](int j, int cc) { return sd(yrows[j], ydist[j], cc); }) * s;
         const double frame = std::min(fy, std::min(x + 0.5, W - x - 0.5));
         // Coverage: a one-pixel ramp at the came's edge (the fraction of the pixel that is
         // glass), for a came of width w centred on each boundary and round the frame.
@@ -238,16 +237,9 @@ MapSource draw_map(const WindowPlan& plan, double variation, int threads) {
           // The trace lines' edges are smoothed too, near a line (a B-spline with knots one
           // working pixel apart: wider would thin the lines).
           float line_d = at(plan.paint.line_distance, c);
-          if (smooth_edges && line_d * s < plan.paint.line_width + 2.0 * s) {
-            const BSplineTaps& tx = xtaps1[x];
-            float acc = 0;
-            for (int j = 0; j < 4; ++j) {
-              const float* lr = plan.paint.line_distance[ytaps1.col[j]];
-              acc += ytaps1.w[j] * (tx.w[0] * lr[tx.col[0]] + tx.w[1] * lr[tx.col[1]] + tx.w[2] * lr[tx.col[2]] +
-                                    tx.w[3] * lr[tx.col[3]]);
-            }
-            line_d = acc;
-          }
+          if (smooth_edges && line_d * s < plan.paint.line_width + 2.0 * s)
+            line_d = bspline_sum(xtaps1[x], ytaps1,
+                                 [&](int j, int cc) { return plan.paint.line_distance(ytaps1.col[j], cc); });
           auto sample = [&](const cv::Mat1f& f) { return &f == &plan.paint.line_distance ? line_d : at(f, c); };
           out_paint[i] = paint_at(plan.paint, inside, plan.lead_width, s, sample);
         } else {

@@ -12,28 +12,6 @@
 namespace vitrail::seg {
 namespace {
 
-// The convex hull of each label's pixel squares (the corners of its border pixels).
-std::vector<std::vector<cv::Point>> hulls(const cv::Mat1i& labels, int n) {
-  const int W = labels.cols, H = labels.rows;
-  std::vector<std::vector<cv::Point>> corners(static_cast<std::size_t>(n) + 1);
-  for (int y = 0; y < H; ++y)
-    for (int x = 0; x < W; ++x) {
-      const int l = labels(y, x);
-      const bool border = x == 0 || y == 0 || x == W - 1 || y == H - 1 || labels(y, x - 1) != l ||
-                          labels(y, x + 1) != l || labels(y - 1, x) != l || labels(y + 1, x) != l;
-      if (!border) continue;
-      auto& c = corners[l];
-      c.emplace_back(x, y), c.emplace_back(x + 1, y), c.emplace_back(x, y + 1), c.emplace_back(x + 1, y + 1);
-    }
-  for (auto& c : corners) {
-    if (c.size() < 3) continue;
-    std::vector<cv::Point> h;
-    cv::convexHull(c, h);
-    c = std::move(h);
-  }
-  return corners;
-}
-
 std::vector<cv::Point> joined_hull(const std::vector<cv::Point>& a, const std::vector<cv::Point>& b) {
   std::vector<cv::Point> all(a);
   all.insert(all.end(), b.begin(), b.end());
@@ -47,9 +25,7 @@ using Entry = std::tuple<double, int, int, int, int>; // (cost, a, b, stamp a, s
 } // namespace
 
 cv::Mat1f contour_field(const WorkingCopy& wc, double reach) {
-  cv::Mat grey, edges;
-  cv::cvtColor(wc.simplified, grey, cv::COLOR_RGB2GRAY);
-  cv::Canny(grey, edges, strong_edge_low, strong_edge_high, 3, true);
+  cv::Mat edges = strong_edges(wc);
   const int r = std::max(1, static_cast<int>(std::lround(reach)));
   cv::dilate(edges, edges, cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * r + 1, 2 * r + 1)));
   cv::Mat1f field;
@@ -64,7 +40,7 @@ int join_pieces(cv::Mat1i& labels, const WorkingCopy& wc, const cv::Mat1f& densi
   WorkingCopy on_contour = wc;
   on_contour.grad = rule.contour;
   RegionGraph g(labels, on_contour, density);
-  std::vector<std::vector<cv::Point>> hull = hulls(labels, n);
+  std::vector<std::vector<cv::Point>> hull = piece_hulls(labels, n);
   std::vector<int> glass(static_cast<std::size_t>(n) + 1, -1);
   if (rule.glass)
     for (int l = 1; l <= n && l < static_cast<int>(rule.glass->size()); ++l) glass[l] = (*rule.glass)[l];

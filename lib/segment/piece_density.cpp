@@ -61,16 +61,4 @@ cv::Mat1f piece_density(const WorkingCopy& wc, const std::vector<cv::Rect>& face
   return normalised(d);
 }
 
-std::vector<double> mean_density(const cv::Mat1i& labels, const cv::Mat1f& density, int n) {
-  std::vector<double> sum(static_cast<std::size_t>(n) + 1, 0), count(static_cast<std::size_t>(n) + 1, 0);
-  for (int y = 0; y < labels.rows; ++y)
-    for (int x = 0; x < labels.cols; ++x) {
-      const int l = labels(y, x);
-      if (l < 0 || l > n) continue;
-      sum[l] += density(y, x), count[l] += 1;
-    }
-  for (std::size_t l = 0; l < sum.size(); ++l) sum[l] = count[l] > 0 ? sum[l] / count[l] : 1.0;
-  return sum;
-}
-
 } // namespace vitrail::seg

@@ -21,7 +21,4 @@ namespace vitrail::seg {
 // Deterministic, independent of the thread count.
 cv::Mat1f piece_density(const WorkingCopy& wc, const std::vector<cv::Rect>& faces, double focus);
 
-// The mean of `density` over each label 0..n (labels as in tiling.hpp).
-std::vector<double> mean_density(const cv::Mat1i& labels, const cv::Mat1f& density, int n);
-
 } // namespace vitrail::seg

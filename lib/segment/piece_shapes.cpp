@@ -134,27 +134,40 @@ int relabel(cv::Mat1i& labels) {
   return n;
 }
 
-std::vector<double> solidities(const cv::Mat1i& labels, int n) {
+std::vector<std::vector<cv::Point>> piece_hulls(const cv::Mat1i& labels, int n) {
   const int W = labels.cols, H = labels.rows;
   std::vector<std::vector<cv::Point>> corners(static_cast<std::size_t>(n) + 1);
-  std::vector<double> area(static_cast<std::size_t>(n) + 1, 0);
   for (int y = 0; y < H; ++y)
     for (int x = 0; x < W; ++x) {
       const int l = labels(y, x);
-      if (l <= 0) continue;
-      area[l] += 1;
+      if (l <= 0 || l > n) continue;
       const bool border = x == 0 || y == 0 || x == W - 1 || y == H - 1 || labels(y, x - 1) != l ||
                           labels(y, x + 1) != l || labels(y - 1, x) != l || labels(y + 1, x) != l;
       if (!border) continue;
       auto& c = corners[l];
       c.emplace_back(x, y), c.emplace_back(x + 1, y), c.emplace_back(x, y + 1), c.emplace_back(x + 1, y + 1);
     }
+  for (auto& c : corners) {
+    if (c.size() < 3) continue;
+    std::vector<cv::Point> hull;
+    cv::convexHull(c, hull);
+    c = std::move(hull);
+  }
+  return corners;
+}
+
+std::vector<double> solidities(const cv::Mat1i& labels, int n) {
+  std::vector<double> area(static_cast<std::size_t>(n) + 1, 0);
+  for (int y = 0; y < labels.rows; ++y)
+    for (int x = 0; x < labels.cols; ++x) {
+      const int l = labels(y, x);
+      if (l > 0 && l <= n) area[l] += 1;
+    }
+  const auto hulls = piece_hulls(labels, n);
   std::vector<double> out(static_cast<std::size_t>(n) + 1, 1.0);
   for (int l = 1; l <= n; ++l) {
-    if (corners[l].size() < 3) continue;
-    std::vector<cv::Point> hull;
-    cv::convexHull(corners[l], hull);
-    const double h = cv::contourArea(hull);
+    if (hulls[l].size() < 3) continue;
+    const double h = cv::contourArea(hulls[l]);
     if (h > 0) out[l] = std::min(1.0, area[l] / h);
   }
   return out;

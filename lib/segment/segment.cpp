@@ -21,7 +21,6 @@
 #include <opencv2/core.hpp>
 
 #include <cmath>
-#include <filesystem>
 #include <future>
 
 namespace vitrail {
@@ -56,23 +55,6 @@ Status check_segment_options(const SegmentParams& sp) {
   return {};
 }
 
-// Two outputs of one command naming the same file: the later would replace the earlier.
-Status check_distinct_outputs(const std::vector<std::pair<std::string, std::string>>& outputs) {
-  namespace fs = std::filesystem;
-  auto key = [](const std::string& p) {
-    std::error_code ec;
-    const fs::path c = fs::weakly_canonical(fs::path(p), ec);
-    return ec ? fs::path(p).lexically_normal().string() : c.string();
-  };
-  for (std::size_t i = 0; i < outputs.size(); ++i)
-    for (std::size_t j = i + 1; j < outputs.size(); ++j) {
-      if (outputs[i].second.empty() || outputs[j].second.empty()) continue;
-      if (key(outputs[i].second) == key(outputs[j].second))
-        return Error::usage(outputs[j].first, "names the same file as " + outputs[i].first + " ('" +
-                                                  outputs[j].second + "'): one would replace the other");
-    }
-  return {};
-}
 
 Status write_preview(const SegmentResult& r, const std::string& path, const Params& params,
                      const Attributes& meta, PendingFiles* defer_commit = nullptr) {
@@ -253,17 +235,13 @@ Result<SegmentResult> segment_photo_unguarded(const Photo& photo, const Params& 
     // Neighbours given the same glass are one sheet unless lead must draw their boundary.
     std::vector<int> sheet(plan.pieces.size(), -1);
     for (std::size_t l = 1; l < plan.pieces.size(); ++l) sheet[l] = plan.pieces[l].glass;
-    seg::JoinRule same;
+    seg::JoinRule same = join; // the same rules, by glass alone
+    same.target = 0;
     same.glass = &sheet;
-    same.max_on_contour = join.max_on_contour;
-    same.contour = join.contour;
-    same.max_weight = join.max_weight;
-    same.max_area = join.max_area;
     if (seg::join_pieces(plan.labels, wc, density, same) > 0) {
       plan.boundary = seg::boundary_distance(plan.labels);
       seg::choose_glass(plan, wc, *palette, seed, sp.glass_variation);
     }
-    labels = plan.labels;
   }
   const auto t_paint = Clock::now();
   plan.paint = seg::design_grisaille(plan, wc, faces.faces, sp.paint);

@@ -91,5 +91,8 @@ int relabel(cv::Mat1i& labels);
 
 // Solidity (area / convex-hull area, hull of the pixel squares) of each label 1..n.
 std::vector<double> solidities(const cv::Mat1i& labels, int n);
+// The convex hull of each label 1..n's pixel squares (the corners of its border pixels);
+// empty for a label with no pixel (and for 0, lead).  solidities() divides each area by its hull's.
+std::vector<std::vector<cv::Point>> piece_hulls(const cv::Mat1i& labels, int n);
 
 } // namespace vitrail::seg

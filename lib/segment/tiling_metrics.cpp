@@ -105,6 +105,13 @@ double detail_rho(const seg::WorkingCopy& wc, const TilingView& v, int n) {
 
 } // namespace
 
+cv::Mat strong_edges(const seg::WorkingCopy& wc) {
+  cv::Mat grey, edges;
+  cv::cvtColor(wc.simplified, grey, cv::COLOR_RGB2GRAY);
+  cv::Canny(grey, edges, strong_edge_low, strong_edge_high, 3, true);
+  return edges;
+}
+
 Json tiling_metrics(const Photo& photo, const TilingView& v, double lead_width,
                     std::int64_t work_pixels) {
   const int W = v.width, H = v.height;
@@ -175,9 +182,7 @@ Json tiling_metrics(const seg::WorkingCopy& wc, const TilingView& v, double lead
     }
 
   // Strong edges of the simplified photo, and their distance to lead (full size).
-  cv::Mat grey, edges;
-  cv::cvtColor(wc.simplified, grey, cv::COLOR_RGB2GRAY);
-  cv::Canny(grey, edges, strong_edge_low, strong_edge_high, 3, true);
+  const cv::Mat edges = strong_edges(wc);
   cv::Mat1b not_lead(H, W);
   for (std::size_t i = 0; i < v.coverage.size(); ++i) not_lead.data[i] = v.coverage[i] < 0.5f ? 0 : 255;
   cv::Mat1f dist;

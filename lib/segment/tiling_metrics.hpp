@@ -26,6 +26,8 @@ struct TilingView {
 
 // Canny thresholds (on 8-bit grey of the simplified working copy) of a "strong" edge.
 constexpr double strong_edge_low = 60, strong_edge_high = 150;
+// Those edges of a working copy (8-bit, 255 on an edge).
+cv::Mat strong_edges(const seg::WorkingCopy& wc);
 
 // `photo` is the photo the window was made from (any size: it is compared at the window's).
 Json tiling_metrics(const Photo& photo, const TilingView& window, double lead_width,
