@@ -7,4 +7,5 @@ vitrail_add_test_binary(vitrail_hardening_tests LABELS hardening TIMEOUT 300 COS
   ${CMAKE_CURRENT_LIST_DIR}/hardening/corpus_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/hardening/options_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/hardening/faults_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/hardening/destinations_test.cpp
 )

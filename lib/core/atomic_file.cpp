@@ -12,6 +12,7 @@
 #include <mutex>
 #include <sys/stat.h>
 #include <unistd.h>
+#include <vector>
 
 namespace vitrail {
 namespace {
@@ -74,25 +75,117 @@ std::atomic<unsigned> temp_counter{0};
 
 } // namespace
 
+std::string link_target(const std::string& path) {
+  std::string p = path;
+  for (int hops = 0; hops < 40; ++hops) { // the kernel's own limit on a chain of links
+    struct stat st {};
+    if (::lstat(p.c_str(), &st) != 0 || !S_ISLNK(st.st_mode)) return p;
+    std::vector<char> buf(static_cast<std::size_t>(st.st_size > 0 ? st.st_size : 255) + 2);
+    const ssize_t n = ::readlink(p.c_str(), buf.data(), buf.size() - 1);
+    if (n <= 0) return p;
+    std::string to(buf.data(), static_cast<std::size_t>(n));
+    // A magic link of /proc (fd 1 on a pipe: 'pipe:[123]') names no file; only streams use
+    // those, and they are opened by the name given.
+    if (to.empty() || (to[0] != '/' && to.find(":[") != std::string::npos)) return p;
+    p = to[0] == '/' ? to : folder_of(p) + "/" + to;
+  }
+  return p;
+}
+
+bool is_stream_destination(const std::string& path) {
+  if (path == "-") return true;
+  struct stat st {};
+  return ::stat(path.c_str(), &st) == 0 && (S_ISCHR(st.st_mode) || S_ISFIFO(st.st_mode));
+}
+
 AtomicFile::AtomicFile(std::string final_path, const std::string& suffix) : final_(std::move(final_path)) {
-  // Hidden, unique per process and per file, in the same folder (rename stays atomic).  The
-  // name is shortened if need be: a temporary name over NAME_MAX (255) bytes would make a
+  stream_ = is_stream_destination(final_);
+  if (stream_) {
+    // A stream gets the whole file at once: the writers (OIIO, OpenCV) want a seekable path.
+    target_ = final_ == "-" ? "standard output" : final_;
+    const char* base = std::getenv("TMPDIR");
+    std::string tmpl = std::string(base && *base ? base : "/tmp") + "/vitrail-stream-XXXXXX" + suffix;
+    std::vector<char> name(tmpl.begin(), tmpl.end());
+    name.push_back(0);
+    const int fd = ::mkstemps(name.data(), static_cast<int>(suffix.size()));
+    if (fd < 0) {
+      status_ = Error::output(target_, std::string("cannot make a temporary file for it in '") +
+                                           (base && *base ? base : "/tmp") + "': " + std::strerror(errno));
+      return;
+    }
+    ::close(fd);
+    temp_ = name.data();
+    register_live(temp_);
+    return;
+  }
+  // Hidden, unique per process and per file, in the target's folder (rename stays atomic).
+  // The name is shortened if need be: a temporary name over NAME_MAX (255) bytes would make a
   // valid output path fail.
+  target_ = link_target(final_);
   const std::string tail = ".vitrail-" + std::to_string(::getpid()) + "-" +
                            std::to_string(temp_counter.fetch_add(1)) + suffix;
-  std::string name = name_of(final_);
+  std::string name = name_of(target_);
   constexpr std::size_t name_max = 255;
   if (1 + name.size() + tail.size() > name_max) name.resize(name_max > 1 + tail.size() ? name_max - 1 - tail.size() : 0);
-  temp_ = folder_of(final_) + "/." + name + tail;
+  temp_ = folder_of(target_) + "/." + name + tail;
   register_live(temp_);
 }
 
 AtomicFile::~AtomicFile() {
-  if (!committed_) ::unlink(temp_.c_str());
+  if (temp_.empty()) return;
+  if (!committed_ || stream_) ::unlink(temp_.c_str());
   unregister_live(temp_);
 }
 
+namespace {
+
+Status copy_into_stream(const std::string& temp, const std::string& final, const std::string& shown) {
+  const int in = ::open(temp.c_str(), O_RDONLY);
+  if (in < 0) return Error::output(shown, std::string("temporary file vanished: ") + std::strerror(errno));
+  const bool to_stdout = final == "-";
+  const int out = to_stdout ? STDOUT_FILENO : ::open(final.c_str(), O_WRONLY | O_NOCTTY);
+  if (out < 0) {
+    const int e = errno;
+    ::close(in);
+    return Error::output(shown, std::string("cannot open for writing: ") + std::strerror(e));
+  }
+  std::vector<char> buf(1 << 20);
+  Status result;
+  for (;;) {
+    const ssize_t n = ::read(in, buf.data(), buf.size());
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) {
+      result = Error::output(shown, std::string("cannot read the temporary file: ") + std::strerror(errno));
+      break;
+    }
+    if (n == 0) break;
+    ssize_t done = 0;
+    while (done < n) {
+      const ssize_t w = ::write(out, buf.data() + done, static_cast<std::size_t>(n - done));
+      if (w < 0 && errno == EINTR) continue;
+      if (w <= 0) {
+        result = Error::output(shown, std::string("write failed: ") + std::strerror(w < 0 ? errno : EIO));
+        break;
+      }
+      done += w;
+    }
+    if (!result.ok()) break;
+  }
+  ::close(in);
+  if (!to_stdout && ::close(out) != 0 && result.ok())
+    result = Error::output(shown, std::string("write failed: ") + std::strerror(errno));
+  return result;
+}
+
+} // namespace
+
 Status AtomicFile::commit() {
+  VT_TRY(status_);
+  if (stream_) {
+    VT_TRY(copy_into_stream(temp_, final_, target_));
+    committed_ = true;
+    return {};
+  }
   const int fd = ::open(temp_.c_str(), O_RDONLY);
   if (fd < 0) return Error::output(final_, std::string("temporary file vanished: ") + std::strerror(errno));
   const bool synced = ::fsync(fd) == 0;
@@ -100,11 +193,11 @@ Status AtomicFile::commit() {
   ::close(fd);
   if (!synced)
     return Error::output(final_, std::string("cannot flush to disk: ") + std::strerror(sync_errno));
-  // Never rename over a device or a pipe (as root, '-o /dev/null' would replace the device node).
+  // Never rename over a device or a pipe that appeared since the check.
   struct stat st {};
-  if (::stat(final_.c_str(), &st) == 0 && !S_ISREG(st.st_mode))
+  if (::stat(target_.c_str(), &st) == 0 && !S_ISREG(st.st_mode))
     return Error::output(final_, "is not a regular file: it is not replaced");
-  if (::rename(temp_.c_str(), final_.c_str()) != 0)
+  if (::rename(temp_.c_str(), target_.c_str()) != 0)
     return Error::output(final_, std::string("cannot rename into place: ") + std::strerror(errno));
   committed_ = true;
   return {};
@@ -126,7 +219,8 @@ Status check_distinct_outputs(const std::vector<std::pair<std::string, std::stri
   for (std::size_t i = 0; i < outputs.size(); ++i)
     for (std::size_t j = i + 1; j < outputs.size(); ++j) {
       if (outputs[i].second.empty() || outputs[j].second.empty()) continue;
-      if (key(outputs[i].second) == key(outputs[j].second))
+      // A sink takes any number of outputs.
+      if (key(outputs[i].second) == key(outputs[j].second) && key(outputs[i].second) != "/dev/null")
         return Error::usage(outputs[j].first, "names the same file as " + outputs[i].first + " ('" +
                                                   outputs[j].second + "'): one would replace the other");
     }
@@ -142,19 +236,23 @@ Status make_output_folders(const std::string& path) {
 
 Status check_destination(const std::string& path, bool folders_may_be_made) {
   if (path.empty()) return Error::usage("-o", "the output path is empty");
+  if (path == "-") return {};
   struct stat st {};
   if (::stat(path.c_str(), &st) == 0) {
     if (S_ISDIR(st.st_mode)) return Error::output(path, "is a folder, not a file");
-    // Outputs replace the destination by a rename, which would replace a device node (as root,
-    // '-o /dev/null' would leave a regular file in its place) or a named pipe.
-    if (!S_ISREG(st.st_mode))
-      return Error::output(path, "is not a regular file (a device, pipe or socket); write to standard output "
-                                 "with '-o -' instead");
+    if (S_ISCHR(st.st_mode) || S_ISFIFO(st.st_mode)) {
+      if (::access(path.c_str(), W_OK) != 0) return Error::output(path, "is not writable");
+      return {}; // written to directly, never renamed over
+    }
+    if (!S_ISREG(st.st_mode)) return Error::output(path, "is a block device or a socket: vitrail does not write to it");
   }
-  std::string folder = folder_of(path);
+  // The rename happens where the chain of links ends.
+  const std::string target = link_target(path);
+  const std::string via = target == path ? "" : " (where its link points, '" + target + "')";
+  std::string folder = folder_of(target);
   if (::stat(folder.c_str(), &st) != 0) {
-    if (errno == ENOTDIR) return Error::output(path, "folder '" + folder + "' is not a folder (part of it is a file)");
-    if (!folders_may_be_made) return Error::output(path, "folder '" + folder + "' does not exist");
+    if (errno == ENOTDIR) return Error::output(path, "folder '" + folder + "'" + via + " is not a folder (part of it is a file)");
+    if (!folders_may_be_made) return Error::output(path, "folder '" + folder + "'" + via + " does not exist");
     // The folders will be made: what must exist, and be writable, is the nearest ancestor.
     while (::stat(folder.c_str(), &st) != 0) {
       if (errno == ENOTDIR) return Error::output(path, "folder '" + folder + "' is not a folder (part of it is a file)");
@@ -163,9 +261,9 @@ Status check_destination(const std::string& path, bool folders_may_be_made) {
       folder = up;
     }
   }
-  if (!S_ISDIR(st.st_mode)) return Error::output(path, "folder '" + folder + "' is not a folder (it is a file)");
+  if (!S_ISDIR(st.st_mode)) return Error::output(path, "folder '" + folder + "'" + via + " is not a folder (it is a file)");
   if (::access(folder.c_str(), W_OK) != 0)
-    return Error::output(path, "folder '" + folder + "' is not writable");
+    return Error::output(path, "folder '" + folder + "'" + via + " is not writable");
   return {};
 }
 

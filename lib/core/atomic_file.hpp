@@ -1,6 +1,14 @@
 // Outputs are written atomically: to a temporary file in the destination's folder, then
 // renamed over the destination.  An interrupted or failed run never leaves a truncated
 // output and never touches an existing file until the new one is complete.
+//
+// Destinations that are not plain files (design.md section 4):
+// - a symbolic link is written through: the temporary file goes in the folder of the file it
+//   points to (followed to the end of the chain), which is renamed over; the link stays;
+// - a character device or a FIFO (/dev/null, /dev/stdout on a pipe or terminal) and '-'
+//   (standard output) are streams: the complete file is written to a temporary file in
+//   $TMPDIR first, then copied into the stream on commit, and nothing is ever renamed over
+//   them.
 #pragma once
 
 #include "core/result.hpp"
@@ -20,15 +28,33 @@ public:
   AtomicFile(const AtomicFile&) = delete;
   AtomicFile& operator=(const AtomicFile&) = delete;
 
+  // Why the temporary file could not be set up (a stream's temporary in $TMPDIR); writers
+  // check it before writing to temp_path().
+  const Status& status() const { return status_; }
   const std::string& temp_path() const { return temp_; }
   const std::string& final_path() const { return final_; }
-  // fsyncs the temporary file and renames it over the destination.
+  // The file that the rename replaces (the end of a link chain), or the stream written to.
+  const std::string& target_path() const { return target_; }
+  bool is_stream() const { return stream_; }
+  // Plain file or link: fsyncs the temporary file and renames it over the target.
+  // Stream: copies the temporary file into it, then removes the temporary file.
   Status commit();
 
 private:
-  std::string final_, temp_;
+  std::string final_, target_, temp_;
+  Status status_;
+  bool stream_ = false;
   bool committed_ = false;
 };
+
+// Where a rename must happen for `path` to be written through its links: the end of the
+// chain of symbolic links (which need not exist yet: a dangling link creates its target), or
+// `path` itself.  Relative link targets are taken from the link's folder.
+std::string link_target(const std::string& path);
+
+// True for '-' and for an existing character device or FIFO (after following links): outputs
+// that are written to directly, never renamed over.
+bool is_stream_destination(const std::string& path);
 
 // Files written but not yet renamed into place, committed together by the caller once every
 // part of a job has succeeded (destroying the list removes them instead).
@@ -37,9 +63,9 @@ using PendingFiles = std::vector<std::unique_ptr<AtomicFile>>;
 // Commits every pending file, in order; stops at the first failure.
 Status commit_all(PendingFiles& files);
 
-// Checks, before any work is done, that `path` can be created: its folder exists and is
-// writable, and it is neither a folder nor a device, pipe or socket (outputs are renamed
-// into place).  Errors name the path.
+// Checks, before any work is done, that `path` can be written: '-', a writable character
+// device or FIFO, or a file (through its links) whose folder exists and is writable; never a
+// folder, a block device or a socket.  Errors name the path.
 // With `folders_may_be_made` (an output template's folders, design.md section 4), a folder
 // that does not exist yet is fine if its nearest existing ancestor is a writable folder.
 Status check_destination(const std::string& path, bool folders_may_be_made = false);

@@ -84,6 +84,7 @@ Status write_map_source(const MapSource& map, const std::string& path, double re
 
   auto owned = std::make_unique<AtomicFile>(path);
   AtomicFile& file = *owned;
+  VT_TRY(file.status());
   auto out = OIIO::ImageOutput::create("openexr");
   if (!out) return Error::output(path, "OpenEXR writer unavailable: " + OIIO::geterror());
   if (!out->open(file.temp_path(), spec))

@@ -40,7 +40,36 @@ SampleType to_sample(const std::string& d) {
   return SampleType::f32;
 }
 
+std::string lower_extension(const std::string& path) {
+  const auto dot = path.find_last_of('.');
+  const auto slash = path.find_last_of('/');
+  std::string ext = (dot == std::string::npos || (slash != std::string::npos && dot < slash)) ? std::string()
+                                                                                          : path.substr(dot);
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext;
+}
+
+const FormatRow* row_for_extension(const std::string& path) {
+  const std::string ext = lower_extension(path);
+  for (const auto& f : formats)
+    if (!ext.empty() && word_in(ext, f.extensions)) return &f;
+  return nullptr;
+}
+
 } // namespace
+
+std::string format_named_by(const std::string& path) {
+  const FormatRow* row = row_for_extension(path);
+  return row ? row->name : "";
+}
+
+Status check_map_extension(const std::string& option, const std::string& path) {
+  const std::string named = format_named_by(path);
+  if (named.empty() || named == "exr") return {};
+  return Error::usage(option, "'" + path + "' names a ." + named +
+                                  " file, but a map source is always OpenEXR: name it .exr (or use the "
+                                  "preview, --preview, for a picture)");
+}
 
 std::string sample_type_name(SampleType t) {
   switch (t) {
@@ -59,17 +88,14 @@ Result<OutputFormat> resolve_output_format(const std::string& path, const std::s
     for (const auto& f : formats)
       if (format == f.name) row = &f;
     if (!row) return Error::usage("--format", "unknown format '" + format + "'");
+    // '-o a.jpg --format png' would write a PNG named .jpg.
+    if (const FormatRow* named = row_for_extension(path); named && named != row)
+      return Error::usage("--format", std::string(row->name) + " cannot be written to '" + path + "', whose extension names " +
+                                          named->name + " (change one of them)");
   } else {
     if (path == "-") return Error::usage("--format", "is required when writing to standard output (-o -)");
-    const auto dot = path.find_last_of('.');
-    const auto slash = path.find_last_of('/');
-    std::string ext = (dot == std::string::npos || (slash != std::string::npos && dot < slash))
-                          ? std::string()
-                          : path.substr(dot);
-    std::transform(ext.begin(), ext.end(), ext.begin(),
-                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-    for (const auto& f : formats)
-      if (!ext.empty() && word_in(ext, f.extensions)) row = &f;
+    const std::string ext = lower_extension(path);
+    row = row_for_extension(path);
     if (!row)
       return Error::usage(path, ext.empty() ? "has no extension to tell the output format "
                                               "(use .png, .jpg, .tif, .exr, .webp, .hdr or --format)"

@@ -23,4 +23,11 @@ Result<OutputFormat> resolve_output_format(const std::string& path, const std::s
 
 std::string sample_type_name(SampleType t);
 
+// The --format name that a path's extension names (png, jpg, tif, exr, webp, hdr), or "".
+std::string format_named_by(const std::string& path);
+
+// A map source is always OpenEXR: a path whose extension names another format (`segment -o
+// map.png`) is a usage error naming `option` (design.md section 7).
+Status check_map_extension(const std::string& option, const std::string& path);
+
 } // namespace vitrail

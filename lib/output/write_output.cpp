@@ -224,6 +224,7 @@ Status write_output(const LinearRGB& image, const std::string& path, const Write
 
   VT_TRY(check_destination(path));
   auto file = std::make_unique<AtomicFile>(path);
+  VT_TRY(file->status());
   VT_TRY(write_encoded(img, path, file->temp_path(), options, nullptr));
   if (options.defer_commit) {
     options.defer_commit->push_back(std::move(file));

@@ -129,6 +129,10 @@ Result<Json> relight(const MapSource& map, MapSource* owned, const std::string& 
   const PreparedMap& prepared = *prepared_or;
   timings.set("prepare_ms", ms_since(t0));
   const int W = prepared.width(), H = prepared.height();
+  // What was done to the photo on the way in stays with the picture made from it.
+  Attributes carried;
+  for (const auto& [k, v] : map.attributes)
+    if (k == "vitrail:orientation") carried.emplace_back(k, v);
   if (owned) *owned = MapSource{};
 
   auto choice = select_backend(params.run.backend, threads, log);
@@ -180,6 +184,7 @@ Result<Json> relight(const MapSource& map, MapSource* owned, const std::string& 
   for (const auto& [k, v] : model_info.members()) frame_info.set(k, v);
   WriteOptions w = *wopt;
   w.metadata = output_metadata(command, backend.name(), params, command_bit, frame_info, input_name);
+  w.metadata.insert(w.metadata.end(), carried.begin(), carried.end());
   t0 = Clock::now();
   if (!pending.empty()) w.defer_commit = &pending;
   VT_TRY(write_output(image, out_path, w));

@@ -4,9 +4,11 @@
 #include "core/srgb.hpp"
 
 #include <OpenImageIO/imageio.h>
+#include <opencv2/core.hpp>
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <sys/stat.h>
 
 namespace vitrail {
@@ -43,7 +45,51 @@ int channel_named(const OIIO::ImageSpec& spec, const char* name) {
   return -1;
 }
 
+// EXIF orientation, read as OIIO reports it (the "Orientation" attribute, 1 to 8).
+int orientation_of(const OIIO::ImageSpec& spec) {
+  const int o = spec.get_int_attribute("Orientation", 1);
+  return o >= 1 && o <= 8 ? o : 1;
+}
+
+bool turns(int orientation) { return orientation >= 5; } // width and height swap
+
+// Brings the stored pixels upright: the inverse of how the camera stored them (EXIF 2.3,
+// tag 0x0112; the same operations as OIIO's ImageBufAlgo::reorient).
+void make_upright(Photo& photo) {
+  if (photo.orientation == 1) return;
+  cv::Mat stored(photo.height, photo.width, CV_8UC3, photo.rgb.data()), upright;
+  switch (photo.orientation) {
+  case 2: cv::flip(stored, upright, 1); break;  // mirrored left-right
+  case 3: cv::rotate(stored, upright, cv::ROTATE_180); break;
+  case 4: cv::flip(stored, upright, 0); break;  // mirrored top-bottom
+  case 5: cv::transpose(stored, upright); break; // mirrored along the main diagonal
+  case 6: cv::rotate(stored, upright, cv::ROTATE_90_CLOCKWISE); break;
+  case 7: // mirrored along the other diagonal
+    cv::transpose(stored, upright);
+    cv::rotate(upright, upright, cv::ROTATE_180);
+    break;
+  case 8: cv::rotate(stored, upright, cv::ROTATE_90_COUNTERCLOCKWISE); break;
+  default: return;
+  }
+  photo.width = upright.cols;
+  photo.height = upright.rows;
+  std::memcpy(photo.rgb.data(), upright.data, photo.rgb.size());
+}
+
 } // namespace
+
+const char* orientation_applied(int orientation) {
+  switch (orientation) {
+  case 2: return "EXIF orientation 2: mirrored left-right";
+  case 3: return "EXIF orientation 3: turned 180 degrees";
+  case 4: return "EXIF orientation 4: mirrored top-bottom";
+  case 5: return "EXIF orientation 5: mirrored along the main diagonal";
+  case 6: return "EXIF orientation 6: turned 90 degrees clockwise";
+  case 7: return "EXIF orientation 7: mirrored along the other diagonal";
+  case 8: return "EXIF orientation 8: turned 90 degrees anticlockwise";
+  default: return "none";
+  }
+}
 
 // Decoding runs inside a QuietStderr scope: libpng and libtiff print their own diagnostics
 // ("libpng error: ...") on stderr, on top of the message that OIIO hands back to us, and a
@@ -53,7 +99,9 @@ Result<std::pair<int, int>> photo_size(const std::string& path) {
   QuietStderr quiet;
   auto in = open_photo(path);
   if (!in) return in.error();
-  return std::make_pair((*in)->spec().width, (*in)->spec().height);
+  const auto& spec = (*in)->spec();
+  if (turns(orientation_of(spec))) return std::make_pair(spec.height, spec.width);
+  return std::make_pair(spec.width, spec.height);
 }
 
 Result<Photo> read_photo(const std::string& path, const PhotoLimits& limits) {
@@ -68,8 +116,10 @@ Result<Photo> read_photo(const std::string& path, const PhotoLimits& limits) {
     return Error::input(path, "is " + std::to_string(W) + "x" + std::to_string(H) + " = " +
                                   std::to_string(pixels) + " pixels, more than --max-pixels " +
                                   std::to_string(limits.max_pixels));
-  if (W < limits.min_width || H < limits.min_height)
-    return Error::input(path, "is " + std::to_string(W) + "x" + std::to_string(H) +
+  const int orientation = orientation_of(spec);
+  const int upright_w = turns(orientation) ? H : W, upright_h = turns(orientation) ? W : H;
+  if (upright_w < limits.min_width || upright_h < limits.min_height)
+    return Error::input(path, "is " + std::to_string(upright_w) + "x" + std::to_string(upright_h) +
                                   " pixels, too small: " + limits.too_small_reason);
 
   // Which channels hold what.  OIIO already turns CMYK JPEGs into RGB; TIFF and others may
@@ -98,6 +148,7 @@ Result<Photo> read_photo(const std::string& path, const PhotoLimits& limits) {
   Photo photo;
   photo.width = W;
   photo.height = H;
+  photo.orientation = orientation;
   // The common case, an 8-bit RGB photo (a JPEG), is read straight into the photo's own
   // bytes: the same values the float path below gives (v/255, then back), without a float
   // copy of 12 bytes per pixel and a conversion pass (0.15 s at 12 MP).
@@ -108,6 +159,7 @@ Result<Photo> read_photo(const std::string& path, const PhotoLimits& limits) {
       return Error::input(path, "is too large to hold in memory");
     }
     VT_TRY(decoded(in.read_image(0, 0, 0, 3, OIIO::TypeUInt8, photo.rgb.data())));
+    make_upright(photo);
     return photo;
   }
 
@@ -123,8 +175,19 @@ Result<Photo> read_photo(const std::string& path, const PhotoLimits& limits) {
   auto to8 = [](double v) {
     return static_cast<std::uint8_t>(std::lround(std::clamp(v, 0.0, 1.0) * 255.0));
   };
+  // The channels that make the colour; a NaN or Inf in one of them has no colour to give.
+  std::vector<int> used;
+  if (cmyk) used = {c, m, y, k};
+  else if (grey) used = {0};
+  else used = {0, 1, 2};
+  if (alpha >= 0) used.push_back(alpha);
   for (std::size_t i = 0; i < static_cast<std::size_t>(pixels); ++i) {
     const float* px = raw.data() + i * nch;
+    for (int q : used)
+      if (!std::isfinite(px[q]))
+        return Error::input(path, std::string(std::isnan(px[q]) ? "NaN" : "Inf") + " in channel '" +
+                                      spec.channelnames[q] + "' at pixel (" + std::to_string(i % W) + ", " +
+                                      std::to_string(i / W) + "): a photo's samples must be finite numbers");
     double rgb[3];
     if (cmyk) {
       for (int q = 0; q < 3; ++q) rgb[q] = (1.0 - px[(q == 0 ? c : q == 1 ? m : y)]) * (1.0 - px[k]);
@@ -134,7 +197,6 @@ Result<Photo> read_photo(const std::string& path, const PhotoLimits& limits) {
       for (int q = 0; q < 3; ++q) rgb[q] = px[q];
     }
     for (double& v : rgb) {
-      if (!std::isfinite(v)) v = 0;
       if (linear) v = linear_to_srgb(std::clamp(v, 0.0, 1.0));
     }
     if (alpha >= 0) {
@@ -144,6 +206,7 @@ Result<Photo> read_photo(const std::string& path, const PhotoLimits& limits) {
     }
     for (int q = 0; q < 3; ++q) photo.rgb[i * 3 + q] = to8(rgb[q]);
   }
+  make_upright(photo);
   return photo;
 }
 

@@ -1,6 +1,7 @@
 #include "segment/segment.hpp"
 
 #include "core/atomic_file.hpp"
+#include "output/output_format.hpp"
 #include "core/parallel.hpp"
 #include "core/timing.hpp"
 #include "core/version.hpp"
@@ -29,7 +30,8 @@ namespace {
 constexpr double map_ref_thickness_mm = 3.0; // d_ref written into the map (docs/map-source.md)
 
 Attributes map_attributes(const Params& params, unsigned command, const std::string& input,
-                          const TilingTargets& t, const std::string& palette) {
+                          const SegmentResult& r, const std::string& palette) {
+  const TilingTargets& t = r.targets;
   Attributes a;
   a.emplace_back("Software", std::string("vitrail ") + version);
   a.emplace_back("vitrail:version", version);
@@ -40,11 +42,15 @@ Attributes map_attributes(const Params& params, unsigned command, const std::str
   a.emplace_back("vitrail:glass_for", params.segment.glass_for.empty() ? "paper" : params.segment.glass_for);
   a.emplace_back("vitrail:lead_width_px", format_number(t.lead_width));
   a.emplace_back("vitrail:min_tile_area_px", format_number(t.min_area));
+  a.emplace_back("vitrail:orientation", orientation_applied(r.orientation));
   return a;
 }
 
-Status check_optional_destination(const std::string& path) {
-  return path.empty() ? Status{} : check_destination(path);
+// --preview and --save-map: files or streams, but not standard output, which is -o's.
+Status check_optional_destination(const std::string& option, const std::string& path) {
+  if (path.empty()) return {};
+  if (path == "-") return Error::usage(option, "cannot write to standard output (only -o can)");
+  return check_destination(path);
 }
 
 // Options that cannot both hold: one would silently win over the other.
@@ -324,7 +330,11 @@ Result<SegmentResult> segment_photo_file(const std::string& photo_path, const Pa
   if (!photo) return photo.error();
   const double read_ms = ms_since(t0);
   auto r = segment_photo(*photo, params, log, with_stats);
-  if (r) r->timings.set("read_ms", read_ms);
+  if (r) {
+    r->timings.set("read_ms", read_ms);
+    r->orientation = photo->orientation;
+    if (photo->orientation != 1) log.note(photo_path + ": " + orientation_applied(photo->orientation));
+  }
   return r;
 }
 
@@ -332,15 +342,18 @@ Result<Json> segment_file(const std::string& photo_path, const std::string& map_
                           const Params& params, const Log& log) {
   // Fail on the outputs before spending time on the input.
   VT_TRY(check_distinct_outputs({{"-o", map_path}, {"--preview", params.segment.preview}}));
+  VT_TRY(check_map_extension("-o", map_path));
+  if (map_path == "-" && params.run.json)
+    return Error::usage("--json", "cannot be combined with -o - (both would write to standard output)");
   VT_TRY(check_destination(map_path));
-  VT_TRY(check_optional_destination(params.segment.preview));
+  VT_TRY(check_optional_destination("--preview", params.segment.preview));
   if (!params.segment.preview.empty()) {
     auto f = resolve_output_format(params.segment.preview, "", "auto");
     if (!f) return Error::usage("--preview", f.error().message);
   }
   auto r = segment_photo_file(photo_path, params, log, params.run.json);
   if (!r) return r.error();
-  const Attributes meta = map_attributes(params, cmd_segment, photo_path, r->targets, params.segment.palette);
+  const Attributes meta = map_attributes(params, cmd_segment, photo_path, *r, params.segment.palette);
   // The map and the preview are committed together: a failure leaves neither.
   PendingFiles pending;
   auto t0 = Clock::now();
@@ -361,6 +374,7 @@ Result<Json> segment_file(const std::string& photo_path, const std::string& map_
   j.set("height", r->map.height());
   j.set("work_width", r->work_width);
   j.set("work_height", r->work_height);
+  j.set("orientation", orientation_applied(r->orientation));
   j.set("params", params_json(params, cmd_segment));
   j.set("timings", r->timings);
   j.set("tiling", r->stats); // the same key as render's
@@ -376,21 +390,23 @@ Result<Json> render_file(const std::string& photo_path, const std::string& out_p
   VT_TRY(check_distinct_outputs({{"-o", out_path}, {"--save-map", params.segment.save_map},
                                  {"--preview", params.segment.preview}}));
   VT_TRY(check_room_paths(params, params.room.floor, params.room.scene, out_path));
-  VT_TRY(check_optional_destination(params.segment.save_map));
-  VT_TRY(check_optional_destination(params.segment.preview));
+  VT_TRY(check_map_extension("--save-map", params.segment.save_map));
+  VT_TRY(check_optional_destination("--save-map", params.segment.save_map));
+  VT_TRY(check_optional_destination("--preview", params.segment.preview));
   const Params for_model = glass_for_the_model(params);
   auto r = segment_photo_file(photo_path, for_model, log, params.run.json);
   if (!r) return r.error();
   // The map and the preview are written first but committed only once the lit window is
   // written too: a failure anywhere leaves none of the three (their temporary files go).
   PendingFiles pending;
-  const Attributes meta = map_attributes(for_model, cmd_render, photo_path, r->targets, params.segment.palette);
+  const Attributes meta = map_attributes(for_model, cmd_render, photo_path, *r, params.segment.palette);
   if (!params.segment.save_map.empty()) {
     const MapSettings ms = resolve_map_settings(params, r->map);
     VT_TRY(write_map_source(r->map, params.segment.save_map, ms.ref_thickness_mm, ms.window_width_m, meta, &pending));
   }
   if (!params.segment.preview.empty())
     VT_TRY(write_preview(*r, params.segment.preview, params, meta, &pending));
+  r->map.attributes.emplace_back("vitrail:orientation", orientation_applied(r->orientation));
   // Nothing needs the map once it is prepared: the relight releases it (430 MB at 12 MP).
   auto j = relight_map(std::move(r->map), photo_path, out_path, params, log, "render", cmd_render, r->timings);
   if (!j) return j.error();
@@ -398,6 +414,7 @@ Result<Json> render_file(const std::string& photo_path, const std::string& out_p
   if (!params.segment.save_map.empty()) j->set("map", params.segment.save_map);
   if (!params.segment.preview.empty()) j->set("preview", params.segment.preview);
   j->set("tiling", r->stats);
+  j->set("orientation", orientation_applied(r->orientation));
   j->set("glass", glass_json(r->glass));
   j->set("paint", r->paint);
   return j;

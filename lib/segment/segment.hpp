@@ -44,6 +44,7 @@ struct SegmentResult {
   Json timings; // per stage, ms
   int work_width = 0, work_height = 0;
   int faces = 0; // faces found for the painter
+  int orientation = 1; // the photo's EXIF orientation, applied (segment_photo_file)
 };
 
 // The whole segmentation of an in-memory photo.  Errors: --palette (usage / input).

@@ -161,6 +161,7 @@ Status video(const std::vector<PlannedFrame>& frames, const std::string& path, d
     const int w = std::min(640, first->cols);
     const int h = std::max(1, static_cast<int>(std::lround(static_cast<double>(first->rows) * w / first->cols)));
     AtomicFile file(path);
+    VT_TRY(file.status());
     auto out = OIIO::ImageOutput::create("gif");
     if (!out) return Error::output(path, "no GIF writer: " + OIIO::geterror());
     OIIO::ImageSpec spec(w, h, 3, OIIO::TypeUInt8);
@@ -192,6 +193,7 @@ Status video(const std::vector<PlannedFrame>& frames, const std::string& path, d
   if (!first) return first.error();
   const cv::Size size(first->cols & ~1, first->rows & ~1);
   AtomicFile file(path, ".tmp.mp4"); // OpenCV picks the container by extension
+  VT_TRY(file.status());
   cv::VideoWriter writer;
   {
     QuietStderr quiet; // FFmpeg reports the encoders it does not have on stderr

@@ -64,12 +64,12 @@ const std::vector<Case> image_cases = {
     {"trunc.webp", unreadable, unreadable}, // libwebp decodes the whole file when it is opened
     {"map_trunc.exr", undecodable, undecodable}, {"map_rose_trunc.exr", undecodable, undecodable},
     {"map_no_lines.exr", undecodable, undecodable},
-    // A float photo with NaN and Inf: a photo reader takes them as black, a map reader refuses
-    // them (a map's colour is the glass's transmittance), naming the channel and pixel.
-    {"nan.tif", fails(1, "NaN in channel 'R' at pixel (10, 10)"), ok()},
+    // A float photo with NaN and Inf: both readers refuse them, naming the channel and the
+    // first bad pixel (a photo reader only looks at the channels that make its colour).
+    {"nan.tif", fails(1, "NaN in channel 'R' at pixel (10, 10)"), fails(1, "NaN in channel 'R' at pixel (10, 10)")},
     // Map sources: canonical, odd, and wrong.  As photos, only their colours matter.
     {"map_ok.exr", ok(), ok()}, {"map_offset_window.exr", ok(), ok()},
-    {"map_nan.exr", fails(1, "NaN in channel 'R' at pixel (5, 6)"), ok()},
+    {"map_nan.exr", fails(1, "NaN in channel 'R' at pixel (5, 6)"), fails(1, "NaN in channel 'R' at pixel (5, 6)")},
     {"map_inf_thickness.exr", fails(1, "Inf in channel 'thickness' at pixel (9, 3)"), ok()},
     {"map_nan_tile.exr", fails(1, "NaN in channel 'tile' at pixel (1, 1)"), ok()},
     {"map_only_r.exr", ok(), ok()},         // one channel: grey glass
@@ -340,7 +340,7 @@ TEST(Corpus, StandardInput) {
                {"garbage.png", unreadable, unreadable},
                {"trunc.png", undecodable, undecodable},
                {"px1x1.png", ok(), too_small},
-               {"map_nan.exr", fails(1, "NaN in channel 'R'"), ok()}};
+               {"map_nan.exr", fails(1, "NaN in channel 'R'"), fails(1, "NaN in channel 'R'")}};
   for (Command c : {Command::segment, Command::relight, Command::render})
     for (const auto& k : cases) {
       const std::string bytes = test::read_file(corpus.path(k.name));

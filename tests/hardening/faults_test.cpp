@@ -132,22 +132,6 @@ TEST(Faults, UnwritableFolderMidwayThroughABatch) {
   EXPECT_EQ(test::read_file(out + "/b"), "a file, not a folder");
 }
 
-// Outputs are renamed into place: a named pipe (or, as root, /dev/null) must not be replaced.
-TEST(Faults, ADestinationThatIsNotARegularFileIsRefused) {
-  test::TempDir dir;
-  const std::string map = make_map(dir, "m.exr", 16, 16, 5);
-  const std::string fifo = dir.file("pipe.png");
-  ASSERT_EQ(::mkfifo(fifo.c_str(), 0644), 0);
-  const BoundedRun r = run_bounded({"relight", map, "-o", fifo, "--backend", "cpu"});
-  EXPECT_EQ(r.exit_code, 1) << r.err;
-  ASSERT_EQ(r.err_lines().size(), 1u) << r.err;
-  EXPECT_NE(r.err_lines()[0].find(fifo + ": is not a regular file"), std::string::npos) << r.err;
-  struct stat st {};
-  ASSERT_EQ(::stat(fifo.c_str(), &st), 0);
-  EXPECT_TRUE(S_ISFIFO(st.st_mode)) << "the pipe was replaced";
-  EXPECT_EQ(list_folder(dir.path()), (std::vector<std::string>{"m.exr", "pipe.png"}));
-}
-
 // Every format written to standard output is a readable file (TIFF through OIIO's IOProxy
 // was not: its header pointed at the Exif directory).
 TEST(Faults, EveryFormatOnStandardOutputIsReadable) {

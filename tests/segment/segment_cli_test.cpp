@@ -124,3 +124,54 @@ TEST(SegmentCli, FailuresNameTheirCauseAndWriteNothing) {
     EXPECT_EQ(d.entries(), before) << "something was written for " << c.needle;
   }
 }
+
+// A phone photo stores its pixels as the sensor saw them and says in EXIF how to turn them
+// (design.md section 4's input side, issue 13): the window comes out upright, as a viewer shows
+// the photo, and the map, the lit window and --json say what was done.
+TEST(SegmentCli, ExifOrientationIsHonoured) {
+  TempDir d;
+  // Stored 160 x 80: the left half red, the right half blue.
+  const int W = 160, H = 80;
+  std::vector<unsigned char> px(static_cast<std::size_t>(W) * H * 3);
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x) {
+      unsigned char* p = &px[(static_cast<std::size_t>(y) * W + x) * 3];
+      p[0] = x < W / 2 ? 200 : 30;
+      p[1] = 40;
+      p[2] = x < W / 2 ? 30 : 200;
+    }
+  struct Case {
+    int orientation;
+    bool red_on_top; // 6 turns the stored left edge to the top, 8 to the bottom
+  };
+  for (const Case c : {Case{6, true}, Case{8, false}}) {
+    SCOPED_TRACE(c.orientation);
+    const std::string jpg = d.file("phone" + std::to_string(c.orientation) + ".jpg");
+    OIIO::ImageSpec spec(W, H, 3, OIIO::TypeUInt8);
+    spec.attribute("Orientation", c.orientation);
+    auto out = OIIO::ImageOutput::create(jpg);
+    ASSERT_TRUE(out && out->open(jpg, spec));
+    ASSERT_TRUE(out->write_image(OIIO::TypeUInt8, px.data()));
+    out->close();
+    const std::string map = d.file("m.exr"), flat = d.file("flat.png"), lit = d.file("lit.png");
+    auto r = run_vitrail({"segment", jpg, "-o", map, "--preview", flat, "--json"});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_NE(r.err.find("EXIF orientation " + std::to_string(c.orientation)), std::string::npos) << r.err;
+    EXPECT_NE(r.out.find("\"orientation\":\"EXIF orientation " + std::to_string(c.orientation) + ": turned 90 degrees"),
+              std::string::npos)
+        << r.out;
+    const Image f = read_image(flat);
+    ASSERT_EQ(f.width, H);
+    ASSERT_EQ(f.height, W);
+    const int top = W / 4, bottom = 3 * W / 4, mid = H / 2;
+    const bool red_top = f.at(mid, top, 0) > f.at(mid, top, 2);
+    const bool blue_bottom = f.at(mid, bottom, 2) > f.at(mid, bottom, 0);
+    EXPECT_EQ(red_top, c.red_on_top);
+    EXPECT_EQ(blue_bottom, c.red_on_top);
+    EXPECT_NE(read_attribute(map, "vitrail:orientation").find("turned 90 degrees"), std::string::npos);
+    r = run_vitrail({"render", jpg, "-o", lit, "--backend", "cpu", "--quiet"});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(read_image(lit).width, H);
+    EXPECT_NE(read_attribute(lit, "vitrail:orientation").find("turned 90 degrees"), std::string::npos);
+  }
+}
