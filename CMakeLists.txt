@@ -56,8 +56,8 @@ endif()
 
 # `cpack` builds a Debian package of what `cmake --install` puts in place: bin/vitrail, its man
 # page and its bash completion.  The libraries it needs come from dpkg-shlibdeps (dpkg-dev);
-# colord-data (the physical model's CIE tables) and opencv-data (segment's face cascades)
-# are read at run time, so they are named by hand.
+# colord-data (the physical model's CIE tables), opencv-data (segment's face cascades) and
+# tzdata (--tz's zones) are read at run time, so they are named by hand.
 set(CPACK_GENERATOR DEB)
 set(CPACK_PACKAGE_NAME vitrail)
 set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
@@ -65,7 +65,7 @@ set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "photos into stained-glass windows, lit as
 set(CPACK_PACKAGE_CONTACT "vitrail maintainers <vitrail@users.noreply.github.com>")
 set(CPACK_DEBIAN_PACKAGE_SECTION graphics)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
-set(CPACK_DEBIAN_PACKAGE_DEPENDS "colord-data, opencv-data")
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "colord-data, opencv-data, tzdata")
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_STRIP_FILES ON)
 include(CPack)

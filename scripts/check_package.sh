@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Builds the Debian package (cpack, from an existing build) and checks it: it holds
 # bin/vitrail, the man page and the bash completion; it depends on the libraries the program
-# links and on colord-data and opencv-data; and the packaged program runs.
+# links and on colord-data, opencv-data and tzdata; and the packaged program runs.
 #   scripts/check_package.sh [BUILD_DIR]
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -14,7 +14,7 @@ for f in ./usr/bin/vitrail ./usr/share/man/man1/vitrail.1 ./usr/share/bash-compl
   grep -q " $f\$" <<<"$contents" || { echo "check_package: $deb lacks $f" >&2; status=1; }
 done
 depends=$(dpkg-deb -f "$deb" Depends)
-for d in colord-data opencv-data libopenimageio libopencv-core libosmesa6 libc6; do
+for d in colord-data opencv-data tzdata libopenimageio libopencv-core libosmesa6 libc6; do
   grep -q "$d" <<<"$depends" || { echo "check_package: $deb does not depend on $d (Depends: $depends)" >&2; status=1; }
 done
 scratch=$(mktemp -d)

@@ -14,10 +14,11 @@ cd "$(dirname "$0")/.."
 # physical reads at run time (GPL data: installed, never copied into this repository).
 # opencv-data: the Haar cascades with which segment finds faces to paint (read at run time).
 # dpkg-dev: dpkg-shlibdeps, with which cpack finds the Debian package's dependencies.
+# tzdata: the tz database that --tz names zones from (read at run time).
 packages=(cmake g++ make pkg-config
   libopencv-dev libopencv-contrib-dev libopenimageio-dev openimageio-tools
   libcli11-dev libosmesa6-dev libegl-dev libgtest-dev libbenchmark-dev
-  clang libclang-rt-14-dev colord-data opencv-data dpkg-dev)
+  clang libclang-rt-14-dev colord-data opencv-data dpkg-dev tzdata)
 
 missing=()
 for p in "${packages[@]}"; do

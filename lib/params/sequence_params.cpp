@@ -15,7 +15,17 @@ std::string check_date(const std::string& s) { return message_of([&] { return pa
 std::string check_clock(const std::string& s) { return message_of([&] { return parse_clock_minutes(s, ""); }); }
 std::string check_every(const std::string& s) { return message_of([&] { return parse_duration_minutes(s, ""); }); }
 std::string check_offset(const std::string& s) { return message_of([&] { return parse_utc_offset(s, ""); }); }
-std::string check_time(const std::string& s) { return message_of([&] { return parse_iso_time(s, ""); }); }
+std::string check_time(const std::string& s) {
+  bool has_offset = false; // checked against --tz and --utc-offset when the command runs
+  return message_of([&] { return parse_iso_time(s, "", &has_offset); });
+}
+// The name's form only: whether the zone exists is checked when the command runs, where the
+// error can say which name was meant.
+std::string check_tz(const std::string& s) {
+  if (s.empty() || s[0] == '/' || s.find("..") != std::string::npos)
+    return "expects a time zone name such as Europe/Paris or Asia/Tokyo (got '" + s + "')";
+  return "";
+}
 std::string check_shard(const std::string& s) {
   const auto slash = s.find('/');
   char* e1 = nullptr;
@@ -59,13 +69,21 @@ void add_sequence_params(std::vector<ParamDef>& t) {
        "the most frames a sequence may have; a day of --every 1s is 54,001 frames, far more than "
        "anyone means by accident, so more than this is refused unless this is raised",
        1, 10000000, nullptr, nullptr, +[](Params& p) -> std::int64_t& { return p.sequence.max_frames; }});
-  add_text({"utc-offset", ParamType::text, seq, "Sun", "+00:00",
-            "offset of the local times from UTC, +HH:MM or -HH:MM", unbounded_lo, unbounded_hi, nullptr, nullptr,
+  add_text({"tz", ParamType::text, both, "Sun", nullptr,
+            "time zone of the local times, an IANA name from the system's tz database (Europe/Paris, "
+            "America/New_York, Asia/Tokyo), daylight saving included; this or --utc-offset is required",
+            unbounded_lo, unbounded_hi, nullptr, nullptr, +[](Params& p) -> std::string& { return p.sequence.tz; }},
+           check_tz);
+  add_text({"utc-offset", ParamType::text, both, "Sun", nullptr,
+            "fixed offset of the local times from UTC, +HH:MM or -HH:MM (no daylight saving); this or --tz "
+            "is required",
+            unbounded_lo, unbounded_hi, nullptr, nullptr,
             +[](Params& p) -> std::string& { return p.sequence.utc_offset; }},
            check_offset);
   add_text({"time", ParamType::text, sun, "Sun", nullptr,
-            "the instant, YYYY-MM-DDTHH:MM[:SS]+HH:MM (required)", unbounded_lo, unbounded_hi, nullptr, nullptr,
-            +[](Params& p) -> std::string& { return p.sequence.time; }},
+            "the instant, YYYY-MM-DDTHH:MM[:SS]+HH:MM, or without the offset with --tz or --utc-offset "
+            "(required)",
+            unbounded_lo, unbounded_hi, nullptr, nullptr, +[](Params& p) -> std::string& { return p.sequence.time; }},
            check_time);
   add({"facing", ParamType::real, both, "Sun", nullptr,
        "azimuth (degrees from north, clockwise) that the window's outside face looks towards; "

@@ -15,6 +15,7 @@ struct SequenceParams {
   std::string every;              // --every 10m
   std::int64_t max_frames = 2000; // --max-frames: more frames than this is a usage error
   std::string utc_offset;         // --utc-offset +HH:MM
+  std::string tz;                 // --tz NAME
   std::string time;               // --time (vitrail sun) YYYY-MM-DDTHH:MM:SS+HH:MM
   std::optional<double> facing;   // --facing: azimuth the window's outside face looks towards
   std::string sun_color;          // --sun-color on|off

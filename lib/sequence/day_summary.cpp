@@ -131,9 +131,11 @@ Status contact_sheet(const std::vector<PlannedFrame>& frames, const std::string&
   const int rows = (n + cols - 1) / cols;
   cv::Mat sheet(title_h + rows * (th + label_h + gap) + gap, gap + cols * (tw + gap), CV_8UC3, cv::Scalar(24, 24, 24));
   char title[256];
-  std::snprintf(title, sizeof title, "%s  lat %.4f  lon %.4f  facing %.0f  UTC%s", params.sequence.date.c_str(),
+  const std::string zone =
+      !params.sequence.tz.empty() ? params.sequence.tz : "UTC" + params.sequence.utc_offset;
+  std::snprintf(title, sizeof title, "%s  lat %.4f  lon %.4f  facing %.0f  %s", params.sequence.date.c_str(),
                 params.sequence.lat.value_or(0), params.sequence.lon.value_or(0), params.sequence.facing.value_or(180),
-                params.sequence.utc_offset.c_str());
+                zone.c_str());
   cv::putText(sheet, title, {gap, 21}, cv::FONT_HERSHEY_SIMPLEX, 0.55, cv::Scalar(230, 230, 230), 1, cv::LINE_AA);
   for (int k = 0; k < n; ++k) {
     auto img = k == 0 ? std::move(first) : read_frame_rgb8(frames[k].path);

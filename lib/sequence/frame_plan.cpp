@@ -1,5 +1,8 @@
 #include "sequence/frame_plan.hpp"
 
+#include "sun/time_zone.hpp"
+
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 
@@ -84,8 +87,8 @@ Result<std::vector<PlannedFrame>> plan_frames(const Params& params, const std::s
   VT_TRY(check_frame_template(out_pattern));
   auto day = parse_date(q.date, "--date");
   if (!day) return day.error();
-  auto offset = parse_utc_offset(q.utc_offset, "--utc-offset");
-  if (!offset) return offset.error();
+  auto zone = time_zone_from_options(q.tz, q.utc_offset, "the local times of --from and --to need a time zone");
+  if (!zone) return zone.error();
   auto from = parse_clock_minutes(q.from, "--from");
   if (!from) return from.error();
   auto to = parse_clock_minutes(q.to, "--to");
@@ -93,7 +96,16 @@ Result<std::vector<PlannedFrame>> plan_frames(const Params& params, const std::s
   auto every = parse_duration_minutes(q.every, "--every");
   if (!every) return every.error();
   if (*to < *from) return Error::usage("--to", "is before --from (" + q.to + " < " + q.from + ")");
-  const double span = *to - *from;
+  // The frames are --every apart in real time, from the instant of --from to that of --to:
+  // on the day the clocks change, 06:00 to 21:00 is 14 or 16 hours, and the sun does not
+  // jump.
+  LocalTime midnight = *day;
+  midnight.hour = midnight.minute = 0;
+  midnight.second = 0;
+  const long long first_ms = utc_ms(local_from_wall_clock(*zone, add_minutes(midnight, *from)));
+  const long long last_ms = utc_ms(local_from_wall_clock(*zone, add_minutes(midnight, *to)));
+  const long long step_ms = std::max(1LL, static_cast<long long>(std::llround(*every * 60000.0)));
+  const double span = static_cast<double>(last_ms - first_ms) / 60000.0;
   const long count = static_cast<long>(std::floor(span / *every + 1e-9)) + 1;
   if (count > q.max_frames)
     return Error::usage("--every", q.every + " from " + q.from + " to " + q.to + " gives " + std::to_string(count) +
@@ -102,17 +114,12 @@ Result<std::vector<PlannedFrame>> plan_frames(const Params& params, const std::s
 
   const double facing = q.facing.value_or(180.0);
   const bool colour = q.sun_color != "off";
-  LocalTime start = *day;
-  start.utc_offset_minutes = *offset;
-  start.hour = start.minute = 0;
-  start.second = 0;
-
   std::vector<PlannedFrame> frames;
   frames.reserve(static_cast<std::size_t>(count));
   for (long k = 0; k < count; ++k) {
     PlannedFrame f;
     f.index = static_cast<int>(k);
-    f.time = add_minutes(start, *from + static_cast<double>(k) * *every);
+    f.time = local_at(*zone, first_ms + k * step_ms);
     f.sun = solar_position(f.time, *q.lat, *q.lon);
     // The light comes from where the sun appears: its apparent (refracted) position.
     const Vec3 s = sun_vector_enu(f.sun.azimuth_deg, f.sun.apparent_elevation_deg);

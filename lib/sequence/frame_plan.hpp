@@ -17,7 +17,7 @@ namespace vitrail {
 
 struct PlannedFrame {
   int index = 0;          // from 0, what %04d becomes
-  LocalTime time;         // local, at --utc-offset
+  LocalTime time;         // local, at --utc-offset or in --tz's zone (its offset then)
   SunPosition sun;
   Vec3 light_dir;         // L in the window's frame (apparent position)
   bool lit = false;       // sun above the horizon and in front of the window's outside face

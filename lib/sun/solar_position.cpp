@@ -197,7 +197,7 @@ Result<double> parse_duration_minutes(const std::string& s, const std::string& o
   return v * scale;
 }
 
-Result<LocalTime> parse_iso_time(const std::string& s, const std::string& option) {
+Result<LocalTime> parse_iso_time(const std::string& s, const std::string& option, bool* has_offset) {
   auto bad = [&] {
     return Error::usage(option, "expects a time YYYY-MM-DDTHH:MM[:SS]±HH:MM (got '" + s + "')");
   };
@@ -214,8 +214,11 @@ Result<LocalTime> parse_iso_time(const std::string& s, const std::string& option
     pos += 3;
   }
   if (t.hour > 23 || t.minute > 59 || t.second > 60) return bad();
-  if (pos >= s.size())
+  if (has_offset) *has_offset = pos < s.size();
+  if (pos >= s.size()) {
+    if (has_offset) return t;
     return Error::usage(option, "needs a UTC offset, e.g. " + s + "+00:00 (got '" + s + "')");
+  }
   auto off = parse_utc_offset(s.substr(pos), option);
   if (!off) return bad();
   t.utc_offset_minutes = *off;

@@ -36,7 +36,9 @@ double refraction_deg(double elevation_deg);
 double julian_day(const LocalTime& t);
 
 // Parsing of the command line's forms; errors name `option`.
-Result<LocalTime> parse_iso_time(const std::string& text, const std::string& option); // 2003-10-17T12:30:30-07:00
+// 2003-10-17T12:30:30-07:00.  With `has_offset`, the offset may be left out (the caller then
+// takes it from --tz or --utc-offset) and *has_offset says whether it was there.
+Result<LocalTime> parse_iso_time(const std::string& text, const std::string& option, bool* has_offset = nullptr);
 Result<int> parse_utc_offset(const std::string& text, const std::string& option);      // -07:00, +5:30, Z
 Result<LocalTime> parse_date(const std::string& text, const std::string& option);      // 2003-10-17
 Result<int> parse_clock_minutes(const std::string& text, const std::string& option);   // 06:30 -> 390

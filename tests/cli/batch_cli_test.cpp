@@ -107,7 +107,7 @@ TEST(BatchCli, SlurmScriptRendersItsArrayTasksShard) {
   test::TempDir dir;
   const std::string cmd = std::string("cd ") + VITRAIL_SOURCE_DIR + " && VITRAIL=" + VITRAIL_EXE +
                           " MAP=data/rose_window.exr OUT='" + dir.file("day_%02d.png") +
-                          "' LAT=48.85 LON=2.35 DATE=2024-06-21 FROM=08:00 TO=16:00 EVERY=2h EXTRA=--quiet"
+                          "' LAT=48.85 LON=2.35 DATE=2024-06-21 TZ_NAME=Europe/Paris FROM=08:00 TO=16:00 EVERY=2h EXTRA=--quiet"
                           " SLURM_ARRAY_TASK_ID=1 SLURM_ARRAY_TASK_COUNT=2 bash scripts/slurm_day.sh >/dev/null";
   ASSERT_EQ(std::system(cmd.c_str()), 0);
   EXPECT_EQ(dir.entries(), (std::vector<std::string>{"day_01.png", "day_03.png"}));

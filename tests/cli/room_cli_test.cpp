@@ -137,7 +137,7 @@ TEST(RoomCli, SequencePoolsFollowTheSun) {
   };
   EXPECT_GT(depth(dir.file("f_01.exr")), 1.3 * depth(dir.file("f_00.exr")));
   const auto bad = run_vitrail({"sequence", rose, "-o", dir.file("x_%02d.png"), "--floor", dir.file("f.png"), "--lat",
-                                "48.85", "--lon", "2.35", "--date", "2026-06-21"});
+                                "48.85", "--lon", "2.35", "--date", "2026-06-21", "--utc-offset", "+02:00"});
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_NE(bad.err.find("--floor"), std::string::npos) << bad.err;
 }

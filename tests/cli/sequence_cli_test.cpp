@@ -315,5 +315,69 @@ TEST(SunCli, ReportsTheNrelCaseAndTheWindowFrame) {
   EXPECT_NE(missing.err.find("--lon: is required"), std::string::npos);
 }
 
+// Issue 13, item 4: a named zone with its daylight saving; no zone is a usage error, never a
+// silent UTC (a Tokyo day rendered 06:00-21:00 UTC was half night).
+TEST(SequenceCli, LocalTimeComesFromTheZoneAndIsNeverGuessed) {
+  test::TempDir dir;
+  auto base = [&](const std::string& pattern) {
+    return std::vector<std::string>{"sequence", small_map(), "-o", dir.file(pattern), "--lat", "35.68", "--lon",
+                                    "139.69", "--date", "2024-06-21", "--facing", "180", "--quiet", "--json",
+                                    "--from", "06:00", "--to", "18:00", "--every", "6h"};
+  };
+  auto tokyo = base("tokyo_%02d.png");
+  tokyo.insert(tokyo.end(), {"--tz", "Asia/Tokyo"});
+  const auto t = run_vitrail(tokyo);
+  ASSERT_EQ(t.exit_code, 0) << t.err;
+  const auto lines = lines_of(t.out);
+  ASSERT_EQ(lines.size(), 4u) << t.out;
+  EXPECT_NE(lines[0].find("\"time\":\"2024-06-21T06:00:00+09:00\""), std::string::npos) << lines[0];
+  EXPECT_NE(lines[1].find("\"lit\":true"), std::string::npos) << "Tokyo's noon sun is up: " << lines[1];
+
+  // Neither --tz nor --utc-offset: exit 2, both named, nothing written.
+  const auto none = run_vitrail(base("none_%02d.png"));
+  EXPECT_EQ(none.exit_code, 2);
+  EXPECT_NE(none.err.find("--tz or --utc-offset"), std::string::npos) << none.err;
+  auto both = base("both_%02d.png");
+  both.insert(both.end(), {"--tz", "Asia/Tokyo", "--utc-offset", "+09:00"});
+  const auto b = run_vitrail(both);
+  EXPECT_EQ(b.exit_code, 2);
+  EXPECT_NE(b.err.find("--utc-offset"), std::string::npos) << b.err;
+  auto unknown = base("unknown_%02d.png");
+  unknown.insert(unknown.end(), {"--tz", "Asia/Tokio"});
+  const auto u = run_vitrail(unknown);
+  EXPECT_EQ(u.exit_code, 2);
+  EXPECT_NE(u.err.find("--tz: unknown time zone 'Asia/Tokio'"), std::string::npos) << u.err;
+  EXPECT_EQ(dir.entries(), (std::vector<std::string>{"tokyo_00.png", "tokyo_01.png", "tokyo_02.png"}));
+
+  // The spring change in Paris: 01:00 to 05:00 every hour of real time is four frames, and
+  // the clock reads 03:00+02:00 one hour after 01:00+01:00.
+  const auto spring = run_vitrail({"sequence", small_map(), "-o", dir.file("spring_%02d.png"), "--lat", "48.85",
+                                   "--lon", "2.35", "--date", "2024-03-31", "--tz", "Europe/Paris", "--from", "01:00",
+                                   "--to", "05:00", "--every", "1h", "--quiet", "--json"});
+  ASSERT_EQ(spring.exit_code, 0) << spring.err;
+  const auto sl = lines_of(spring.out);
+  ASSERT_EQ(sl.size(), 5u) << spring.out;
+  EXPECT_NE(sl[0].find("2024-03-31T01:00:00+01:00"), std::string::npos) << sl[0];
+  EXPECT_NE(sl[1].find("2024-03-31T03:00:00+02:00"), std::string::npos) << sl[1];
+  EXPECT_NE(sl[3].find("2024-03-31T05:00:00+02:00"), std::string::npos) << sl[3];
+}
+
+TEST(SunCli, ATimeWithoutItsOffsetTakesTheZone) {
+  const auto r = run_vitrail({"sun", "--lat", "48.85", "--lon", "2.35", "--time", "2024-06-21T14:00", "--tz",
+                              "Europe/Paris", "--json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("\"time\":\"2024-06-21T14:00:00+02:00\",\"tz\":\"Europe/Paris\""), std::string::npos) << r.out;
+  const auto same = run_vitrail({"sun", "--lat", "48.85", "--lon", "2.35", "--time", "2024-06-21T14:00+02:00", "--json"});
+  ASSERT_EQ(same.exit_code, 0);
+  EXPECT_NE(same.out.find(r.out.substr(r.out.find("\"azimuth_deg\""), 30)), std::string::npos) << "the same sun";
+  const auto bare = run_vitrail({"sun", "--lat", "48.85", "--lon", "2.35", "--time", "2024-06-21T14:00"});
+  EXPECT_EQ(bare.exit_code, 2);
+  EXPECT_NE(bare.err.find("--tz or --utc-offset"), std::string::npos) << bare.err;
+  const auto clash = run_vitrail({"sun", "--lat", "48.85", "--lon", "2.35", "--time", "2024-06-21T14:00+09:00",
+                                  "--tz", "Europe/Paris"});
+  EXPECT_EQ(clash.exit_code, 2);
+  EXPECT_NE(clash.err.find("--tz"), std::string::npos) << clash.err;
+}
+
 } // namespace
 } // namespace vitrail

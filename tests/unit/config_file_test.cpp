@@ -320,6 +320,7 @@ std::string sample_text(const ParamDef& d) {
   static const std::map<std::string, std::string> checked_text = {
       {"date", "2024-06-21"}, {"from", "07:30"},       {"to", "19:45"},
       {"every", "15m"},       {"utc-offset", "+02:00"}, {"time", "2024-06-21T12:00+02:00"},
+      {"tz", "Europe/Paris"},
       {"shard", "1/4"},
   };
   switch (d.type) {
