@@ -72,15 +72,27 @@ int find_root_readonly(const std::vector<int>& parent, int i) {
 
 constexpr int band_rows = 64; // rows per band of the connectivity check
 
-// Every piece must be one connected piece of glass: pixels of a tile cut off from its
-// largest part (a corner pinched by two lead lines) are filled with lead.  The union-find
-// runs in bands of rows, each joined within itself in parallel (every union stays inside its
-// band), then the bands' borders are joined in one pass: the same components, in a third of
-// the time of one serial pass at 12 MP.  The result does not depend on the thread count.
+// Every piece must be one connected piece of glass, with no glass on the far side of a came
+// (issue 13, item 8: lit from behind, such a speck is a point of light in the lead).  The
+// piece's body is the largest 4-connected part of its solid glass (coverage >= 0.5; for a
+// sliver with none, of all its pixels); solid glass elsewhere becomes lead, and so does an
+// anti-aliased edge pixel that does not touch the body (a ramp one pixel wide always has a
+// solid 4-neighbour on its inner side).  The union-find runs in bands of rows, each joined
+// within itself in parallel (every union stays inside its band), then the bands' borders
+// are joined in one pass: the same components, in a third of the time of one serial pass at
+// 12 MP.  The result does not depend on the thread count.
 void fill_stray_glass(MapSource& map, int threads) {
   const int W = map.width(), H = map.height();
   const std::size_t N = map.planes.pixels();
   float* tile = map.planes.plane(ch_tile);
+  float* cov = map.planes.plane(ch_a);
+  const int n_tiles = static_cast<int>(*std::max_element(tile, tile + N)) + 1;
+  std::vector<char> has_solid(static_cast<std::size_t>(n_tiles), 0);
+  for (std::size_t i = 0; i < N; ++i)
+    if (tile[i] != 0 && cov[i] >= 0.5f) has_solid[static_cast<int>(tile[i])] = 1;
+  auto solid = [&](std::size_t i) {
+    return tile[i] != 0 && (cov[i] >= 0.5f || !has_solid[static_cast<int>(tile[i])]);
+  };
   std::vector<int> parent(N);
   auto join = [&](std::size_t i, std::size_t j) {
     const int a = find_root(parent, static_cast<int>(i)), b = find_root(parent, static_cast<int>(j));
@@ -92,38 +104,59 @@ void fill_stray_glass(MapSource& map, int threads) {
     for (int y = y0; y < y1; ++y)
       for (int x = 0; x < W; ++x) {
         const std::size_t i = static_cast<std::size_t>(y) * W + x;
-        if (tile[i] == 0) continue;
-        if (x + 1 < W && tile[i + 1] == tile[i]) join(i, i + 1);
-        if (y + 1 < y1 && tile[i + W] == tile[i]) join(i, i + W);
+        if (!solid(i)) continue;
+        if (x + 1 < W && tile[i + 1] == tile[i] && solid(i + 1)) join(i, i + 1);
+        if (y + 1 < y1 && tile[i + W] == tile[i] && solid(i + W)) join(i, i + W);
       }
   }, band_rows);
   for (int y = band_rows - 1; y + 1 < H; y += band_rows)
     for (int x = 0; x < W; ++x) {
       const std::size_t i = static_cast<std::size_t>(y) * W + x;
-      if (tile[i] != 0 && tile[i + W] == tile[i]) join(i, i + W);
+      if (solid(i) && tile[i + W] == tile[i] && solid(i + W)) join(i, i + W);
     }
   std::vector<int> root(N);
   parallel_rows(H, threads, [&](int y0, int y1) {
     for (std::size_t i = static_cast<std::size_t>(y0) * W; i < static_cast<std::size_t>(y1) * W; ++i)
-      root[i] = tile[i] == 0 ? -1 : find_root_readonly(parent, static_cast<int>(i));
+      root[i] = solid(i) ? find_root_readonly(parent, static_cast<int>(i)) : -1;
   }, band_rows);
   std::vector<int>& size = parent; // no longer needed as parents
   std::fill(size.begin(), size.end(), 0);
   for (std::size_t i = 0; i < N; ++i)
     if (root[i] >= 0) ++size[root[i]];
-  const int n_tiles = static_cast<int>(*std::max_element(tile, tile + N)) + 1;
   std::vector<int> best_root(n_tiles, -1);
   for (std::size_t i = 0; i < N; ++i) {
     if (root[i] != static_cast<int>(i)) continue; // each component once, at its root
     int& b = best_root[static_cast<int>(tile[i])];
     if (b < 0 || size[i] > size[b]) b = static_cast<int>(i);
   }
+  // Decided from `root` alone (not from pixels cleared in this pass), so rows may go in any
+  // order.
+  auto in_body = [&](std::size_t i, float t) { return root[i] >= 0 && tile[i] == t && root[i] == best_root[static_cast<int>(t)]; };
+  std::vector<char> clear(N, 0);
+  parallel_rows(H, threads, [&](int y0, int y1) {
+    for (int y = y0; y < y1; ++y)
+      for (int x = 0; x < W; ++x) {
+        const std::size_t i = static_cast<std::size_t>(y) * W + x;
+        const float t = tile[i];
+        if (t == 0) continue;
+        if (root[i] >= 0) {
+          clear[i] = root[i] != best_root[static_cast<int>(t)];
+          continue;
+        }
+        const bool touches = (x > 0 && in_body(i - 1, t)) || (x + 1 < W && in_body(i + 1, t)) ||
+                             (y > 0 && in_body(i - W, t)) || (y + 1 < H && in_body(i + W, t));
+        clear[i] = !touches;
+      }
+  }, band_rows);
   parallel_rows(H, threads, [&](int y0, int y1) {
     for (std::size_t i = static_cast<std::size_t>(y0) * W; i < static_cast<std::size_t>(y1) * W; ++i) {
-      if (root[i] < 0 || root[i] == best_root[static_cast<int>(tile[i])]) continue;
+      if (!clear[i]) continue;
       tile[i] = 0;
-      map.planes.plane(ch_a)[i] = 0;
+      cov[i] = 0;
       for (int c : {ch_r, ch_g, ch_b, ch_paint}) map.planes.plane(c)[i] = 0;
+      map.planes.plane(ch_thickness)[i] = static_cast<float>(map.ref_thickness_mm.value_or(3.0));
+      map.planes.plane(ch_nx)[i] = map.planes.plane(ch_ny)[i] = 0;
+      map.planes.plane(ch_nz)[i] = 1;
     }
   }, band_rows);
 }

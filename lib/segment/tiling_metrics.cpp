@@ -67,6 +67,43 @@ std::vector<double> ranks_of(const std::vector<double>& v) {
 // Spearman's rho over 6 x 6 blocks between the pieces whose centroid lies in a block and the
 // block's mean lightness gradient (Gaussian sigma 1% of the longer side); NaN when either is
 // constant.
+// Glass on the wrong side of a came (issue 13, item 8): per tile, the 4-connected parts of its
+// solid glass (coverage >= 0.5) other than the largest, and their pixels.  Lit from behind,
+// each shows as a point of light in the lead.
+std::pair<int, long long> count_glass_specks(const TilingView& v, int n) {
+  const int W = v.width, H = v.height;
+  auto solid = [&](int i) { return v.tiles[i] != 0 && v.coverage[i] >= 0.5f; };
+  std::vector<int> parent(v.tiles.size());
+  std::iota(parent.begin(), parent.end(), 0);
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x) {
+      const int i = y * W + x;
+      if (!solid(i)) continue;
+      for (int j : {x + 1 < W ? i + 1 : -1, y + 1 < H ? i + W : -1})
+        if (j >= 0 && solid(j) && v.tiles[j] == v.tiles[i]) {
+          const int a = root(parent, i), b = root(parent, j);
+          if (a != b) parent[std::max(a, b)] = std::min(a, b);
+        }
+    }
+  std::vector<int> size(v.tiles.size(), 0);
+  for (int i = 0; i < static_cast<int>(v.tiles.size()); ++i)
+    if (solid(i)) ++size[root(parent, i)];
+  std::vector<int> largest(static_cast<std::size_t>(n) + 1, 0), parts(static_cast<std::size_t>(n) + 1, 0);
+  std::vector<long long> total(static_cast<std::size_t>(n) + 1, 0);
+  for (int i = 0; i < static_cast<int>(v.tiles.size()); ++i) {
+    if (!solid(i) || root(parent, i) != i) continue;
+    const int t = v.tiles[i];
+    ++parts[t];
+    total[t] += size[i];
+    largest[t] = std::max(largest[t], size[i]);
+  }
+  int specks = 0;
+  long long pixels = 0;
+  for (int t = 1; t <= n; ++t)
+    if (parts[t] > 1) specks += parts[t] - 1, pixels += total[t] - largest[t];
+  return {specks, pixels};
+}
+
 double detail_rho(const seg::WorkingCopy& wc, const TilingView& v, int n) {
   constexpr int blocks = 6;
   cv::Mat1f L;
@@ -218,6 +255,9 @@ Json tiling_metrics(const seg::WorkingCopy& wc, const TilingView& v, double lead
   // null, not a perfect score, when the photo has no strong edge to follow.
   j.set("edge_on_lead_fraction", strong > 0 ? Json(near / strong) : Json());
   j.set("disconnected_tiles", count_disconnected(v, n));
+  const auto [specks, speck_px] = count_glass_specks(v, n);
+  j.set("glass_specks", specks);
+  j.set("glass_speck_px", speck_px);
   // Issue 11's piece-size target: do the pieces follow the photo's detail?
   const double rho = detail_rho(wc, v, n);
   j.set("detail_rho", std::isfinite(rho) ? Json(rho) : Json());

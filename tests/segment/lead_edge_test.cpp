@@ -31,4 +31,6 @@ TEST(FullSizeLead, HasNoBeadsAtThreeFullPixelsPerWorkingPixel) {
   std::printf("outline roughness %.3f px\n", rough);
   // Drawn bilinearly (the build before this test) it was 0.40 px; smooth, 0.28.
   EXPECT_LE(rough, 0.33);
+  // And at full size, no speck of glass on the far side of a came (issue 13, item 8).
+  EXPECT_EQ(test::glass_specks(r->map), 0);
 }

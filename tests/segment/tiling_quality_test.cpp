@@ -72,6 +72,8 @@ void expect_pixel_contract(const MapSource& m, double min_area, const std::strin
       EXPECT_GE(area[t], min_area) << what << ": tile " << t << " is too small";
     }
   }
+  // No pinholes (issue 13, item 8): no speck of solid glass on the far side of a came.
+  EXPECT_EQ(test::glass_specks(m), 0) << what << ": specks of glass cut off from their piece by lead";
   // Lead round the frame.
   for (int x = 0; x < W; ++x) EXPECT_EQ(a[x], 0.0f) << what << ": no lead on the top frame";
 }
@@ -106,6 +108,7 @@ void expect_quality(const SegmentResult& r, const test::RgbImage& photo_any_size
   EXPECT_NEAR(json_number(s, "p05"), m.solidity_p05, 0.03) << what;
   EXPECT_NEAR(json_number(s, "lead_fraction"), m.lead_fraction, 1e-4) << what;
   EXPECT_EQ(json_number(s, "disconnected_tiles"), 0) << what;
+  EXPECT_EQ(json_number(s, "glass_specks"), 0) << what;
   EXPECT_GE(json_number(s, "min"), r.targets.min_area) << what; // tile_area_px.min comes first
   expect_pixel_contract(r.map, r.targets.min_area, what);
 }

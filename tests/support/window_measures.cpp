@@ -387,4 +387,31 @@ PaintMeasures measure_paint(const RgbImage& photo, const MapSource& map, double 
   return m;
 }
 
+int glass_specks(const MapSource& map) {
+  const int W = map.width(), H = map.height();
+  const float* tile = map.planes.plane(ch_tile);
+  const float* a = map.planes.plane(ch_a);
+  auto solid = [&](int i) { return tile[i] != 0 && a[i] >= 0.5f; };
+  std::vector<char> seen(map.planes.pixels(), 0);
+  std::vector<char> has_part(static_cast<std::size_t>(*std::max_element(tile, tile + map.planes.pixels())) + 1, 0);
+  int specks = 0;
+  std::vector<int> stack;
+  for (int start = 0; start < W * H; ++start) {
+    if (!solid(start) || seen[start]) continue;
+    char& part = has_part[static_cast<std::size_t>(tile[start])];
+    if (part) ++specks;
+    part = 1;
+    stack.assign(1, start);
+    seen[start] = 1;
+    while (!stack.empty()) {
+      const int i = stack.back();
+      stack.pop_back();
+      const int x = i % W, y = i / W;
+      for (int j : {x + 1 < W ? i + 1 : -1, x > 0 ? i - 1 : -1, y + 1 < H ? i + W : -1, y > 0 ? i - W : -1})
+        if (j >= 0 && !seen[j] && solid(j) && tile[j] == tile[i]) seen[j] = 1, stack.push_back(j);
+    }
+  }
+  return specks;
+}
+
 } // namespace vitrail::test

@@ -84,6 +84,10 @@ double detail_correlation(const RgbImage& photo, const MapSource& map, int block
 // the pixel grid's own quarter pixel or so.
 double outline_roughness(const MapSource& map, double sigma);
 
+// Pinholes (issue 13, item 8): per piece, the 4-connected parts of its solid glass (coverage
+// >= 0.5) beyond the first, summed.  Each shows as a point of light in the lead.
+int glass_specks(const MapSource& map);
+
 // CIELAB of an sRGB-encoded colour (D65 white).
 std::array<double, 3> srgb8_to_lab(std::uint8_t r, std::uint8_t g, std::uint8_t b);
 
