@@ -14,6 +14,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
+#include <cctype>
 #include <cstdio>
 #include <iostream>
 #include <unistd.h>
@@ -44,7 +46,11 @@ std::vector<std::string> normalise_args(int argc, char** argv) {
       ++k;
       continue;
     }
-    if (has_next && a.rfind("--", 0) == 0 && args[k + 1].size() > 1 && args[k + 1][0] == '-') {
+    // Only a value that reads as a number or a vector ('-0.3,0.5,-0.8', '-07:00', '-.5'): in
+    // '--tiles -o out.png' the '-o' is the next option, and --tiles has no value.
+    const bool negative_value = has_next && args[k + 1].size() > 1 && args[k + 1][0] == '-' &&
+                                (std::isdigit(static_cast<unsigned char>(args[k + 1][1])) || args[k + 1][1] == '.');
+    if (negative_value && a.rfind("--", 0) == 0) {
       const ParamDef* def = find_param(a.substr(2));
       if (def && def->type != ParamType::flag) {
         out.push_back(a + "=" + args[k + 1]);
@@ -55,6 +61,26 @@ std::vector<std::string> normalise_args(int argc, char** argv) {
     out.push_back(a);
   }
   return out;
+}
+
+// An option that takes a value, followed by another option or by nothing: CLI11 would take
+// the next option as the value ('--tiles -o out.png' gave "--output is required").  Returns
+// the option, or "".
+std::string option_missing_its_value(const std::vector<std::string>& args) {
+  for (std::size_t k = 1; k < args.size(); ++k) {
+    const std::string& a = args[k];
+    if (a == "--") break;
+    const bool is_output = a == "-o" || a == "--output";
+    const ParamDef* def = a.rfind("--", 0) == 0 && a.find('=') == std::string::npos ? find_param(a.substr(2)) : nullptr;
+    if (!is_output && (!def || def->type == ParamType::flag)) continue;
+    if (k + 1 == args.size()) return a;
+    const std::string& next = args[k + 1];
+    const bool looks_like_option = next.size() > 1 && next[0] == '-' &&
+                                   !std::isdigit(static_cast<unsigned char>(next[1])) && next[1] != '.';
+    if (looks_like_option) return a;
+    ++k; // the value
+  }
+  return "";
 }
 
 const CommandDef& command_def(unsigned command) {
@@ -138,6 +164,12 @@ void emit_json(const Params& p, const Json& j) {
   if (!p.run.json) return;
   std::fputs((j.dump() + "\n").c_str(), stdout);
   std::fflush(stdout);
+}
+
+// A sequence has one input: its objects carry input_index 0, as a batch's do theirs.
+Json with_input_index(Json j) {
+  j.set("input_index", 0);
+  return j;
 }
 
 // `vitrail sun` for a person: one line per quantity, from the same JSON as --json.
@@ -224,13 +256,19 @@ int run_file_command(const FileCommand& c) {
           if (params->run.json && item.output != "-") { // stdout is the image's when -o -
             Json j = Json::object();
             j.set("input", item.input);
+            j.set("input_index", item.index);
             j.set("output", item.output);
             j.set("error", r.error().what());
             emit_json(*params, j);
           }
           return;
         }
-        emit_json(*params, *r);
+        if (params->run.json) {
+          // Results arrive in completion order (--jobs): the index tells them apart.
+          Json j = *r;
+          j.set("input_index", item.index);
+          emit_json(*params, j);
+        }
         if (item.output != "-") log.note("wrote " + item.output);
         const Params side = side_outputs_for(*params, item);
         if (!side.room.floor.empty()) log.note("wrote the floor's light pool " + side.room.floor);
@@ -239,6 +277,83 @@ int run_file_command(const FileCommand& c) {
   if (failed == 0) return exit_ok;
   if (!single) log.note(std::to_string(failed) + " of " + std::to_string(items->size()) + " inputs failed");
   return single ? last_code : exit_failure;
+}
+
+// Levenshtein distance, for "did you mean" (names are short).
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diag = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diag = up;
+    }
+  }
+  return row[b.size()];
+}
+
+// The closest of `names` to `word`, if it is close enough to be what was meant.
+std::string closest(const std::string& word, const std::vector<std::string>& names) {
+  std::string best;
+  std::size_t best_d = std::string::npos;
+  for (const auto& n : names) {
+    const std::size_t d = edit_distance(word, n);
+    if (d < best_d) best_d = d, best = n;
+  }
+  const std::size_t allowed = std::max<std::size_t>(1, word.size() / 3);
+  return best_d <= allowed ? best : "";
+}
+
+// The options a command takes, as typed ('--tiles'), for suggestions.
+std::vector<std::string> option_names(unsigned command) {
+  std::vector<std::string> out = {"--output", "--help"};
+  for (const ParamDef& def : param_table())
+    if (def.commands & command) out.push_back(std::string("--") + def.name);
+  return out;
+}
+
+// CLI11's parse errors, said the way vitrail says the rest: the command's own help, a close
+// match for a mistyped option or command, and no CLI11 jargon.
+std::string parse_error_line(const CLI::ParseError& e, const std::vector<std::string>& args) {
+  std::string what = one_line(e.what());
+  // The command, if the first argument names one.
+  const CommandDef* command = nullptr;
+  if (args.size() > 1)
+    for (const CommandDef& c : command_table())
+      if (args[1] == c.name) command = &c;
+  const std::string help = command ? std::string("vitrail ") + command->name + " --help" : "vitrail --help";
+  if (!command && args.size() > 1 && !args[1].empty() && args[1][0] != '-') {
+    std::vector<std::string> names;
+    for (const CommandDef& c : command_table()) names.emplace_back(c.name);
+    const std::string near = closest(args[1], names);
+    return "'" + args[1] + "' is not a command" + (near.empty() ? "" : " (did you mean " + near + "?)") +
+           "; the commands are segment, relight, render, sequence and sun (see 'vitrail --help')";
+  }
+  const std::string extra_one = "The following argument was not expected: ";
+  const std::string extra_many = "The following arguments were not expected: ";
+  for (const std::string& prefix : {extra_one, extra_many})
+    if (what.rfind(prefix, 0) == 0) {
+      const std::string first = what.substr(prefix.size(), what.find(' ', prefix.size()) - prefix.size());
+      const std::string name = first.substr(0, first.find('='));
+      if (name.rfind("-", 0) == 0) {
+        const std::string near = command ? closest(name, option_names(command->bit)) : "";
+        return name + ": unknown option" + (command ? std::string(" for ") + command->name : std::string()) +
+               (near.empty() ? "" : " (did you mean " + near + "?)") + " (see '" + help + "')";
+      }
+      return "'" + first + "': unexpected argument (see '" + help + "')";
+    }
+  // "--tiles: 1 required INT missing": an option given without its value.
+  const auto missing = what.find(" required ");
+  if (missing != std::string::npos && what.size() > 8 && what.compare(what.size() - 8, 8, " missing") == 0 &&
+      what.find(':') != std::string::npos && what.find(':') < missing) {
+    const std::string option = what.substr(0, what.find(':'));
+    const std::string type = what.substr(missing + 10, what.size() - 8 - missing - 10);
+    return option + ": needs a value (" + type + ") (see '" + help + "')";
+  }
+  return what + " (see '" + help + "')";
 }
 
 } // namespace
@@ -274,6 +389,13 @@ int run(int argc, char** argv) {
   TableOptions sun_opts{cmd_sun, {}, {}, {}};
   sun_opts.add_to(*sun);
 
+  if (const std::string opt = option_missing_its_value(std::vector<std::string>(argv, argv + argc)); !opt.empty()) {
+    std::string help = "vitrail --help";
+    for (const CommandDef& c : command_table())
+      if (argc > 1 && std::string(argv[1]) == c.name) help = std::string("vitrail ") + c.name + " --help";
+    print_error(opt + ": needs a value (see '" + help + "')");
+    return exit_usage;
+  }
   const std::vector<std::string> args = normalise_args(argc, argv);
   std::vector<std::string> reversed(args.rbegin(), args.rend() - 1); // CLI11 parses a reversed vector
   try {
@@ -298,7 +420,7 @@ int run(int argc, char** argv) {
       std::cout << app.help();
       return exit_ok;
     }
-    print_error(one_line(e.what()) + " (see 'vitrail --help')");
+    print_error(parse_error_line(e, args));
     return exit_usage;
   }
 
@@ -319,17 +441,17 @@ int run(int argc, char** argv) {
       if (!in) {
         result = in.error();
       } else {
-        result = sequence_file(in->path(), sequence_out, p, log, [&](const Json& frame) { emit_json(p, frame); });
+        result = sequence_file(in->path(), sequence_out, p, log, [&](const Json& frame) { emit_json(p, with_input_index(frame)); });
         if (!result) result = in->rename(result.error());
       }
     } else {
-      result = sequence_file(sequence_in, sequence_out, p, log, [&](const Json& frame) { emit_json(p, frame); });
+      result = sequence_file(sequence_in, sequence_out, p, log, [&](const Json& frame) { emit_json(p, with_input_index(frame)); });
     }
     if (!result) {
       print_error(result.error().what());
       return exit_code_for(result.error());
     }
-    emit_json(p, *result);
+    emit_json(p, with_input_index(*result));
     return exit_ok;
   }
   if (sun->parsed()) {

@@ -1,5 +1,6 @@
 #include "core/atomic_file.hpp"
 
+#include <algorithm>
 #include <filesystem>
 
 #include <atomic>
@@ -49,8 +50,20 @@ void unlink_live() {
     if (live_used[k].load()) ::unlink(live_paths[k]);
 }
 
+// A line for the person who pressed Ctrl-C (set_interrupt_hint), written with write(2) to
+// the descriptor of vitrail's own messages: both are async-signal-safe.
+char hint_text[1024];
+std::atomic<int> hint_length{0};
+std::atomic<int> hint_fd{-1};
+
 extern "C" void cleanup_and_reraise(int sig) {
   unlink_live();
+  const int n = hint_length.load();
+  const int fd = hint_fd.load();
+  if (n > 0 && fd >= 0) {
+    ssize_t ignored = ::write(fd, hint_text, static_cast<std::size_t>(n));
+    (void)ignored;
+  }
   std::signal(sig, SIG_DFL);
   std::raise(sig);
 }
@@ -276,6 +289,16 @@ void install_interrupt_cleanup() {
   }
   static std::once_flag at_exit;
   std::call_once(at_exit, [] { std::atexit(cleanup_at_exit); });
+}
+
+void set_interrupt_hint(const std::string& line, int fd) {
+  hint_length.store(0);
+  if (line.empty()) return;
+  const std::string text = "\n" + line + "\n"; // after a progress bar's carriage return
+  const std::size_t n = std::min(text.size(), sizeof hint_text);
+  std::memcpy(hint_text, text.data(), n);
+  hint_fd.store(fd);
+  hint_length.store(static_cast<int>(n));
 }
 
 TempFileCleanup::TempFileCleanup(std::string path) : path_(std::move(path)) { register_live(path_); }

@@ -84,6 +84,10 @@ Status make_output_folders(const std::string& path);
 // libraries that end the process with exit().
 void install_interrupt_cleanup();
 
+// A line that the interrupt handler writes to `fd` before the process ends by the signal
+// (a long job saying how to go on from where it stopped); "" removes it.
+void set_interrupt_hint(const std::string& line, int fd);
+
 // Registers another temporary file (standard input buffered to disk) for that same removal,
 // for the lifetime of this object.  Removing the file itself stays the owner's job.
 class TempFileCleanup {

@@ -47,10 +47,11 @@ std::string help_text(const ParamDef& def) {
   return h;
 }
 
-Json params_json(const Params& params, unsigned command) {
+Json params_json(const Params& params, unsigned command, bool with_segmentation) {
   Json obj = Json::object();
   for (const auto& def : param_table()) {
     if (!(def.commands & command) || def.type == ParamType::flag || !def.recorded) continue;
+    if (!with_segmentation && (def.commands & cmd_segment) && !(def.commands & cmd_relight)) continue;
     Json v = param_json(params, def);
     if (v.type() == Json::Type::null) continue;
     obj.set(def.name, std::move(v));

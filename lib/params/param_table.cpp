@@ -161,7 +161,9 @@ void add_run_params(std::vector<ParamDef>& t) {
        unbounded_lo, unbounded_hi, nullptr, nullptr, +[](Params& p) -> std::string& { return p.run.config; }});
   t.back().recorded = false;
   add({"json", ParamType::flag, cmd_all, "Run", "false",
-       "print one JSON object per result on stdout (messages stay on stderr)", unbounded_lo,
+       "print JSON Lines on stdout: one JSON object per line, per result, each with its input_index "
+       "(read it line by line: the whole output is not one JSON document); messages stay on stderr",
+       unbounded_lo,
        unbounded_hi, nullptr, nullptr, +[](Params& p) -> bool& { return p.run.json; }});
   add({"quiet", ParamType::flag, cmd_all, "Run", "false",
        "print nothing on stderr but errors", unbounded_lo, unbounded_hi, nullptr, nullptr,

@@ -89,10 +89,15 @@ std::string help_text(const ParamDef& def);
 // The parameters of a command as a JSON object (for --json and metadata), unset optionals
 // omitted, flags that only steer the program (--json, --quiet) and parameters that cannot
 // change the output (--threads) left out.
-Json params_json(const Params& params, unsigned command);
+// With `with_segmentation` false (a sequence lit from a map source: nothing was segmented),
+// the options that only segmentation uses are left out.
+Json params_json(const Params& params, unsigned command, bool with_segmentation = true);
 
 // Parses 'x,y,z'.
 std::optional<Vec3> parse_vec3(std::string_view text);
-std::string format_number(double v);
+std::string format_number(double v); // every digit that matters (metadata, --json, ranges)
+// For messages to a person: at most `decimals` decimals, trailing zeros dropped (2.4, not
+// 2.35242853).
+std::string format_for_people(double v, int decimals = 1);
 
 } // namespace vitrail

@@ -79,6 +79,17 @@ std::string format_number(double v) {
   return buf;
 }
 
+std::string format_for_people(double v, int decimals) {
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
+  std::string out = buf;
+  if (out.find('.') != std::string::npos) {
+    while (out.back() == '0') out.pop_back();
+    if (out.back() == '.') out.pop_back();
+  }
+  return out;
+}
+
 std::optional<Vec3> parse_vec3(std::string_view text) {
   Vec3 v;
   double* out[3] = {&v.x, &v.y, &v.z};

@@ -67,8 +67,8 @@ Result<WriteOptions> output_options(const Params& params, const std::string& out
 
 Attributes output_metadata(const std::string& command, const std::string& backend,
                            const Params& params, unsigned command_bit, const Json& frame,
-                           const std::string& input) {
-  const Json params_object = params_json(params, command_bit);
+                           const std::string& input, bool with_segmentation) {
+  const Json params_object = params_json(params, command_bit, with_segmentation);
   const std::string p = params_object.dump();
   // The description holds everything in one JSON string, for formats (TIFF, JPEG) that keep
   // a description but no custom attributes.

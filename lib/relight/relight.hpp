@@ -33,7 +33,7 @@ Result<WriteOptions> output_options(const Params& params, const std::string& out
 // Metadata stored in every output: version, command, back end, parameters, frame.
 Attributes output_metadata(const std::string& command, const std::string& backend,
                            const Params& params, unsigned command_bit, const Json& frame,
-                           const std::string& input);
+                           const std::string& input, bool with_segmentation = true);
 
 Result<Json> relight_file(const std::string& map_path, const std::string& out_path,
                           const Params& params, const Log& log);

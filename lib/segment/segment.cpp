@@ -168,7 +168,7 @@ Result<SegmentResult> segment_photo_unguarded(const Photo& photo, const Params& 
   const double min_area = t.min_area / s2;
   log.note("segmenting " + std::to_string(photo.width) + "x" + std::to_string(photo.height) +
            " (working copy " + std::to_string(wc.rgb8.cols) + "x" + std::to_string(wc.rgb8.rows) +
-           ") into about " + std::to_string(t.tiles) + " pieces, lead " + format_number(t.lead_width) + " px");
+           ") into about " + std::to_string(t.tiles) + " pieces, lead " + format_for_people(t.lead_width) + " px");
 
   seg::FaceSearch faces;
   if (want_faces) {
@@ -323,8 +323,8 @@ Result<SegmentResult> segment_photo_file(const std::string& photo_path, const Pa
   limits.min_width = limits.min_height = t.min_side;
   limits.too_small_reason = "needs at least " + std::to_string(t.min_side) + "x" +
                             std::to_string(t.min_side) + " to hold one piece of glass of " +
-                            format_number(t.min_area) + " px inside lead of width " +
-                            format_number(t.lead_width) + " (--lead-width, --min-tile-area)";
+                            format_for_people(t.min_area, 0) + " px inside lead of width " +
+                            format_for_people(t.lead_width) + " px (--lead-width, --min-tile-area)";
   const auto t0 = Clock::now();
   auto photo = read_photo(photo_path, limits);
   if (!photo) return photo.error();

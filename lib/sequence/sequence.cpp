@@ -2,6 +2,7 @@
 
 #include "backend/backend.hpp"
 #include "core/atomic_file.hpp"
+#include "core/quiet_stderr.hpp"
 #include "output/output_format.hpp"
 #include "core/parallel.hpp"
 #include "core/timing.hpp"
@@ -34,6 +35,7 @@ struct SequencePlan {
   Shard shard;
   std::vector<const PlannedFrame*> mine; // this shard's frames (into `frames`: see mine_of)
   WriteOptions write;
+  bool segmented = false; // the input was a photo, segmented for this run
 };
 
 Result<SequencePlan> plan_sequence(const Params& params, const std::string& out_pattern) {
@@ -78,6 +80,7 @@ struct SequenceSetup {
   bool sun_spectrum = false; // the physical model under the sun's spectrum at each elevation
   BackendChoice choice;
   std::string base_key;
+  bool segmented = false; // as SequencePlan's: whether segmentation options are recorded
   std::vector<std::pair<const std::string*, OutputFormat>> room_outputs; // --floor, --scene
   double setup_ms = 0;
 };
@@ -170,7 +173,7 @@ Result<WriteJob> render_frame(SequenceSetup& s, const PlannedFrame& f, const Par
   info.set("sun", planned_frame_json(f));
   const std::string key = frame_key(s.base_key, f);
   info.set("frame_key", key);
-  job.metadata = output_metadata("sequence", backend.name(), params, cmd_sequence, info, input_name);
+  job.metadata = output_metadata("sequence", backend.name(), params, cmd_sequence, info, input_name, s.segmented);
   job.metadata.emplace_back("vitrail:frame_key", key);
   job.metadata.emplace_back("vitrail:time", format_local_time(f.time));
   return job;
@@ -206,6 +209,7 @@ public:
     }
     log_.progress(written_, to_render_, final_flush);
   }
+  int written() const { return written_; }
 
 private:
   const std::vector<const PlannedFrame*>& mine_;
@@ -225,6 +229,7 @@ Result<Json> run_planned(SequencePlan& plan, const MapSource& map, const std::st
   auto setup = set_up(map, params, log);
   if (!setup) return setup.error();
   SequenceSetup& s = *setup;
+  s.segmented = plan.segmented;
   Backend& backend = *s.choice.backend;
   // Everything is checked and the input read: now the templates' folders are made (once per
   // folder: the frame number may be in a folder's name).
@@ -254,6 +259,17 @@ Result<Json> run_planned(SequencePlan& plan, const MapSource& map, const std::st
 
   const int jobs = params.sequence.jobs > 0 ? static_cast<int>(params.sequence.jobs)
                                             : resolve_threads(static_cast<int>(params.run.threads));
+  // Ctrl-C (or a batch system's SIGTERM) midway: the frames written so far are complete, and
+  // --resume goes on from them.
+  if (log.info)
+    set_interrupt_hint(std::string("vitrail: interrupted: the frames already written are complete; run the same "
+                                   "command ") +
+                           (params.sequence.resume ? "again (it has --resume)" : "with --resume") +
+                           " to render only the rest",
+                       ::fileno(user_stderr()));
+  struct ClearHint {
+    ~ClearHint() { set_interrupt_hint("", -1); }
+  } clear_hint;
   WriterPool pool(jobs, static_cast<std::size_t>(jobs), plan.write);
   OrderedReport report(plan.mine, skip, to_render, log, emit);
   double render_ms = 0;
@@ -271,7 +287,14 @@ Result<Json> run_planned(SequencePlan& plan, const MapSource& map, const std::st
   pool.finish();
   report.update(pool, true);
   if (!failure) failure = pool.error();
-  if (failure) return *failure;
+  if (failure) {
+    const int written = report.written();
+    if (written > 0)
+      log.note(std::to_string(written) + " frame" + (written == 1 ? "" : "s") +
+               " were written before the failure; once it is fixed, the same command with --resume renders only "
+               "the rest");
+    return *failure;
+  }
 
   Json summary = Json::object();
   summary.set("type", "sequence");
@@ -296,7 +319,7 @@ Result<Json> run_planned(SequencePlan& plan, const MapSource& map, const std::st
     VT_TRY(write_video(plan.frames, params.sequence.video, params.sequence.fps, log));
     summary.set("video", params.sequence.video);
   }
-  summary.set("params", params_json(params, cmd_sequence));
+  summary.set("params", params_json(params, cmd_sequence, plan.segmented));
   return summary;
 }
 
@@ -323,6 +346,7 @@ Result<Json> sequence_file_unguarded(const std::string& input, const std::string
     const MapSettings s = resolve_map_settings(params, seg->map);
     VT_TRY(write_map_source(seg->map, params.segment.save_map, s.ref_thickness_mm, s.window_width_m, {}));
   }
+  plan->segmented = true;
   return run_planned(*plan, seg->map, input, params, log, emit);
 }
 

@@ -156,9 +156,17 @@ Result<int> parse_utc_offset(const std::string& s, const std::string& option) {
 Result<LocalTime> parse_date(const std::string& s, const std::string& option) {
   LocalTime t;
   if (s.size() != 10 || s[4] != '-' || s[7] != '-' || !parse_int(s, 0, 4, t.year) ||
-      !parse_int(s, 5, 2, t.month) || !parse_int(s, 8, 2, t.day) || t.month < 1 || t.month > 12 ||
-      t.day < 1 || t.day > days_in_month(t.year, t.month))
+      !parse_int(s, 5, 2, t.month) || !parse_int(s, 8, 2, t.day))
     return Error::usage(option, "expects a date YYYY-MM-DD (got '" + s + "')");
+  // The form is right: say what is wrong with the date itself.
+  static const char* const months[] = {"January", "February", "March",     "April",   "May",      "June",
+                                       "July",    "August",   "September", "October", "November", "December"};
+  if (t.month < 1 || t.month > 12)
+    return Error::usage(option, "has no month " + std::to_string(t.month) + ", months are 01 to 12 (got '" + s + "')");
+  if (t.day < 1 || t.day > days_in_month(t.year, t.month))
+    return Error::usage(option, "is not a day of the calendar: " + std::string(months[t.month - 1]) + " " +
+                                    std::to_string(t.year) + " has " + std::to_string(days_in_month(t.year, t.month)) +
+                                    " days (got '" + s + "')");
   t.hour = t.minute = 0;
   return t;
 }

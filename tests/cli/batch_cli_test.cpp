@@ -44,6 +44,19 @@ TEST(BatchCli, OneBadInputIsReportedAndTheOthersComplete) {
   EXPECT_EQ(error_lines, 1) << r.err;
   EXPECT_NE(r.out.find("\"error\":"), std::string::npos) << "the failure is in --json too";
   EXPECT_EQ(lines(r.out), 3);
+  // Each line, whatever order the inputs finished in, names its input by index: the failure
+  // is input 1, and each success's output is the one its index made.
+  std::istringstream in(r.out);
+  int seen = 0;
+  for (std::string line; std::getline(in, line);) {
+    const auto at = line.find("\"input_index\":");
+    ASSERT_NE(at, std::string::npos) << line;
+    const int index = std::stoi(line.substr(at + 14));
+    EXPECT_EQ(line.find("\"error\":") != std::string::npos, index == 1) << line;
+    if (index != 1) EXPECT_NE(line.find("out_" + std::to_string(index) + ".png"), std::string::npos) << line;
+    seen |= 1 << index;
+  }
+  EXPECT_EQ(seen, 7) << "inputs 0, 1 and 2, once each";
 }
 
 TEST(BatchCli, TemplatesMustTellOutputsApart) {

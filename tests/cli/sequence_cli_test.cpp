@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <chrono>
 #include <csignal>
 #include <fcntl.h>
@@ -218,9 +220,14 @@ TEST(SequenceCli, InterruptedThenResumedEqualsUninterrupted) {
   const auto all = full.entries();
   ASSERT_EQ(all.size(), 145u);
 
-  const test::RunResult stopped = run_and_interrupt(args_cut, cut, 5);
+  auto args_loud = args_cut; // not --quiet: the interrupted run says how to go on
+  args_loud.erase(std::find(args_loud.begin(), args_loud.end(), "--quiet"));
+  const test::RunResult stopped = run_and_interrupt(args_loud, cut, 5);
   const auto partial = cut.entries();
   ASSERT_TRUE(stopped.signal != 0 || stopped.exit_code != 0) << "the run was interrupted";
+  EXPECT_EQ(stopped.signal, SIGINT);
+  EXPECT_NE(stopped.err.find("run the same command with --resume to render only the rest"), std::string::npos)
+        << stopped.err;
   ASSERT_LT(partial.size(), all.size()) << "interrupted before the end";
   for (const auto& f : partial) EXPECT_EQ(f.find(".tmp"), std::string::npos) << "temporary file left: " << f;
   for (const auto& f : partial) EXPECT_TRUE(test::read_file(cut.file(f)) == test::read_file(full.file(f))) << f;
@@ -313,6 +320,24 @@ TEST(SunCli, ReportsTheNrelCaseAndTheWindowFrame) {
   const auto missing = run_vitrail({"sun", "--lat", "0", "--time", "2024-03-20T12:00:00Z"});
   EXPECT_EQ(missing.exit_code, 2);
   EXPECT_NE(missing.err.find("--lon: is required"), std::string::npos);
+}
+
+// Issue 13, item 9: a day lit from a map source records the options that made its light, not
+// segmentation defaults that were never used; a day from a photo records both.
+TEST(SequenceCli, AMapInputRecordsNoSegmentationOptions) {
+  test::TempDir dir;
+  auto args = day_args(dir.file("m_%02d.png"));
+  args.insert(args.end(), {"--from", "12:00", "--to", "12:00"});
+  ASSERT_EQ(run_vitrail(args).exit_code, 0);
+  const std::string from_map = test::read_attribute(dir.file("m_00.png"), "vitrail:params");
+  EXPECT_NE(from_map.find("\"ior\""), std::string::npos) << from_map;
+  EXPECT_EQ(from_map.find("\"palette\""), std::string::npos) << from_map;
+  EXPECT_EQ(from_map.find("\"tiles\""), std::string::npos) << from_map;
+  auto photo_args = args;
+  photo_args[1] = test::data_path("photos/coffee.png");
+  photo_args[3] = dir.file("p_%02d.png");
+  ASSERT_EQ(run_vitrail(photo_args).exit_code, 0);
+  EXPECT_NE(test::read_attribute(dir.file("p_00.png"), "vitrail:params").find("\"palette\""), std::string::npos);
 }
 
 // Issue 13, item 4: a named zone with its daylight saving; no zone is a usage error, never a

@@ -175,3 +175,47 @@ TEST(SegmentCli, ExifOrientationIsHonoured) {
     EXPECT_NE(read_attribute(lit, "vitrail:orientation").find("turned 90 degrees"), std::string::npos);
   }
 }
+
+// Issue 13, item 9: messages a new user reads.  A mistyped option or command gets the close
+// match and the command's own help; an option missing its value says so (not "--output is
+// required"); an impossible date says why; numbers for people are short.
+TEST(SegmentCli, UsageMessagesHelpTheUser) {
+  TempDir d;
+  const std::string p = photo("rocket.jpg"), out = d.file("m.exr");
+  struct Case {
+    std::vector<std::string> args;
+    std::string line;
+  };
+  const std::vector<Case> cases = {
+      {{"segment", p, "-o", out, "--tilez", "5"},
+       "vitrail: error: --tilez: unknown option for segment (did you mean --tiles?) (see 'vitrail segment --help')"},
+      {{"relight", rose, "-o", d.file("a.png"), "--light-dirr", "0,0,-1"},
+       "vitrail: error: --light-dirr: unknown option for relight (did you mean --light-dir?) (see 'vitrail relight "
+       "--help')"},
+      {{"segmnt", p, "-o", out},
+       "vitrail: error: 'segmnt' is not a command (did you mean segment?); the commands are segment, relight, render, "
+       "sequence and sun (see 'vitrail --help')"},
+      {{"segment", p, "--tiles", "-o", out}, "vitrail: error: --tiles: needs a value (see 'vitrail segment --help')"},
+      {{"segment", p, "-o", out, "--tiles"}, "vitrail: error: --tiles: needs a value (see 'vitrail segment --help')"},
+      {{"sequence", rose, "-o", d.file("f_%02d.png"), "--lat", "1", "--lon", "1", "--date", "2024-02-30", "--tz",
+        "UTC"},
+       "vitrail: error: --date: is not a day of the calendar: February 2024 has 29 days (got '2024-02-30')"},
+  };
+  for (const Case& c : cases) {
+    const auto r = run_vitrail(c.args);
+    EXPECT_EQ(r.exit_code, 2) << c.line;
+    EXPECT_EQ(r.err, c.line + "\n");
+  }
+  EXPECT_TRUE(d.entries().empty());
+  // Negative numbers are still values.
+  const auto neg = run_vitrail({"relight", rose, "-o", d.file("lit.png"), "--light-dir", "-0.3,0.5,-0.8",
+                                "--exposure", "-1", "--backend", "cpu", "--quiet"});
+  EXPECT_EQ(neg.exit_code, 0) << neg.err;
+  // The lead width in the progress line has a digit after the point, not nine.
+  const auto seg = run_vitrail({"segment", p, "-o", out});
+  ASSERT_EQ(seg.exit_code, 0) << seg.err;
+  const auto at = seg.err.find(", lead ");
+  ASSERT_NE(at, std::string::npos) << seg.err;
+  const std::string lead = seg.err.substr(at + 7, seg.err.find(" px", at) - at - 7);
+  EXPECT_LE(lead.size(), 4u) << lead;
+}
