@@ -240,14 +240,25 @@ int run_file_command(const FileCommand& c) {
       *items, *params, static_cast<int>(params->sequence.jobs),
       [&](const BatchItem& item, const Params& shared) -> Result<Json> {
         const Params p = side_outputs_for(shared, item);
-        if (item.input != "-") return c.run(item.input, item.output, p, log);
-        auto in = StdinFile::read_all(std::size_t(4) << 30);
-        if (!in) return in.error();
-        auto r = c.run(in->path(), item.output, p, log);
-        if (!r) return in->rename(r.error());
-        Json j = std::move(r.value());
-        j.set("input", "-");
-        return j;
+        // A template's folders ('out/{stem}/lit.png') are made for the item, and go again if
+        // it fails.
+        TemplateFolders folders;
+        VT_TRY(folders.make(shared, c.output, item));
+        Result<Json> r = Error::runtime("", "");
+        if (item.input != "-") {
+          r = c.run(item.input, item.output, p, log);
+        } else {
+          auto in = StdinFile::read_all(std::size_t(4) << 30);
+          if (!in) {
+            r = in.error();
+          } else {
+            r = c.run(in->path(), item.output, p, log);
+            if (!r) r = in->rename(r.error());
+            else r->set("input", "-");
+          }
+        }
+        if (!r) folders.remove_if_empty();
+        return r;
       },
       [&](const BatchItem& item, const Result<Json>& r) {
         if (!r) {

@@ -1,5 +1,6 @@
 #include "batch/batch.hpp"
 
+#include "core/atomic_file.hpp"
 #include "core/parallel.hpp"
 #include "sequence/frame_plan.hpp"
 
@@ -9,6 +10,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <map>
 #include <mutex>
 #include <thread>
@@ -66,6 +68,34 @@ Status check_side_outputs(const Params& params, std::size_t inputs) {
                                                 "(got '" + t + "')");
   }
   return {};
+}
+
+Status TemplateFolders::make(const Params& params, const std::string& out_template, const BatchItem& item) {
+  std::vector<std::string> paths;
+  if (has_placeholder(out_template) && item.output != "-") paths.push_back(item.output);
+  Params templates = params, expanded = side_outputs_for(params, item);
+  for (int k = 0; k < 4; ++k)
+    if (has_placeholder(*side_output(templates, k))) paths.push_back(*side_output(expanded, k));
+  auto parent = [](const std::string& p) {
+    const auto slash = p.find_last_of('/');
+    return slash == std::string::npos ? std::string() : p.substr(0, slash);
+  };
+  for (const std::string& path : paths) {
+    VT_TRY(check_destination(path, true)); // the nearest existing folder must be writable
+    // The missing folders, deepest first, so that a failure can take them away again.
+    std::vector<std::string> missing;
+    for (std::string f = parent(path); !f.empty() && !std::filesystem::exists(f); f = parent(f)) missing.push_back(f);
+    VT_TRY(make_output_folders(path));
+    made_.insert(made_.end(), missing.begin(), missing.end());
+  }
+  return {};
+}
+
+void TemplateFolders::remove_if_empty() {
+  // Deepest first (a longer path is never the parent of a shorter one).
+  std::sort(made_.begin(), made_.end(), [](const std::string& a, const std::string& b) { return a.size() > b.size(); });
+  for (const std::string& f : made_) ::rmdir(f.c_str()); // fails, harmlessly, unless empty
+  made_.clear();
 }
 
 Params side_outputs_for(const Params& params, const BatchItem& item) {

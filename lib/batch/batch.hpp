@@ -37,6 +37,21 @@ Result<std::vector<BatchItem>> plan_batch(const std::vector<std::string>& inputs
 
 std::string expand_output_template(const std::string& pattern, const std::string& input, int index);
 
+// The folders of an item's templated outputs (design.md section 4: 'out/{stem}/lit.png'),
+// made before its job runs and removed again, if still empty, when the job fails: a failure
+// leaves nothing behind.  Outputs without a placeholder keep their folders as given (a
+// missing one is an error naming it).
+class TemplateFolders {
+public:
+  // `params` holds the templates, `item` the expanded -o; errors name the output.
+  Status make(const Params& params, const std::string& out_template, const BatchItem& item);
+  void remove_if_empty(); // the ones made, deepest first
+  ~TemplateFolders() = default;
+
+private:
+  std::vector<std::string> made_;
+};
+
 using BatchJob = std::function<Result<Json>(const BatchItem& item, const Params& params)>;
 using BatchDone = std::function<void(const BatchItem& item, const Result<Json>& result)>;
 

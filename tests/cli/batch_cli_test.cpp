@@ -59,6 +59,25 @@ TEST(BatchCli, OneBadInputIsReportedAndTheOthersComplete) {
   EXPECT_EQ(seen, 7) << "inputs 0, 1 and 2, once each";
 }
 
+// Issue 13, item 6: a template's folders are made for each input (-o and the side outputs),
+// and a failed input leaves none behind.
+TEST(BatchCli, TemplateFoldersAreMadeAndAFailureLeavesNone) {
+  test::TempDir dir;
+  test::write_file(dir.file("broken.png"), "not a png");
+  const std::string rose = test::data_path("rose_window.exr");
+  const auto r = run_vitrail({"relight", rose, dir.file("broken.png"), "-o", dir.file("out/{index}/lit.png"),
+                              "--floor", dir.file("out/{index}/pool/floor.png"), "--floor-px", "64", "--backend", "cpu",
+                              "--quiet"});
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_EQ(test::list_folder(dir.file("out")), std::vector<std::string>{"0"}) << "input 1 failed: no folder for it";
+  EXPECT_TRUE(test::file_exists(dir.file("out/0/lit.png")));
+  EXPECT_TRUE(test::file_exists(dir.file("out/0/pool/floor.png")));
+  // Without a placeholder, a missing folder is still an error that names it.
+  const auto plain = run_vitrail({"relight", rose, "-o", dir.file("nowhere/lit.png"), "--backend", "cpu"});
+  EXPECT_EQ(plain.exit_code, 1);
+  EXPECT_NE(plain.err.find("does not exist"), std::string::npos) << plain.err;
+}
+
 TEST(BatchCli, TemplatesMustTellOutputsApart) {
   test::TempDir dir;
   const auto same = run_vitrail({"relight", test::data_path("rose_window.exr"), test::data_path("rose_window.exr"),
