@@ -69,7 +69,9 @@ export MESA_SHADER_CACHE_DISABLE=true
 #    byte, which under ASan repeat the paths that other tests already run once;
 #  - the window-quality measures (DefaultRender.*, DefaultPaint.*, their Shipped/ photos, and
 #    Segment.GeneralisesToUnseenPhotos, PieceSize.*, FullSizeLead.*): default segment and render runs, the corpus's own
-#    paths (faces and paint included), repeated on more photos to grade how the window looks.
+#    paths (faces and paint included), repeated on more photos to grade how the window looks;
+#  - the large-photo tests (LargePhoto.*): memory measured and limited with ulimit -v, which
+#    a sanitizer's shadow memory would make meaningless.
 cd "$build_dir"
 ctest --output-on-failure -j"$(nproc)" \
-  -E '^(GlFrames\.MemoryIsFlatOver(200Frames|RepeatedLoads)|Options\..*|Determinism\..*|(Shipped/)?Default(Render|Paint)\..*|Segment\.GeneralisesToUnseenPhotos|PieceSize\..*|FullSizeLead\..*)$' "$@"
+  -E '^(GlFrames\.MemoryIsFlatOver(200Frames|RepeatedLoads)|Options\..*|Determinism\..*|(Shipped/)?Default(Render|Paint)\..*|Segment\.GeneralisesToUnseenPhotos|PieceSize\..*|FullSizeLead\..*|LargePhoto\..*)$' "$@"

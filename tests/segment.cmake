@@ -10,6 +10,7 @@ vitrail_add_test_binary(vitrail_segment_tests SOURCES
   segment/grisaille_test.cpp
   segment/piece_size_test.cpp
   segment/lead_edge_test.cpp
+  segment/large_photo_test.cpp
 )
 
 add_executable(vitrail-measure-window segment/measure_window.cpp)

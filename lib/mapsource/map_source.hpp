@@ -9,6 +9,8 @@
 #include "core/result.hpp"
 
 #include <cstdint>
+#include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <utility>
@@ -56,5 +58,31 @@ Result<MapSource> read_map_source(const std::string& path, const MapReadOptions&
 Status write_map_source(const MapSource& map, const std::string& path, double ref_thickness_mm,
                         double window_width_m, const Attributes& extra,
                         PendingFiles* defer_commit = nullptr);
+
+// The same file written strip by strip, for a map that is never held whole (segment of a
+// large photo draws it strip by strip): rows in increasing order, at most rows_per_strip per
+// call.  The bytes are those of write_map_source for the same samples and attributes.
+class MapStripWriter {
+public:
+  // A multiple of every scanline compression's block height (16 for zip, 32 for piz), large
+  // enough to keep OpenEXR's compression threads busy, small enough that the packed copy
+  // stays a few tens of MB instead of a second whole image.
+  static constexpr int rows_per_strip = 256;
+  MapStripWriter();
+  ~MapStripWriter(); // an unfinished file's temporary is removed
+  MapStripWriter(const MapStripWriter&) = delete;
+  MapStripWriter& operator=(const MapStripWriter&) = delete;
+
+  Status open(const std::string& path, int width, int height, bool has_paint, double ref_thickness_mm,
+              double window_width_m, const Attributes& attributes, PendingFiles* defer_commit = nullptr);
+  // Rows [y0, y1): channel c's row y is row(c, y).
+  Status write(int y0, int y1, const std::function<const float*(int c, int y)>& row);
+  // Finishes the file and commits it (or hands it to defer_commit).
+  Status close();
+
+private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
 
 } // namespace vitrail

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <memory>
 #include <numeric>
 
 namespace vitrail::seg {
@@ -59,14 +61,11 @@ float bspline_sum(const BSplineTaps& tx, const BSplineTaps& ty, const Tap& tap) 
   return acc;
 }
 
-// Union-find over pixel indices for the connectivity check.
+// Union-find over pixel indices for the connectivity check.  A parent always has a smaller
+// index than its child (unions point the larger root at the smaller), which lets the roots
+// be read off in one ascending pass.
 int find_root(std::vector<int>& parent, int i) {
   while (parent[i] != i) i = parent[i] = parent[parent[i]];
-  return i;
-}
-// The same without path compression: only reads, so threads may run it side by side.
-int find_root_readonly(const std::vector<int>& parent, int i) {
-  while (parent[i] != i) i = parent[i];
   return i;
 }
 
@@ -79,20 +78,15 @@ constexpr int band_rows = 64; // rows per band of the connectivity check
 // anti-aliased edge pixel that does not touch the body (a ramp one pixel wide always has a
 // solid 4-neighbour on its inner side).  The union-find runs in bands of rows, each joined
 // within itself in parallel (every union stays inside its band), then the bands' borders
-// are joined in one pass: the same components, in a third of the time of one serial pass at
-// 12 MP.  The result does not depend on the thread count.
-void fill_stray_glass(MapSource& map, int threads) {
-  const int W = map.width(), H = map.height();
-  const std::size_t N = map.planes.pixels();
-  float* tile = map.planes.plane(ch_tile);
-  float* cov = map.planes.plane(ch_a);
-  const int n_tiles = static_cast<int>(*std::max_element(tile, tile + N)) + 1;
+// are joined in one pass.  5 bytes a pixel besides the tiles and coverage; the result does
+// not depend on the thread count.
+void fill_stray_glass(std::vector<std::int32_t>& tile, std::vector<float>& cov, int W, int H, int threads) {
+  const std::size_t N = tile.size();
+  const int n_tiles = N ? *std::max_element(tile.begin(), tile.end()) + 1 : 1;
   std::vector<char> has_solid(static_cast<std::size_t>(n_tiles), 0);
   for (std::size_t i = 0; i < N; ++i)
-    if (tile[i] != 0 && cov[i] >= 0.5f) has_solid[static_cast<int>(tile[i])] = 1;
-  auto solid = [&](std::size_t i) {
-    return tile[i] != 0 && (cov[i] >= 0.5f || !has_solid[static_cast<int>(tile[i])]);
-  };
+    if (tile[i] != 0 && cov[i] >= 0.5f) has_solid[tile[i]] = 1;
+  auto solid = [&](std::size_t i) { return tile[i] != 0 && (cov[i] >= 0.5f || !has_solid[tile[i]]); };
   std::vector<int> parent(N);
   auto join = [&](std::size_t i, std::size_t j) {
     const int a = find_root(parent, static_cast<int>(i)), b = find_root(parent, static_cast<int>(j));
@@ -114,33 +108,45 @@ void fill_stray_glass(MapSource& map, int threads) {
       const std::size_t i = static_cast<std::size_t>(y) * W + x;
       if (solid(i) && tile[i + W] == tile[i] && solid(i + W)) join(i, i + W);
     }
-  std::vector<int> root(N);
-  parallel_rows(H, threads, [&](int y0, int y1) {
-    for (std::size_t i = static_cast<std::size_t>(y0) * W; i < static_cast<std::size_t>(y1) * W; ++i)
-      root[i] = solid(i) ? find_root_readonly(parent, static_cast<int>(i)) : -1;
-  }, band_rows);
-  std::vector<int>& size = parent; // no longer needed as parents
-  std::fill(size.begin(), size.end(), 0);
-  for (std::size_t i = 0; i < N; ++i)
-    if (root[i] >= 0) ++size[root[i]];
-  std::vector<int> best_root(n_tiles, -1);
+  // In one ascending pass every solid pixel's entry becomes -1 - k, k its part's number: a
+  // parent is met before its children, so it already holds the part's number.  Other pixels
+  // get INT_MAX.
+  std::vector<int> part_size;
   for (std::size_t i = 0; i < N; ++i) {
-    if (root[i] != static_cast<int>(i)) continue; // each component once, at its root
-    int& b = best_root[static_cast<int>(tile[i])];
-    if (b < 0 || size[i] > size[b]) b = static_cast<int>(i);
+    if (!solid(i)) {
+      parent[i] = std::numeric_limits<int>::max();
+      continue;
+    }
+    const int p = parent[i];
+    if (p == static_cast<int>(i)) {
+      parent[i] = -1 - static_cast<int>(part_size.size());
+      part_size.push_back(0);
+    } else {
+      parent[i] = parent[p];
+    }
+    ++part_size[static_cast<std::size_t>(-1 - parent[i])];
   }
-  // Decided from `root` alone (not from pixels cleared in this pass), so rows may go in any
-  // order.
-  auto in_body = [&](std::size_t i, float t) { return root[i] >= 0 && tile[i] == t && root[i] == best_root[static_cast<int>(t)]; };
+  const std::vector<int>& part = parent;
+  std::vector<int> body(static_cast<std::size_t>(n_tiles), std::numeric_limits<int>::max()); // part number
+  std::vector<int> body_size(static_cast<std::size_t>(n_tiles), 0);
+  for (std::size_t i = 0; i < N; ++i) {
+    if (part[i] >= 0) continue;
+    const int k = -1 - part[i];
+    if (part_size[k] > body_size[tile[i]] || (part_size[k] == body_size[tile[i]] && part[i] > body[tile[i]])) {
+      body_size[tile[i]] = part_size[k];
+      body[tile[i]] = part[i];
+    }
+  }
+  auto in_body = [&](std::size_t i, std::int32_t t) { return part[i] < 0 && tile[i] == t && part[i] == body[t]; };
   std::vector<char> clear(N, 0);
   parallel_rows(H, threads, [&](int y0, int y1) {
     for (int y = y0; y < y1; ++y)
       for (int x = 0; x < W; ++x) {
         const std::size_t i = static_cast<std::size_t>(y) * W + x;
-        const float t = tile[i];
+        const std::int32_t t = tile[i];
         if (t == 0) continue;
-        if (root[i] >= 0) {
-          clear[i] = root[i] != best_root[static_cast<int>(t)];
+        if (part[i] < 0) {
+          clear[i] = part[i] != body[t];
           continue;
         }
         const bool touches = (x > 0 && in_body(i - 1, t)) || (x + 1 < W && in_body(i + 1, t)) ||
@@ -148,147 +154,211 @@ void fill_stray_glass(MapSource& map, int threads) {
         clear[i] = !touches;
       }
   }, band_rows);
-  parallel_rows(H, threads, [&](int y0, int y1) {
-    for (std::size_t i = static_cast<std::size_t>(y0) * W; i < static_cast<std::size_t>(y1) * W; ++i) {
-      if (!clear[i]) continue;
-      tile[i] = 0;
-      cov[i] = 0;
-      for (int c : {ch_r, ch_g, ch_b, ch_paint}) map.planes.plane(c)[i] = 0;
-      map.planes.plane(ch_thickness)[i] = static_cast<float>(map.ref_thickness_mm.value_or(3.0));
-      map.planes.plane(ch_nx)[i] = map.planes.plane(ch_ny)[i] = 0;
-      map.planes.plane(ch_nz)[i] = 1;
-    }
-  }, band_rows);
+  for (std::size_t i = 0; i < N; ++i)
+    if (clear[i]) tile[i] = 0, cov[i] = 0;
 }
+
+// The bilinear taps of one column (the same arithmetic as Bilinear).
+struct Column {
+  int x0, x1, nx;
+  float fx;
+};
 
 } // namespace
 
-MapSource draw_map(const WindowPlan& plan, double variation, int threads) {
-  const int W = plan.width, H = plan.height;
-  const int w = plan.labels.cols, h = plan.labels.rows;
-  const double s = plan.scale, half = plan.lead_width / 2.0;
-  // Every sample of every plane is written below, in parallel.
-  MapSource map;
-  map.planes = Planes(W, H, map_channel_count, Planes::Unwritten{});
-  const auto lead_thickness = static_cast<float>(plan.ref_thickness_mm);
-  map.has_thickness = map.has_normals = map.has_tiles = true;
-  map.has_paint = plan.paint.on;
-  map.ref_thickness_mm = plan.ref_thickness_mm;
-  const float ream_depth = static_cast<float>(0.06 * variation * plan.ref_thickness_mm);
+// What every row of the drawing shares, computed once: the taps of each column.
+struct MapDrawing::Setup {
+  const WindowPlan& plan;
+  int W, H, w, h;
+  double s, half;
+  bool smooth_edges;
+  std::vector<BSplineTaps> xtaps, xtaps1;
+  std::vector<Column> cols;
+  float lead_thickness, ream_depth;
 
-  // Above 1.5 full pixels per working pixel, the lead's edge is drawn from a cubic B-spline
-  // of the signed distance with knots two working pixels apart (16 taps, a smoothing of
-  // sigma about 1.2 working pixels) instead of its bilinear interpolation: bilinear, the
-  // working copy's pixel staircase showed as beads and waves along every came at 12 MP.
-  const bool smooth_edges = s > 1.5;
-  constexpr int knot = 2;
-  std::vector<BSplineTaps> xtaps(smooth_edges ? W : 0);
-  std::vector<BSplineTaps> xtaps1(smooth_edges && plan.paint.on ? W : 0);
-  for (int x = 0; x < static_cast<int>(xtaps.size()); ++x) xtaps[x] = BSplineTaps((x + 0.5) / s - 0.5, w, knot);
-  for (int x = 0; x < static_cast<int>(xtaps1.size()); ++x) xtaps1[x] = BSplineTaps((x + 0.5) / s - 0.5, w, 1);
-  // The bilinear taps of each column, once (the same arithmetic as Bilinear).
-  struct Column {
-    int x0, x1, nx;
-    float fx;
-  };
-  std::vector<Column> cols(W);
-  for (int x = 0; x < W; ++x) {
-    const Bilinear b((x + 0.5) / s - 0.5, 0.0, w, h);
-    cols[x] = {b.x0, b.x1, std::min(w - 1, static_cast<int>((x + 0.5) / s)), b.fx};
+  Setup(const WindowPlan& p, double variation)
+      : plan(p), W(p.width), H(p.height), w(p.labels.cols), h(p.labels.rows), s(p.scale), half(p.lead_width / 2.0) {
+    // Above 1.5 full pixels per working pixel, the lead's edge is drawn from a cubic B-spline
+    // of the signed distance with knots two working pixels apart (16 taps, a smoothing of
+    // sigma about 1.2 working pixels) instead of its bilinear interpolation: bilinear, the
+    // working copy's pixel staircase showed as beads and waves along every came at 12 MP.
+    smooth_edges = s > 1.5;
+    xtaps.resize(smooth_edges ? W : 0);
+    xtaps1.resize(smooth_edges && plan.paint.on ? W : 0);
+    for (int x = 0; x < static_cast<int>(xtaps.size()); ++x) xtaps[x] = BSplineTaps((x + 0.5) / s - 0.5, w, knot);
+    for (int x = 0; x < static_cast<int>(xtaps1.size()); ++x) xtaps1[x] = BSplineTaps((x + 0.5) / s - 0.5, w, 1);
+    cols.resize(W);
+    for (int x = 0; x < W; ++x) {
+      const Bilinear b((x + 0.5) / s - 0.5, 0.0, w, h);
+      cols[x] = {b.x0, b.x1, std::min(w - 1, static_cast<int>((x + 0.5) / s)), b.fx};
+    }
+    lead_thickness = static_cast<float>(plan.ref_thickness_mm);
+    ream_depth = static_cast<float>(0.06 * variation * plan.ref_thickness_mm);
   }
-  float* const out_a = map.planes.plane(ch_a);
-  float* const out_r = map.planes.plane(ch_r);
-  float* const out_g = map.planes.plane(ch_g);
-  float* const out_b = map.planes.plane(ch_b);
-  float* const out_tile = map.planes.plane(ch_tile);
-  float* const out_paint = map.planes.plane(ch_paint);
-  float* const out_thick = map.planes.plane(ch_thickness);
-  float* const out_nx = map.planes.plane(ch_nx);
-  float* const out_ny = map.planes.plane(ch_ny);
-  float* const out_nz = map.planes.plane(ch_nz);
-  parallel_rows(H, threads, [&](int y0, int y1) {
+  static constexpr int knot = 2;
+};
+
+namespace {
+
+// One row's share of the setup: its vertical taps and the working rows they read.
+struct RowTaps {
+  const MapDrawing::Setup& d;
+  double v;
+  BSplineTaps ytaps, ytaps1;
+  const int* yrows[4];
+  const float* ydist[4];
+  int ny;
+  double fy;
+  Bilinear by;
+  const int* label_row;
+  const int *l0, *l1;
+  const float *d0, *d1;
+
+  RowTaps(const MapDrawing::Setup& setup, int y)
+      : d(setup), v((y + 0.5) / setup.s - 0.5),
+        ytaps(setup.smooth_edges ? BSplineTaps(v, setup.h, MapDrawing::Setup::knot) : BSplineTaps()),
+        ytaps1(setup.smooth_edges ? BSplineTaps(v, setup.h, 1) : BSplineTaps()),
+        ny(std::min(setup.h - 1, static_cast<int>((y + 0.5) / setup.s))), fy(std::min(y + 0.5, setup.H - y - 0.5)),
+        by(0.0, v, setup.w, setup.h) {
+    const WindowPlan& plan = setup.plan;
+    for (int j = 0; j < 4; ++j) yrows[j] = plan.labels[ytaps.col[j]], ydist[j] = plan.boundary[ytaps.col[j]];
+    label_row = plan.labels[ny];
+    l0 = plan.labels[by.y0], l1 = plan.labels[by.y1];
+    d0 = plan.boundary[by.y0], d1 = plan.boundary[by.y1];
+  }
+
+  // Signed distance to the boundary of piece `label`: positive inside, negative across, so
+  // the zero crossing is the midline between pieces at any scale.
+  static float sd(int label, const int* l, const float* dist, int xx) { return l[xx] == label ? dist[xx] : -dist[xx]; }
+
+  // Bilinear signed distance (full pixels) of column c's pixel to piece `label`'s boundary.
+  double inside(int label, const Column& c) const {
+    const float s00 = sd(label, l0, d0, c.x0), s01 = sd(label, l0, d0, c.x1), s10 = sd(label, l1, d1, c.x0),
+                s11 = sd(label, l1, d1, c.x1);
+    const float a0 = s00 + c.fx * (s01 - s00);
+    const float a1 = s10 + c.fx * (s11 - s10);
+    return (a0 + by.fy * (a1 - a0)) * d.s;
+  }
+
+  // A working-size field's bilinear sample at this row and column c.
+  float at(const cv::Mat1f& f, const Column& c) const {
+    const float* r0 = f[by.y0];
+    const float* r1 = f[by.y1];
+    const float a = r0[c.x0] + c.fx * (r0[c.x1] - r0[c.x0]);
+    const float b = r1[c.x0] + c.fx * (r1[c.x1] - r1[c.x0]);
+    return a + by.fy * (b - a);
+  }
+};
+
+} // namespace
+
+MapDrawing::MapDrawing(const WindowPlan& plan, double variation, int threads)
+    : setup_(std::make_unique<Setup>(plan, variation)), width_(plan.width), height_(plan.height) {
+  const Setup& d = *setup_;
+  const std::size_t N = static_cast<std::size_t>(d.W) * static_cast<std::size_t>(d.H);
+  tiles_.resize(N);
+  coverage_.resize(N);
+  parallel_rows(d.H, threads, [&](int y0, int y1) {
     for (int y = y0; y < y1; ++y) {
-      const std::size_t row = static_cast<std::size_t>(y) * W;
-      const double v = (y + 0.5) / s - 0.5;
-      const BSplineTaps ytaps = smooth_edges ? BSplineTaps(v, h, knot) : BSplineTaps();
-      const BSplineTaps ytaps1 = smooth_edges ? BSplineTaps(v, h, 1) : BSplineTaps();
-      const int* yrows[4];
-      const float* ydist[4];
-      for (int j = 0; j < 4; ++j) yrows[j] = plan.labels[ytaps.col[j]], ydist[j] = plan.boundary[ytaps.col[j]];
-      const int ny = std::min(h - 1, static_cast<int>((y + 0.5) / s));
-      const double fy = std::min(y + 0.5, H - y - 0.5);
-      const Bilinear by(0.0, v, w, h);
-      const int* label_row = plan.labels[ny];
-      const int* l0 = plan.labels[by.y0];
-      const int* l1 = plan.labels[by.y1];
-      const float* d0 = plan.boundary[by.y0];
-      const float* d1 = plan.boundary[by.y1];
-      // A working-size field's bilinear sample at this row and column c.
-      auto at = [&](const cv::Mat1f& f, const Column& c) {
-        const float* r0 = f[by.y0];
-        const float* r1 = f[by.y1];
-        const float a = r0[c.x0] + c.fx * (r0[c.x1] - r0[c.x0]);
-        const float b = r1[c.x0] + c.fx * (r1[c.x1] - r1[c.x0]);
-        return a + by.fy * (b - a);
-      };
-      for (int x = 0; x < W; ++x) {
-        const std::size_t i = row + x;
-        const Column& c = cols[x];
-        const int label = label_row[c.nx];
-        // Signed distance to the boundary of this pixel's piece: positive inside, negative
-        // across, so the zero crossing is the midline between pieces at any scale.
-        auto sd = [label](const int* l, const float* d, int xx) { return l[xx] == label ? d[xx] : -d[xx]; };
-        const float s00 = sd(l0, d0, c.x0), s01 = sd(l0, d0, c.x1), s10 = sd(l1, d1, c.x0), s11 = sd(l1, d1, c.x1);
-        const float a0 = s00 + c.fx * (s01 - s00);
-        const float a1 = s10 + c.fx * (s11 - s10);
-        const double inside = (a0 + by.fy * (a1 - a0)) * s;
+      const RowTaps r(d, y);
+      const std::size_t row = static_cast<std::size_t>(y) * d.W;
+      for (int x = 0; x < d.W; ++x) {
+        const Column& c = d.cols[x];
+        const int label = r.label_row[c.nx];
+        const double inside = r.inside(label, c);
         // The came's edge, smoothed where it is near.  Farther in, both say glass: the
         // B-spline stays within 1.5 working pixels of the bilinear value (a map of 12 MP drawn
         // with a margin of five knots and with this one is the same map; half a working pixel
         // changed 809 pixels).
         double edge = inside;
-        if (smooth_edges && inside < half + 1.0 + 1.5 * s)
-          edge = bspline_sum(xtaps[x], ytaps, [&](int j, int cc) { return sd(yrows[j], ydist[j], cc); }) * s;
-        const double frame = std::min(fy, std::min(x + 0.5, W - x - 0.5));
+        if (d.smooth_edges && inside < d.half + 1.0 + 1.5 * d.s)
+          edge = bspline_sum(d.xtaps[x], r.ytaps,
+                             [&](int j, int cc) { return RowTaps::sd(label, r.yrows[j], r.ydist[j], cc); }) *
+                 d.s;
+        const double frame = std::min(r.fy, std::min(x + 0.5, d.W - x - 0.5));
         // Coverage: a one-pixel ramp at the came's edge (the fraction of the pixel that is
         // glass), for a came of width w centred on each boundary and round the frame.
-        const double cov = std::clamp(std::min(edge - half, frame - plan.lead_width) + 0.5, 0.0, 1.0);
-        if (cov <= 0.0) { // lead: opaque, tile 0, unpainted, flat, the reference thickness
-          out_a[i] = out_r[i] = out_g[i] = out_b[i] = out_tile[i] = out_paint[i] = 0;
-          out_thick[i] = lead_thickness;
-          out_nx[i] = out_ny[i] = 0;
-          out_nz[i] = 1;
-          continue;
-        }
-        const PieceGlass& g = plan.pieces[label];
-        out_a[i] = static_cast<float>(cov);
-        out_r[i] = g.rgb[0];
-        out_g[i] = g.rgb[1];
-        out_b[i] = g.rgb[2];
-        out_tile[i] = static_cast<float>(label);
-        if (plan.paint.on) {
-          // The trace lines' edges are smoothed too, near a line (a B-spline with knots one
-          // working pixel apart: wider would thin the lines).
-          float line_d = at(plan.paint.line_distance, c);
-          if (smooth_edges && line_d * s < plan.paint.line_width + 2.0 * s)
-            line_d = bspline_sum(xtaps1[x], ytaps1,
-                                 [&](int j, int cc) { return plan.paint.line_distance(ytaps1.col[j], cc); });
-          auto sample = [&](const cv::Mat1f& f) { return &f == &plan.paint.line_distance ? line_d : at(f, c); };
-          out_paint[i] = paint_at(plan.paint, inside, plan.lead_width, s, sample);
-        } else {
-          out_paint[i] = 0;
-        }
-        out_thick[i] = std::max(0.2f, g.thickness_mm + ream_depth * at(plan.ream, c));
-        // Image y runs down, window y up: a slope down the image tilts the normal up.
-        const float sx = g.tilt_x + at(plan.ream_dx, c), sy = g.tilt_y - at(plan.ream_dy, c);
-        const float len = std::sqrt(sx * sx + sy * sy + 1.0f);
-        out_nx[i] = -sx / len;
-        out_ny[i] = -sy / len;
-        out_nz[i] = 1.0f / len;
+        const double cov = std::clamp(std::min(edge - d.half, frame - d.plan.lead_width) + 0.5, 0.0, 1.0);
+        tiles_[row + x] = cov > 0.0 ? label : 0;
+        coverage_[row + x] = static_cast<float>(cov);
       }
     }
   });
-  fill_stray_glass(map, threads);
+  fill_stray_glass(tiles_, coverage_, d.W, d.H, threads);
+}
+
+MapDrawing::~MapDrawing() = default;
+
+void MapDrawing::draw_rows(int y0, int y1, const MapRows& out, int threads) const {
+  const Setup& d = *setup_;
+  const WindowPlan& plan = d.plan;
+  parallel_rows(y1 - y0, threads, [&](int r0, int r1) {
+    for (int y = y0 + r0; y < y0 + r1; ++y) {
+      const RowTaps r(d, y);
+      const std::size_t row = static_cast<std::size_t>(y) * d.W;
+      float* const out_a = out.row(ch_a, y);
+      float* const out_r = out.row(ch_r, y);
+      float* const out_g = out.row(ch_g, y);
+      float* const out_b = out.row(ch_b, y);
+      float* const out_tile = out.row(ch_tile, y);
+      float* const out_paint = out.row(ch_paint, y);
+      float* const out_thick = out.row(ch_thickness, y);
+      float* const out_nx = out.row(ch_nx, y);
+      float* const out_ny = out.row(ch_ny, y);
+      float* const out_nz = out.row(ch_nz, y);
+      for (int x = 0; x < d.W; ++x) {
+        const int label = tiles_[row + x];
+        if (label == 0) { // lead: opaque, tile 0, unpainted, flat, the reference thickness
+          out_a[x] = out_r[x] = out_g[x] = out_b[x] = out_tile[x] = out_paint[x] = 0;
+          out_thick[x] = d.lead_thickness;
+          out_nx[x] = out_ny[x] = 0;
+          out_nz[x] = 1;
+          continue;
+        }
+        const Column& c = d.cols[x];
+        const PieceGlass& g = plan.pieces[label];
+        out_a[x] = coverage_[row + x];
+        out_r[x] = g.rgb[0];
+        out_g[x] = g.rgb[1];
+        out_b[x] = g.rgb[2];
+        out_tile[x] = static_cast<float>(label);
+        if (plan.paint.on) {
+          const double inside = r.inside(label, c);
+          // The trace lines' edges are smoothed too, near a line (a B-spline with knots one
+          // working pixel apart: wider would thin the lines).
+          float line_d = r.at(plan.paint.line_distance, c);
+          if (d.smooth_edges && line_d * d.s < plan.paint.line_width + 2.0 * d.s)
+            line_d = bspline_sum(d.xtaps1[x], r.ytaps1,
+                                 [&](int j, int cc) { return plan.paint.line_distance(r.ytaps1.col[j], cc); });
+          auto sample = [&](const cv::Mat1f& f) { return &f == &plan.paint.line_distance ? line_d : r.at(f, c); };
+          out_paint[x] = paint_at(plan.paint, inside, plan.lead_width, d.s, sample);
+        } else {
+          out_paint[x] = 0;
+        }
+        out_thick[x] = std::max(0.2f, g.thickness_mm + d.ream_depth * r.at(plan.ream, c));
+        // Image y runs down, window y up: a slope down the image tilts the normal up.
+        const float sx = g.tilt_x + r.at(plan.ream_dx, c), sy = g.tilt_y - r.at(plan.ream_dy, c);
+        const float len = std::sqrt(sx * sx + sy * sy + 1.0f);
+        out_nx[x] = -sx / len;
+        out_ny[x] = -sy / len;
+        out_nz[x] = 1.0f / len;
+      }
+    }
+  });
+}
+
+MapSource draw_map(const WindowPlan& plan, double variation, int threads) {
+  const MapDrawing drawing(plan, variation, threads);
+  // Every sample of every plane is written by draw_rows.
+  MapSource map;
+  map.planes = Planes(plan.width, plan.height, map_channel_count, Planes::Unwritten{});
+  map.has_thickness = map.has_normals = map.has_tiles = true;
+  map.has_paint = plan.paint.on;
+  map.ref_thickness_mm = plan.ref_thickness_mm;
+  MapRows rows;
+  rows.width = plan.width;
+  for (int c = 0; c < map_channel_count; ++c) rows.ch[c] = map.planes.plane(c);
+  drawing.draw_rows(0, plan.height, rows, threads);
   return map;
 }
 

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <initializer_list>
 #include <limits>
+#include <memory>
 #include <vector>
 
 namespace vitrail::seg {
@@ -311,37 +312,49 @@ void prepare_surface(WindowPlan& plan, const GlassCharacter& c) {
   }
 }
 
-CharacterReport add_glass_character(MapSource& map, const WindowPlan& plan, const GlassCharacter& c,
-                                    std::uint64_t seed, int threads) {
-  CharacterReport report;
-  if (!c.draws()) return report;
-  const int W = map.width(), H = map.height();
+// Everything the character needs besides the pixels, planned once from the window plan: the
+// per-piece streaks, blown wedges, hammer offsets and ripples, and every seed's place.
+struct CharacterDrawing::Impl {
+  GlassCharacter c;
+  int W = 0, H = 0;
+  std::size_t n = 0;
+  std::vector<PieceFrame> frames;
+  std::vector<Streaks> streaks;
+  std::vector<Blown> blown;
+  Hammer hammer;
+  std::vector<Ripples> ripples;
+  double hammer_tilt = 0, ripple_k = 0, ripple_amp = 0;
+  struct Seed {
+    std::size_t l;
+    Bubble b;
+  };
+  std::vector<Seed> seeds; // in order of piece, then of placement
+};
+
+CharacterDrawing::CharacterDrawing(const WindowPlan& plan, const GlassCharacter& c, std::uint64_t seed)
+    : impl_(std::make_unique<Impl>()) {
+  Impl& m = *impl_;
+  m.c = c;
+  if (!c.draws()) return;
+  const int W = plan.width, H = plan.height;
+  m.W = W, m.H = H;
   const std::size_t n = plan.pieces.size();
-  const std::vector<PieceFrame> frames = piece_frames(plan);
+  m.n = n;
+  m.frames = piece_frames(plan);
+  const std::vector<PieceFrame>& frames = m.frames;
   const double lead = plan.lead_width;
   const double piece_side = std::sqrt(static_cast<double>(W) * H / static_cast<double>(std::max<std::size_t>(1, n - 1)));
 
-  float* rgb[3] = {map.planes.plane(ch_r), map.planes.plane(ch_g), map.planes.plane(ch_b)};
-  float* thick = map.planes.plane(ch_thickness);
-  float* nx = map.planes.plane(ch_nx);
-  float* ny = map.planes.plane(ch_ny);
-  float* nz = map.planes.plane(ch_nz);
-  const float* tile = map.planes.plane(ch_tile);
-
-  std::vector<Streaks> streaks;
   if (c.streaks > 0)
     for (std::size_t l = 0; l < n; ++l)
-      streaks.push_back(l == 0 ? Streaks{} : make_streaks(seed, l, frames[l], piece_side));
-  std::vector<Blown> blown;
+      m.streaks.push_back(l == 0 ? Streaks{} : make_streaks(seed, l, frames[l], piece_side));
   if (c.blown > 0)
-    for (std::size_t l = 0; l < n; ++l) blown.push_back(make_blown(seed, l));
+    for (std::size_t l = 0; l < n; ++l) m.blown.push_back(make_blown(seed, l));
 
   // Rolled surfaces: the pattern's size follows the lead (a came is about as wide as a
   // hammer's dimple or a ripple) and stays well under the size of a piece.
   const double pattern = std::max(4.0, std::min(2.2 * lead, piece_side / 4));
-  Hammer hammer;
-  if (c.surface == Surface::hammered) hammer = make_hammer(seed, W, H, pattern, n);
-  std::vector<Ripples> ripples;
+  if (c.surface == Surface::hammered) m.hammer = make_hammer(seed, W, H, pattern, n);
   if (c.surface == Surface::rippled)
     for (std::size_t l = 0; l < n; ++l) {
       Ripples r;
@@ -356,59 +369,15 @@ CharacterReport add_glass_character(MapSource& map, const WindowPlan& plan, cons
                                 {{2.5 * pattern, 0.3}, {7 * pattern, 0.3}});
         for (float& v : r.swell.v) v += 1.0f;
       }
-      ripples.push_back(std::move(r));
+      m.ripples.push_back(std::move(r));
     }
   // Tilt of the face on a dimple's rim or a ripple's flank (gentler than a seed's lens).
-  const double hammer_tilt = std::tan(11 * deg) * c.surface_depth;
+  m.hammer_tilt = std::tan(11 * deg) * c.surface_depth;
   const double ripple_tilt = std::tan(11 * deg) * c.surface_depth;
-  const double ripple_k = 2 * pi / pattern;
-  const double ripple_amp = ripple_tilt / (ripple_k * 1.5); // px of height per unit of H
+  m.ripple_k = 2 * pi / pattern;
+  m.ripple_amp = ripple_tilt / (m.ripple_k * 1.5); // px of height per unit of H
 
-  const bool per_pixel = c.streaks > 0 || c.blown > 0 || c.surface != Surface::ream;
-  if (per_pixel) parallel_rows(H, threads, [&](int y0, int y1) {
-    for (int y = y0; y < y1; ++y)
-      for (int x = 0; x < W; ++x) {
-        const std::size_t i = static_cast<std::size_t>(y) * static_cast<std::size_t>(W) + static_cast<std::size_t>(x);
-        const std::size_t l = static_cast<std::size_t>(tile[i]);
-        if (l == 0 || l >= n) continue;
-        const PieceFrame& f = frames[l];
-        const double X = x + 0.5 - f.cx, Y = y + 0.5 - f.cy;
-        double factor = 1; // of the thickness
-        if (c.blown > 0) factor *= 1 + 0.4 * c.blown * blown_profile(blown[l], f, X, Y);
-        if (c.streaks > 0) {
-          const Streaks& s = streaks[l];
-          const double along = X * s.dx + Y * s.dy;
-          const double across = Y * s.dx - X * s.dy + s.warp * std::sin(s.warp_k * along + s.warp_phase);
-          const double m = c.streaks * s.mix.at(across);
-          for (int ch = 0; ch < 3; ++ch) {
-            const double v = rgb[ch][i];
-            if (v > 0 && v < 1) rgb[ch][i] = static_cast<float>(std::pow(v, std::exp(m * s.swing[ch])));
-          }
-          factor *= 1 + s.thickness * m;
-        }
-        if (c.surface == Surface::hammered) {
-          double gu = 0, gv = 0;
-          const double u = (x + 0.5) / hammer.cell + hammer.ox[l], v = (y + 0.5) / hammer.cell + hammer.oy[l];
-          const double h = hammer_height(hammer, u, v, gu, gv);
-          add_slope(nx, ny, nz, i, hammer_tilt * gu, hammer_tilt * gv);
-          factor *= 1 + 0.05 * c.surface_depth * (std::clamp(h / 0.3, 0.0, 1.0) * 2 - 1); // thin in the dimples
-        } else if (c.surface == Surface::rippled) {
-          const Ripples& r = ripples[l];
-          const double t = X * r.tx + Y * r.ty, a = Y * r.tx - X * r.ty;
-          const double p1 = ripple_k * t + r.meander.at(a), p2 = 2 * p1 + r.phase2;
-          const double h = std::sin(p1) + 0.25 * std::sin(p2);
-          const double dh = std::cos(p1) + 0.5 * std::cos(p2);
-          const double A = r.swell.at(t);
-          const double dt = ripple_amp * (A * dh * ripple_k + r.swell.slope(t) * h);
-          const double da = ripple_amp * A * dh * r.meander.slope(a);
-          add_slope(nx, ny, nz, i, dt * r.tx - da * r.ty, dt * r.ty + da * r.tx);
-          factor *= 1 + 0.04 * c.surface_depth * A * h / 1.25;
-        }
-        thick[i] = static_cast<float>(std::max(0.05, thick[i] * factor));
-      }
-  });
-
-  if (c.bubbles <= 0) return report;
+  if (c.bubbles <= 0) return;
   // Seeds: small bubbles of air caught in the sheet, as many per piece as its share of the
   // window's area (some sheets seedier than others), sized from a fraction of the came's
   // width to about one and a half, a few larger; drawn out along the streaks.  Each is a
@@ -436,7 +405,7 @@ CharacterReport add_glass_character(MapSource& map, const WindowPlan& plan, cons
         Bubble bu;
         bu.rc = std::max(0.6, D / 2);
         bu.ra = bu.rc * (c.streaks > 0 ? 1 + c.streaks * (0.4 + 0.8 * stretch) : 1.0);
-        if (c.streaks > 0) bu.ax = streaks[l].dx, bu.ay = streaks[l].dy;
+        if (c.streaks > 0) bu.ax = m.streaks[l].dx, bu.ay = m.streaks[l].dy;
         else bu.ax = 1, bu.ay = 0;
         bu.void_frac = std::clamp(0.25 + 0.2 * D / lead, 0.25, 0.7);
         bu.x = f.x0 + px * (f.x1 - f.x0), bu.y = f.y0 + py * (f.y1 - f.y0);
@@ -452,41 +421,123 @@ CharacterReport add_glass_character(MapSource& map, const WindowPlan& plan, cons
         placed.push_back(bu);
         break;
       }
-    report.bubbles += static_cast<int>(placed.size());
-    const double lens = 40 * deg;
-    for (const Bubble& bu : placed) {
-      const int bx0 = std::max(0, static_cast<int>(bu.x - bu.ra - 2)), bx1 = std::min(W - 1, static_cast<int>(bu.x + bu.ra + 2));
-      const int by0 = std::max(0, static_cast<int>(bu.y - bu.ra - 2)), by1 = std::min(H - 1, static_cast<int>(bu.y + bu.ra + 2));
-      for (int y = by0; y <= by1; ++y)
-        for (int x = bx0; x <= bx1; ++x) {
-          const std::size_t i = static_cast<std::size_t>(y) * static_cast<std::size_t>(W) + static_cast<std::size_t>(x);
-          if (static_cast<std::size_t>(tile[i]) != l) continue;
-          const double qx = x + 0.5 - bu.x, qy = y + 0.5 - bu.y;
-          const double qa = (qx * bu.ax + qy * bu.ay) / bu.ra, qc = (qy * bu.ax - qx * bu.ay) / bu.rc;
-          const double rho = std::sqrt(qa * qa + qc * qc);
-          const double cover = std::clamp((1 - rho) * bu.rc + 0.5, 0.0, 1.0); // anti-aliased rim
-          if (cover <= 0) continue;
-          const double ri = std::min(rho, 1.0);
-          thick[i] = static_cast<float>(thick[i] * (1 - cover * bu.void_frac * std::sqrt(1 - ri * ri)));
-          if (rho > 1e-9) {
-            // Gradient of rho, image coordinates: the radial direction of the ellipse.
-            const double ga = qa / bu.ra, gc = qc / bu.rc;
-            double gx = ga * bu.ax - gc * bu.ay, gy = ga * bu.ay + gc * bu.ax;
-            const double gl = std::hypot(gx, gy);
-            const double tilt = cover * std::tan(lens * std::pow(ri, 1.5));
-            gx *= tilt / gl, gy *= tilt / gl;
-            add_slope(nx, ny, nz, i, gx, gy);
-          }
-          const double ring = cover * std::exp(-((rho - 0.8) / 0.22) * ((rho - 0.8) / 0.22));
-          const double lum = 0.2126 * rgb[0][i] + 0.7152 * rgb[1][i] + 0.0722 * rgb[2][i];
+    for (const Bubble& bu : placed) m.seeds.push_back({l, bu});
+  }
+}
+
+CharacterDrawing::~CharacterDrawing() = default;
+
+CharacterReport CharacterDrawing::report() const { return {static_cast<int>(impl_->seeds.size())}; }
+
+void CharacterDrawing::apply(const MapRows& rows, int y0, int y1, int threads) const {
+  const Impl& m = *impl_;
+  const GlassCharacter& c = m.c;
+  if (!c.draws()) return;
+  const int W = m.W;
+  const std::size_t n = m.n;
+  const bool per_pixel = c.streaks > 0 || c.blown > 0 || c.surface != Surface::ream;
+  if (per_pixel) parallel_rows(y1 - y0, threads, [&](int r0, int r1) {
+    for (int y = y0 + r0; y < y0 + r1; ++y) {
+      float* rgb[3] = {rows.row(ch_r, y), rows.row(ch_g, y), rows.row(ch_b, y)};
+      float* thick = rows.row(ch_thickness, y);
+      float* nx = rows.row(ch_nx, y);
+      float* ny = rows.row(ch_ny, y);
+      float* nz = rows.row(ch_nz, y);
+      const float* tile = rows.row(ch_tile, y);
+      for (int x = 0; x < W; ++x) {
+        const std::size_t i = static_cast<std::size_t>(x);
+        const std::size_t l = static_cast<std::size_t>(tile[i]);
+        if (l == 0 || l >= n) continue;
+        const PieceFrame& f = m.frames[l];
+        const double X = x + 0.5 - f.cx, Y = y + 0.5 - f.cy;
+        double factor = 1; // of the thickness
+        if (c.blown > 0) factor *= 1 + 0.4 * c.blown * blown_profile(m.blown[l], f, X, Y);
+        if (c.streaks > 0) {
+          const Streaks& s = m.streaks[l];
+          const double along = X * s.dx + Y * s.dy;
+          const double across = Y * s.dx - X * s.dy + s.warp * std::sin(s.warp_k * along + s.warp_phase);
+          const double mix = c.streaks * s.mix.at(across);
           for (int ch = 0; ch < 3; ++ch) {
             const double v = rgb[ch][i];
-            rgb[ch][i] = static_cast<float>(std::clamp((v + (lum - v) * 0.5 * ring) * (1 - 0.45 * ring), 0.0, 1.0));
+            if (v > 0 && v < 1) rgb[ch][i] = static_cast<float>(std::pow(v, std::exp(mix * s.swing[ch])));
           }
+          factor *= 1 + s.thickness * mix;
         }
+        if (c.surface == Surface::hammered) {
+          double gu = 0, gv = 0;
+          const double u = (x + 0.5) / m.hammer.cell + m.hammer.ox[l], v = (y + 0.5) / m.hammer.cell + m.hammer.oy[l];
+          const double h = hammer_height(m.hammer, u, v, gu, gv);
+          add_slope(nx, ny, nz, i, m.hammer_tilt * gu, m.hammer_tilt * gv);
+          factor *= 1 + 0.05 * c.surface_depth * (std::clamp(h / 0.3, 0.0, 1.0) * 2 - 1); // thin in the dimples
+        } else if (c.surface == Surface::rippled) {
+          const Ripples& r = m.ripples[l];
+          const double t = X * r.tx + Y * r.ty, a = Y * r.tx - X * r.ty;
+          const double p1 = m.ripple_k * t + r.meander.at(a), p2 = 2 * p1 + r.phase2;
+          const double h = std::sin(p1) + 0.25 * std::sin(p2);
+          const double dh = std::cos(p1) + 0.5 * std::cos(p2);
+          const double A = r.swell.at(t);
+          const double dt = m.ripple_amp * (A * dh * m.ripple_k + r.swell.slope(t) * h);
+          const double da = m.ripple_amp * A * dh * r.meander.slope(a);
+          add_slope(nx, ny, nz, i, dt * r.tx - da * r.ty, dt * r.ty + da * r.tx);
+          factor *= 1 + 0.04 * c.surface_depth * A * h / 1.25;
+        }
+        thick[i] = static_cast<float>(std::max(0.05, thick[i] * factor));
+      }
+    }
+  });
+
+  // The seeds that reach these rows, each stamped on its own piece's pixels.
+  const double lens = 40 * deg;
+  for (const Impl::Seed& sd : m.seeds) {
+    const Bubble& bu = sd.b;
+    const int bx0 = std::max(0, static_cast<int>(bu.x - bu.ra - 2)), bx1 = std::min(W - 1, static_cast<int>(bu.x + bu.ra + 2));
+    const int by0 = std::max(y0, static_cast<int>(bu.y - bu.ra - 2)), by1 = std::min(std::min(m.H - 1, y1 - 1), static_cast<int>(bu.y + bu.ra + 2));
+    for (int y = by0; y <= by1; ++y) {
+      float* rgb[3] = {rows.row(ch_r, y), rows.row(ch_g, y), rows.row(ch_b, y)};
+      float* thick = rows.row(ch_thickness, y);
+      float* nx = rows.row(ch_nx, y);
+      float* ny = rows.row(ch_ny, y);
+      float* nz = rows.row(ch_nz, y);
+      const float* tile = rows.row(ch_tile, y);
+      for (int x = bx0; x <= bx1; ++x) {
+        const std::size_t i = static_cast<std::size_t>(x);
+        if (static_cast<std::size_t>(tile[i]) != sd.l) continue;
+        const double qx = x + 0.5 - bu.x, qy = y + 0.5 - bu.y;
+        const double qa = (qx * bu.ax + qy * bu.ay) / bu.ra, qc = (qy * bu.ax - qx * bu.ay) / bu.rc;
+        const double rho = std::sqrt(qa * qa + qc * qc);
+        const double cover = std::clamp((1 - rho) * bu.rc + 0.5, 0.0, 1.0); // anti-aliased rim
+        if (cover <= 0) continue;
+        const double ri = std::min(rho, 1.0);
+        thick[i] = static_cast<float>(thick[i] * (1 - cover * bu.void_frac * std::sqrt(1 - ri * ri)));
+        if (rho > 1e-9) {
+          // Gradient of rho, image coordinates: the radial direction of the ellipse.
+          const double ga = qa / bu.ra, gc = qc / bu.rc;
+          double gx = ga * bu.ax - gc * bu.ay, gy = ga * bu.ay + gc * bu.ax;
+          const double gl = std::hypot(gx, gy);
+          const double tilt = cover * std::tan(lens * std::pow(ri, 1.5));
+          gx *= tilt / gl, gy *= tilt / gl;
+          add_slope(nx, ny, nz, i, gx, gy);
+        }
+        const double ring = cover * std::exp(-((rho - 0.8) / 0.22) * ((rho - 0.8) / 0.22));
+        const double lum = 0.2126 * rgb[0][i] + 0.7152 * rgb[1][i] + 0.0722 * rgb[2][i];
+        for (int ch = 0; ch < 3; ++ch) {
+          const double v = rgb[ch][i];
+          rgb[ch][i] = static_cast<float>(std::clamp((v + (lum - v) * 0.5 * ring) * (1 - 0.45 * ring), 0.0, 1.0));
+        }
+      }
     }
   }
-  return report;
+}
+
+CharacterReport add_glass_character(MapSource& map, const WindowPlan& plan, const GlassCharacter& c,
+                                    std::uint64_t seed, int threads) {
+  if (!c.draws()) return {};
+  const CharacterDrawing drawing(plan, c, seed);
+  MapRows rows;
+  rows.width = map.width();
+  for (int ch = 0; ch < map_channel_count; ++ch) rows.ch[ch] = map.planes.plane(ch);
+  drawing.apply(rows, 0, map.height(), threads);
+  return drawing.report();
 }
 
 } // namespace vitrail::seg

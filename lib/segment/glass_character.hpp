@@ -14,6 +14,7 @@
 #include "segment/window_plan.hpp"
 
 #include <cstdint>
+#include <memory>
 #include <string>
 
 namespace vitrail::seg {
@@ -46,5 +47,23 @@ struct CharacterReport {
 // each kept inside its piece, clear of the lead.  Nothing changes when !c.draws().
 CharacterReport add_glass_character(MapSource& map, const WindowPlan& plan, const GlassCharacter& c,
                                     std::uint64_t seed, int threads);
+
+// The same for a map drawn strip by strip (MapDrawing): everything but the pixels is planned
+// once (every seed's place included), then apply() draws into any rows that draw_rows has
+// drawn.  add_glass_character is this over all the rows at once.
+class CharacterDrawing {
+public:
+  CharacterDrawing(const WindowPlan& plan, const GlassCharacter& c, std::uint64_t seed);
+  ~CharacterDrawing();
+  CharacterDrawing(const CharacterDrawing&) = delete;
+  CharacterDrawing& operator=(const CharacterDrawing&) = delete;
+
+  void apply(const MapRows& rows, int y0, int y1, int threads) const;
+  CharacterReport report() const;
+  struct Impl;
+
+private:
+  std::unique_ptr<Impl> impl_;
+};
 
 } // namespace vitrail::seg

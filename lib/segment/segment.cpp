@@ -1,6 +1,7 @@
 #include "segment/segment.hpp"
 
 #include "core/atomic_file.hpp"
+#include "core/memory.hpp"
 #include "output/output_format.hpp"
 #include "core/parallel.hpp"
 #include "core/timing.hpp"
@@ -62,8 +63,8 @@ Status check_segment_options(const SegmentParams& sp) {
 }
 
 
-Status write_preview(const SegmentResult& r, const std::string& path, const Params& params,
-                     const Attributes& meta, PendingFiles* defer_commit = nullptr) {
+Status write_preview_image(const Planes& image, const std::string& path, const Params& params,
+                           const Attributes& meta, PendingFiles* defer_commit) {
   auto format = resolve_output_format(path, "", "auto");
   if (!format) return Error::usage("--preview", format.error().message);
   WriteOptions w;
@@ -71,7 +72,7 @@ Status write_preview(const SegmentResult& r, const std::string& path, const Para
   w.encode.threads = static_cast<int>(params.run.threads);
   w.metadata = meta;
   w.defer_commit = defer_commit;
-  return write_output(flat_window(r.map, r.shown), path, w);
+  return write_output(image, path, w);
 }
 
 } // namespace
@@ -112,20 +113,53 @@ TilingTargets tiling_targets(const SegmentParams& p, int width, int height) {
   return t;
 }
 
-Planes flat_window(const MapSource& map, const std::vector<std::array<float, 3>>& shown) {
-  Planes img(map.width(), map.height(), 3);
-  const float* a = map.planes.plane(ch_a);
-  const float* paint = map.planes.plane(ch_paint);
-  const float* tile = map.planes.plane(ch_tile);
-  for (std::size_t i = 0; i < img.pixels(); ++i) {
-    const auto t = static_cast<std::size_t>(tile[i]);
-    const float through = glsl::glass_coverage(a[i], paint[i]);
-    for (int c = 0; c < 3; ++c) img.plane(c)[i] = t > 0 && t < shown.size() ? shown[t][c] * through : 0.0f;
+namespace {
+
+// The flat window's rows [y0, y1) from the map's rows: each piece's colour as the default light
+// shows it (`shown`, by tile id), times what the coverage and paint let through; lead black.
+void flat_rows(const seg::MapRows& map, int y0, int y1, const std::vector<std::array<float, 3>>& shown, Planes& img) {
+  for (int y = y0; y < y1; ++y) {
+    const float* a = map.row(ch_a, y);
+    const float* paint = map.row(ch_paint, y);
+    const float* tile = map.row(ch_tile, y);
+    float* out[3] = {img.row(0, y), img.row(1, y), img.row(2, y)};
+    for (int x = 0; x < img.width(); ++x) {
+      const auto t = static_cast<std::size_t>(tile[x]);
+      const float through = glsl::glass_coverage(a[x], paint[x]);
+      for (int c = 0; c < 3; ++c) out[c][x] = t > 0 && t < shown.size() ? shown[t][c] * through : 0.0f;
+    }
   }
+}
+
+seg::MapRows rows_of(Planes& planes) {
+  seg::MapRows rows;
+  rows.width = planes.width();
+  for (int c = 0; c < map_channel_count; ++c) rows.ch[c] = planes.plane(c);
+  return rows;
+}
+
+} // namespace
+
+Planes flat_window(const MapSource& map, const std::vector<std::array<float, 3>>& shown) {
+  Planes img(map.width(), map.height(), 3, Planes::Unwritten{});
+  flat_rows(rows_of(const_cast<Planes&>(map.planes)), 0, map.height(), shown, img);
   return img;
 }
 
 namespace {
+
+// Everything of a segmentation but the full-size map: the result's other fields, the plan the
+// map is drawn from, and what drawing and the statistics need besides.
+struct PlannedWindow {
+  SegmentResult out; // map empty
+  seg::WindowPlan plan;
+  seg::WorkingCopy wc;
+  seg::GlassCharacter character;
+  std::uint64_t seed = 0;
+  int threads = 1;
+};
+
+Result<PlannedWindow> plan_window(const Photo& photo, const Params& params, const Log& log);
 Result<SegmentResult> segment_photo_unguarded(const Photo& photo, const Params& params, const Log& log,
                                              bool with_stats);
 } // namespace
@@ -138,8 +172,7 @@ Result<SegmentResult> segment_photo(const Photo& photo, const Params& params, co
 }
 
 namespace {
-Result<SegmentResult> segment_photo_unguarded(const Photo& photo, const Params& params, const Log& log,
-                                             bool with_stats) {
+Result<PlannedWindow> plan_window(const Photo& photo, const Params& params, const Log& log) {
   const SegmentParams& sp = params.segment;
   auto palette = seg::load_palette(sp.palette);
   if (!palette) return palette.error();
@@ -275,12 +308,30 @@ Result<SegmentResult> segment_photo_unguarded(const Photo& photo, const Params& 
     for (int c = 0; c < 3; ++c) out.shown[l][c] = plan.pieces[l].shown[c];
   const seg::GlassCharacter character = seg::glass_character(sp);
   seg::prepare_surface(plan, character);
+  out.timings.set("glass_ms", ms_since(t0));
+  PlannedWindow pw{std::move(out), std::move(plan), wc, character, seed, threads};
+  return pw;
+}
+
+Result<SegmentResult> segment_photo_unguarded(const Photo& photo, const Params& params, const Log& log,
+                                             bool with_stats) {
+  auto planned = plan_window(photo, params, log);
+  if (!planned) return planned.error();
+  PlannedWindow& pw = *planned;
+  const SegmentParams& sp = params.segment;
+  SegmentResult& out = pw.out;
+  const seg::WindowPlan& plan = pw.plan;
+  const seg::WorkingCopy& wc = pw.wc;
+  const seg::GlassCharacter& character = pw.character;
+  const TilingTargets& t = out.targets;
+  const int threads = pw.threads;
+  auto t0 = Clock::now();
   out.map = seg::draw_map(plan, sp.glass_variation, threads);
   out.timings.set("draw_ms", ms_since(t0));
   seg::CharacterReport drawn;
   if (character.draws()) {
     t0 = Clock::now();
-    drawn = seg::add_glass_character(out.map, plan, character, seed, threads);
+    drawn = seg::add_glass_character(out.map, plan, character, pw.seed, threads);
     out.timings.set("character_ms", ms_since(t0));
     if (character.bubbles > 0) log.note("glass with " + std::to_string(drawn.bubbles) + " bubbles");
   }
@@ -304,20 +355,45 @@ Result<SegmentResult> segment_photo_unguarded(const Photo& photo, const Params& 
     out.paint.set("faces", out.faces);
     out.timings.set("stats_ms", ms_since(t0));
   }
-  return out;
+  return std::move(out);
 }
 
 } // namespace
 
-Result<SegmentResult> segment_photo_file(const std::string& photo_path, const Params& params,
-                                         const Log& log, bool with_stats) {
-  // The options, the palette and the sizes are checked before the photo is decoded.
+namespace {
+
+struct ReadPhoto {
+  Photo photo;
+  double read_ms = 0;
+};
+
+// Memory a job takes per full-size pixel, measured (README, "Memory"): segment drawing and
+// writing the map strip by strip holds the pieces' ids and coverage (8 bytes), 5 more while
+// it checks them, and the photo until it is planned (3); --preview adds its float image (12);
+// the whole map with --json's statistics, or render's map and its lit image, several times
+// that.  Plus a fixed share (the libraries, the working copy).
+struct MemoryUse {
+  double bytes_per_pixel;
+  std::uint64_t fixed_bytes;
+  const char* doing;
+};
+constexpr std::uint64_t MB = 1ull << 20;
+MemoryUse streamed_segment(bool preview) { return {preview ? 28.0 : 16.0, 250 * MB, "segment"}; }
+constexpr MemoryUse whole_map_segment{110, 150 * MB, "segment with --json"};
+constexpr MemoryUse segment_and_light{85, 150 * MB, "segment and light"};
+
+// The photo, with the options, the palette, the size and the memory it needs checked before
+// it is decoded.
+Result<ReadPhoto> read_segment_photo(const std::string& photo_path, const Params& params, const MemoryUse& use) {
   VT_TRY(check_segment_options(params.segment));
   auto palette = seg::load_palette(params.segment.palette);
   if (!palette) return palette.error();
   auto size = photo_size(photo_path);
   if (!size) return size.error();
   const TilingTargets t = tiling_targets(params.segment, size->first, size->second);
+  if (static_cast<std::int64_t>(size->first) * size->second <= params.map.max_pixels)
+    VT_TRY(check_fits_in_memory(photo_path, size->first, size->second, use.bytes_per_pixel, use.fixed_bytes, use.doing,
+                                params.map.max_pixels));
   PhotoLimits limits;
   limits.max_pixels = params.map.max_pixels;
   limits.min_width = limits.min_height = t.min_side;
@@ -328,15 +404,72 @@ Result<SegmentResult> segment_photo_file(const std::string& photo_path, const Pa
   const auto t0 = Clock::now();
   auto photo = read_photo(photo_path, limits);
   if (!photo) return photo.error();
-  const double read_ms = ms_since(t0);
-  auto r = segment_photo(*photo, params, log, with_stats);
+  return ReadPhoto{std::move(*photo), ms_since(t0)};
+}
+
+} // namespace
+
+Result<SegmentResult> segment_photo_file(const std::string& photo_path, const Params& params,
+                                         const Log& log, bool with_stats) {
+  auto photo = read_segment_photo(photo_path, params, with_stats ? whole_map_segment : segment_and_light);
+  if (!photo) return photo.error();
+  auto r = segment_photo(photo->photo, params, log, with_stats);
   if (r) {
-    r->timings.set("read_ms", read_ms);
-    r->orientation = photo->orientation;
-    if (photo->orientation != 1) log.note(photo_path + ": " + orientation_applied(photo->orientation));
+    r->timings.set("read_ms", photo->read_ms);
+    r->orientation = photo->photo.orientation;
+    if (r->orientation != 1) log.note(photo_path + ": " + orientation_applied(r->orientation));
   }
   return r;
 }
+
+namespace {
+
+// segment without --json: the map is drawn strip by strip and each strip written at once, so
+// that the full-size map (44 bytes a pixel) is never held whole; the photo goes as soon as
+// the plan is made.  Peak memory is about 13 bytes a full-size pixel while the pieces are
+// drawn, 8 after, plus 12 for --preview: a 100 MP photo in about 1.6 GB (README).  The bytes
+// are those of the whole-map path (tests/segment/segment_cli_test.cpp).
+Result<SegmentResult> segment_streamed(const std::string& photo_path, const std::string& map_path, const Params& params,
+                                       const Log& log, PendingFiles& pending, Planes& preview) {
+  auto photo = read_segment_photo(photo_path, params, streamed_segment(!params.segment.preview.empty()));
+  if (!photo) return photo.error();
+  auto planned = without_exceptions("segmentation", [&] { return plan_window(photo->photo, params, log); });
+  if (!planned) return planned.error();
+  PlannedWindow& pw = *planned;
+  SegmentResult& out = pw.out;
+  out.timings.set("read_ms", photo->read_ms);
+  out.orientation = photo->photo.orientation;
+  if (out.orientation != 1) log.note(photo_path + ": " + orientation_applied(out.orientation));
+  photo->photo = Photo{}; // nothing reads it again
+  const Attributes meta = map_attributes(params, cmd_segment, photo_path, out, params.segment.palette);
+  const seg::WindowPlan& plan = pw.plan;
+  const int W = plan.width, H = plan.height, threads = pw.threads;
+  return without_exceptions("segmentation", [&]() -> Result<SegmentResult> {
+    auto t0 = Clock::now();
+    const seg::MapDrawing drawing(plan, params.segment.glass_variation, threads);
+    const seg::CharacterDrawing character(plan, pw.character, pw.seed);
+    if (pw.character.bubbles > 0) log.note("glass with " + std::to_string(character.report().bubbles) + " bubbles");
+    MapStripWriter writer;
+    VT_TRY(writer.open(map_path, W, H, plan.paint.on, map_ref_thickness_mm, 1.0, meta, &pending));
+    if (!params.segment.preview.empty()) preview = Planes(W, H, 3, Planes::Unwritten{});
+    Planes strip(W, std::min(H, MapStripWriter::rows_per_strip), map_channel_count, Planes::Unwritten{});
+    for (int y0 = 0; y0 < H; y0 += MapStripWriter::rows_per_strip) {
+      const int y1 = std::min(H, y0 + MapStripWriter::rows_per_strip);
+      seg::MapRows rows = rows_of(strip);
+      rows.y0 = y0;
+      drawing.draw_rows(y0, y1, rows, threads);
+      character.apply(rows, y0, y1, threads);
+      VT_TRY(writer.write(y0, y1, [&](int c, int y) -> const float* { return rows.row(c, y); }));
+      if (!params.segment.preview.empty()) flat_rows(rows, y0, y1, out.shown, preview);
+    }
+    VT_TRY(writer.close());
+    out.timings.set("draw_and_write_ms", ms_since(t0));
+    out.map.planes = Planes(W, H, 0); // the size, for the report; the samples are on disk
+    return std::move(out);
+  });
+}
+
+} // namespace
 
 Result<Json> segment_file(const std::string& photo_path, const std::string& map_path,
                           const Params& params, const Log& log) {
@@ -351,17 +484,28 @@ Result<Json> segment_file(const std::string& photo_path, const std::string& map_
     auto f = resolve_output_format(params.segment.preview, "", "auto");
     if (!f) return Error::usage("--preview", f.error().message);
   }
-  auto r = segment_photo_file(photo_path, params, log, params.run.json);
-  if (!r) return r.error();
-  const Attributes meta = map_attributes(params, cmd_segment, photo_path, *r, params.segment.palette);
   // The map and the preview are committed together: a failure leaves neither.
   PendingFiles pending;
+  Result<SegmentResult> r = Error::runtime("", "");
+  Planes preview;
   auto t0 = Clock::now();
-  VT_TRY(write_map_source(r->map, map_path, map_ref_thickness_mm, 1.0, meta, &pending));
-  r->timings.set("write_ms", ms_since(t0));
+  if (!params.run.json) {
+    r = segment_streamed(photo_path, map_path, params, log, pending, preview);
+    if (!r) return r.error();
+  } else {
+    // --json's statistics measure the whole map.
+    r = segment_photo_file(photo_path, params, log, true);
+    if (!r) return r.error();
+    const Attributes meta = map_attributes(params, cmd_segment, photo_path, *r, params.segment.palette);
+    t0 = Clock::now();
+    VT_TRY(write_map_source(r->map, map_path, map_ref_thickness_mm, 1.0, meta, &pending));
+    r->timings.set("write_ms", ms_since(t0));
+    if (!params.segment.preview.empty()) preview = flat_window(r->map, r->shown);
+  }
   if (!params.segment.preview.empty()) {
     t0 = Clock::now();
-    VT_TRY(write_preview(*r, params.segment.preview, params, meta, &pending));
+    const Attributes meta = map_attributes(params, cmd_segment, photo_path, *r, params.segment.palette);
+    VT_TRY(write_preview_image(preview, params.segment.preview, params, meta, &pending));
     r->timings.set("preview_ms", ms_since(t0));
   }
   VT_TRY(commit_all(pending));
@@ -405,7 +549,7 @@ Result<Json> render_file(const std::string& photo_path, const std::string& out_p
     VT_TRY(write_map_source(r->map, params.segment.save_map, ms.ref_thickness_mm, ms.window_width_m, meta, &pending));
   }
   if (!params.segment.preview.empty())
-    VT_TRY(write_preview(*r, params.segment.preview, params, meta, &pending));
+    VT_TRY(write_preview_image(flat_window(r->map, r->shown), params.segment.preview, params, meta, &pending));
   r->map.attributes.emplace_back("vitrail:orientation", orientation_applied(r->orientation));
   // Nothing needs the map once it is prepared: the relight releases it (430 MB at 12 MP).
   auto j = relight_map(std::move(r->map), photo_path, out_path, params, log, "render", cmd_render, r->timings);

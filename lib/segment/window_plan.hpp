@@ -45,6 +45,39 @@ void choose_glass(WindowPlan& plan, const WorkingCopy& wc, const Palette& palett
 // that every pixel is lead or belongs to exactly one connected piece.
 MapSource draw_map(const WindowPlan& plan, double variation, int threads);
 
+// Rows [y0, ...) of every channel of a map being drawn, anywhere in memory: channel c's row
+// y is at ch[c] + (y - y0) * width (a whole map's planes, or a strip of them).
+struct MapRows {
+  int width = 0, y0 = 0;
+  float* ch[map_channel_count] = {};
+  float* row(int c, int y) const { return ch[c] + static_cast<std::size_t>(y - y0) * static_cast<std::size_t>(width); }
+};
+
+// draw_map in two passes, so that a large map need never be held whole.  The constructor
+// draws every piece's coverage and id at full size and removes the glass cut off from its
+// piece (8 bytes a pixel, kept, and 5 more while it runs); draw_rows then draws every channel
+// of any rows, in any order, from them.  draw_map is this with one strip of all the rows.
+class MapDrawing {
+public:
+  MapDrawing(const WindowPlan& plan, double variation, int threads);
+  ~MapDrawing();
+  MapDrawing(const MapDrawing&) = delete;
+  MapDrawing& operator=(const MapDrawing&) = delete;
+
+  void draw_rows(int y0, int y1, const MapRows& out, int threads) const;
+  int width() const { return width_; }
+  int height() const { return height_; }
+  const std::vector<std::int32_t>& tiles() const { return tiles_; }  // 0 on lead
+  const std::vector<float>& coverage() const { return coverage_; } // the map's A
+  struct Setup;
+
+private:
+  std::unique_ptr<Setup> setup_;
+  int width_ = 0, height_ = 0;
+  std::vector<std::int32_t> tiles_;
+  std::vector<float> coverage_;
+};
+
 // splitmix64: the seeded, order-independent random numbers of the glass.
 inline std::uint64_t mix64(std::uint64_t x) {
   x += 0x9e3779b97f4a7c15ull;
