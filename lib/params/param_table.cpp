@@ -103,9 +103,9 @@ void add_relight_params(std::vector<ParamDef>& t) {
        +[](Params& p) -> std::optional<double>& { return p.model.ref_thickness_mm; }});
 
   // ---- map source ----------------------------------------------------------------------
-  add({"window-width", ParamType::real, cmd_lighting, "Map", nullptr,
-       "window width w in metres (height follows the image's aspect); default the map's "
-       "vitrail:window_width_m, else 1",
+  add({"window-width", ParamType::real, cmd_lighting | cmd_segment, "Map", nullptr,
+       "window width w in metres (height follows the image's aspect); segment and render write it "
+       "into the map (vitrail:window_width_m); default the map's, else 1",
        1e-4, 1e4, nullptr, nullptr,
        +[](Params& p) -> std::optional<double>& { return p.map.window_width_m; }});
   add({"lead-threshold", ParamType::real, cmd_relight | cmd_sequence, "Map", nullptr,

@@ -19,6 +19,10 @@ void add_segment_params(std::vector<ParamDef>& t) {
        "least 1.5",
        1, 1000, nullptr, nullptr,
        +[](Params& p) -> std::optional<double>& { return p.segment.lead_width_px; }});
+  add({"lead-mm", ParamType::real, cmd_from_photo, "Segmentation", nullptr,
+       "width of the lead came's face in millimetres of the window (--window-width, default 1 m), "
+       "instead of --lead-width in pixels; common cames are 4 to 12 mm",
+       0.5, 100, nullptr, nullptr, +[](Params& p) -> std::optional<double>& { return p.segment.lead_mm; }});
   add({"palette", ParamType::path, cmd_from_photo, "Segmentation", "cathedral",
        "glass colours: cathedral (real cathedral glass), heraldic (Mould's tinctures), photo "
        "(each piece's mean colour), or a palette file (lines 'R G B [name]' in 0-255 sRGB or "

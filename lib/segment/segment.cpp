@@ -42,6 +42,9 @@ Attributes map_attributes(const Params& params, unsigned command, const std::str
   a.emplace_back("vitrail:palette", palette);
   a.emplace_back("vitrail:glass_for", params.segment.glass_for.empty() ? "paper" : params.segment.glass_for);
   a.emplace_back("vitrail:lead_width_px", format_number(t.lead_width));
+  if (r.map.width() > 0)
+    a.emplace_back("vitrail:lead_width_mm",
+                   format_number(t.lead_width / r.map.width() * 1000.0 * params.map.window_width_m.value_or(1.0)));
   a.emplace_back("vitrail:min_tile_area_px", format_number(t.min_area));
   a.emplace_back("vitrail:orientation", orientation_applied(r.orientation));
   return a;
@@ -56,6 +59,8 @@ Status check_optional_destination(const std::string& option, const std::string& 
 
 // Options that cannot both hold: one would silently win over the other.
 Status check_segment_options(const SegmentParams& sp) {
+  if (sp.lead_width_px && sp.lead_mm)
+    return Error::usage("--lead-mm", "cannot be given with --lead-width: both set the came's width (give one)");
   if (sp.tiles > 0 && sp.tile_size_px)
     return Error::usage("--tile-size", "cannot be given with --tiles: one sets the number of pieces, the other "
                                        "their size (give one)");
@@ -92,9 +97,10 @@ Json glass_json(const GlassReport& g) {
   return j;
 }
 
-TilingTargets tiling_targets(const SegmentParams& p, int width, int height) {
+TilingTargets tiling_targets(const SegmentParams& p, int width, int height, double window_width_m) {
   TilingTargets t;
   t.lead_width = p.lead_width_px.value_or(default_lead_width(width, height));
+  if (p.lead_mm) t.lead_width = *p.lead_mm / (1000.0 * window_width_m) * width;
   const double inner_w = std::max(1.0, width - 2 * t.lead_width);
   const double inner_h = std::max(1.0, height - 2 * t.lead_width);
   const double interior = inner_w * inner_h;
@@ -180,7 +186,7 @@ Result<PlannedWindow> plan_window(const Photo& photo, const Params& params, cons
   cv::setNumThreads(threads); // OpenCV's own loops; all of them are row-partitioned
 
   SegmentResult out;
-  out.targets = tiling_targets(sp, photo.width, photo.height);
+  out.targets = tiling_targets(sp, photo.width, photo.height, params.map.window_width_m.value_or(1.0));
   const TilingTargets& t = out.targets;
   out.timings = Json::object();
 
@@ -390,7 +396,14 @@ Result<ReadPhoto> read_segment_photo(const std::string& photo_path, const Params
   if (!palette) return palette.error();
   auto size = photo_size(photo_path);
   if (!size) return size.error();
-  const TilingTargets t = tiling_targets(params.segment, size->first, size->second);
+  const double window_m = params.map.window_width_m.value_or(1.0);
+  const TilingTargets t = tiling_targets(params.segment, size->first, size->second, window_m);
+  if (params.segment.lead_mm && t.lead_width < 1.0)
+    return Error::usage("--lead-mm", format_for_people(*params.segment.lead_mm) + " mm of a " +
+                                         format_for_people(window_m, 3) + " m window is " +
+                                         format_for_people(t.lead_width, 2) + " px of this " + std::to_string(size->first) +
+                                         " px wide photo, under the 1 px a came needs (give a wider came, or a narrower "
+                                         "--window-width)");
   if (static_cast<std::int64_t>(size->first) * size->second <= params.map.max_pixels)
     VT_TRY(check_fits_in_memory(photo_path, size->first, size->second, use.bytes_per_pixel, use.fixed_bytes, use.doing,
                                 params.map.max_pixels));
@@ -441,16 +454,18 @@ Result<SegmentResult> segment_streamed(const std::string& photo_path, const std:
   out.orientation = photo->photo.orientation;
   if (out.orientation != 1) log.note(photo_path + ": " + orientation_applied(out.orientation));
   photo->photo = Photo{}; // nothing reads it again
-  const Attributes meta = map_attributes(params, cmd_segment, photo_path, out, params.segment.palette);
   const seg::WindowPlan& plan = pw.plan;
   const int W = plan.width, H = plan.height, threads = pw.threads;
+  out.map.planes = Planes(W, H, 0); // the size, for the header and the report; the samples go to disk
+  const Attributes meta = map_attributes(params, cmd_segment, photo_path, out, params.segment.palette);
   return without_exceptions("segmentation", [&]() -> Result<SegmentResult> {
     auto t0 = Clock::now();
     const seg::MapDrawing drawing(plan, params.segment.glass_variation, threads);
     const seg::CharacterDrawing character(plan, pw.character, pw.seed);
     if (pw.character.bubbles > 0) log.note("glass with " + std::to_string(character.report().bubbles) + " bubbles");
     MapStripWriter writer;
-    VT_TRY(writer.open(map_path, W, H, plan.paint.on, map_ref_thickness_mm, 1.0, meta, &pending));
+    VT_TRY(writer.open(map_path, W, H, plan.paint.on, map_ref_thickness_mm, params.map.window_width_m.value_or(1.0),
+                       meta, &pending));
     if (!params.segment.preview.empty()) preview = Planes(W, H, 3, Planes::Unwritten{});
     Planes strip(W, std::min(H, MapStripWriter::rows_per_strip), map_channel_count, Planes::Unwritten{});
     for (int y0 = 0; y0 < H; y0 += MapStripWriter::rows_per_strip) {
@@ -464,7 +479,6 @@ Result<SegmentResult> segment_streamed(const std::string& photo_path, const std:
     }
     VT_TRY(writer.close());
     out.timings.set("draw_and_write_ms", ms_since(t0));
-    out.map.planes = Planes(W, H, 0); // the size, for the report; the samples are on disk
     return std::move(out);
   });
 }
@@ -498,7 +512,8 @@ Result<Json> segment_file(const std::string& photo_path, const std::string& map_
     if (!r) return r.error();
     const Attributes meta = map_attributes(params, cmd_segment, photo_path, *r, params.segment.palette);
     t0 = Clock::now();
-    VT_TRY(write_map_source(r->map, map_path, map_ref_thickness_mm, 1.0, meta, &pending));
+    VT_TRY(write_map_source(r->map, map_path, map_ref_thickness_mm, params.map.window_width_m.value_or(1.0), meta,
+                            &pending));
     r->timings.set("write_ms", ms_since(t0));
     if (!params.segment.preview.empty()) preview = flat_window(r->map, r->shown);
   }

@@ -26,7 +26,8 @@ struct TilingTargets {
   double min_area = 0;     // px, glass only
   int min_side = 16;       // smallest photo side that holds one piece inside the frame
 };
-TilingTargets tiling_targets(const SegmentParams& p, int width, int height);
+// `window_width_m` turns --lead-mm into pixels of the photo.
+TilingTargets tiling_targets(const SegmentParams& p, int width, int height, double window_width_m = 1.0);
 
 struct GlassReport {
   std::string model = "paper"; // whose lit appearance chose the glass (vitrail:glass_for)

@@ -59,6 +59,7 @@ const std::map<std::string, Expect> at_bound_fails = {
     {"lead-width=1000", fails(1, "too small")},
     {"min-tile-area=1000000000", fails(1, "too small")},
     {"max-frames=1", fails(2, "more than --max-frames 1")}, // the sweep's day has two frames
+    {"lead-mm=0.5", fails(2, "under the 1 px a came needs")}, // of a 1 m window 96 px wide
 };
 
 struct OptionRun {

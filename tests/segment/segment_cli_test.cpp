@@ -1,5 +1,6 @@
 // `vitrail segment` and `vitrail render` as a user runs them: exit codes, one-line messages
 // that name the file or option, nothing written on failure, odd inputs that must work.
+#include "mapsource/map_source.hpp"
 #include "support/test_support.hpp"
 
 #include <OpenImageIO/imageio.h>
@@ -218,4 +219,40 @@ TEST(SegmentCli, UsageMessagesHelpTheUser) {
   ASSERT_NE(at, std::string::npos) << seg.err;
   const std::string lead = seg.err.substr(at + 7, seg.err.find(" px", at) - at - 7);
   EXPECT_LE(lead.size(), 4u) << lead;
+}
+
+// The header's window width (a float attribute), as relight reads it.
+double window_width_of(const std::string& map) {
+  auto m = vitrail::read_map_source(map, vitrail::MapReadOptions{});
+  return m.ok() && m->window_width_m ? *m->window_width_m : -1.0;
+}
+
+// Issue 12, item 2 (physical size): segment takes --window-width and writes it into the map's
+// header, which relight then uses; the came can be given in millimetres of that window.
+TEST(SegmentCli, WindowWidthAndLeadInMillimetres) {
+  TempDir d;
+  const std::string p = photo("coffee.png"); // 600 px wide
+  auto r = run_vitrail({"segment", p, "-o", d.file("m.exr"), "--window-width", "0.6", "--lead-mm", "6", "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NEAR(window_width_of(d.file("m.exr")), 0.6, 1e-6);
+  EXPECT_EQ(read_attribute(d.file("m.exr"), "vitrail:lead_width_px"), "6") << "6 mm of 600 mm is 6 of 600 px";
+  EXPECT_EQ(read_attribute(d.file("m.exr"), "vitrail:lead_width_mm"), "6");
+  // Without them, a 1 m window, and the lead in mm follows from the pixels.
+  r = run_vitrail({"segment", p, "-o", d.file("d.exr"), "--lead-width", "3", "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NEAR(window_width_of(d.file("d.exr")), 1.0, 1e-6);
+  EXPECT_EQ(read_attribute(d.file("d.exr"), "vitrail:lead_width_mm"), "5");
+  // render's saved map carries it too.
+  r = run_vitrail({"render", p, "-o", d.file("lit.png"), "--save-map", d.file("r.exr"), "--window-width", "0.45",
+                   "--backend", "cpu", "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NEAR(window_width_of(d.file("r.exr")), 0.45, 1e-6);
+  // Both widths of the came at once, or a came under a pixel, are usage errors.
+  r = run_vitrail({"segment", p, "-o", d.file("x.exr"), "--lead-mm", "6", "--lead-width", "3"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--lead-mm: cannot be given with --lead-width"), std::string::npos) << r.err;
+  r = run_vitrail({"segment", p, "-o", d.file("x.exr"), "--lead-mm", "0.5", "--window-width", "10"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("under the 1 px a came needs"), std::string::npos) << r.err;
+  EXPECT_FALSE(file_exists(d.file("x.exr")));
 }
