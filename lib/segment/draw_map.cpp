@@ -9,7 +9,10 @@
 #include <numeric>
 
 namespace vitrail::seg {
-namespace {
+// A named namespace, not an anonymous one: MapDrawing::Setup, declared in the header, holds
+// these types (an anonymous namespace's types in such a class draw -Wsubobject-linkage in a
+// unity build).
+namespace draw_detail {
 
 // Bilinear sample of a working-size field at working coordinates (u, v) (pixel centres at
 // integers), clamped at the edges.
@@ -164,7 +167,8 @@ struct Column {
   float fx;
 };
 
-} // namespace
+} // namespace draw_detail
+using namespace draw_detail;
 
 // What every row of the drawing shares, computed once: the taps of each column.
 struct MapDrawing::Setup {

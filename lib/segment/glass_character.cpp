@@ -11,7 +11,10 @@
 #include <vector>
 
 namespace vitrail::seg {
-namespace {
+// A named namespace, not an anonymous one: CharacterDrawing::Impl, declared in the header,
+// holds these types (an anonymous namespace's types in such a class draw -Wsubobject-linkage
+// in a unity build).
+namespace glass_detail {
 
 constexpr double deg = pi / 180.0;
 
@@ -285,7 +288,8 @@ void add_slope(float* nx, float* ny, float* nz, std::size_t i, double gx_image, 
   nz[i] = static_cast<float>(1.0 / len);
 }
 
-} // namespace
+} // namespace glass_detail
+using namespace glass_detail;
 
 Surface surface_from_name(const std::string& name) {
   if (name == "hammered") return Surface::hammered;

@@ -53,7 +53,9 @@ TEST(BatchCli, OneBadInputIsReportedAndTheOthersComplete) {
     ASSERT_NE(at, std::string::npos) << line;
     const int index = std::stoi(line.substr(at + 14));
     EXPECT_EQ(line.find("\"error\":") != std::string::npos, index == 1) << line;
-    if (index != 1) EXPECT_NE(line.find("out_" + std::to_string(index) + ".png"), std::string::npos) << line;
+    if (index != 1) {
+      EXPECT_NE(line.find("out_" + std::to_string(index) + ".png"), std::string::npos) << line;
+    }
     seen |= 1 << index;
   }
   EXPECT_EQ(seen, 7) << "inputs 0, 1 and 2, once each";
@@ -64,8 +66,8 @@ TEST(BatchCli, OneBadInputIsReportedAndTheOthersComplete) {
 TEST(BatchCli, TemplateFoldersAreMadeAndAFailureLeavesNone) {
   test::TempDir dir;
   test::write_file(dir.file("broken.png"), "not a png");
-  const std::string rose = test::data_path("rose_window.exr");
-  const auto r = run_vitrail({"relight", rose, dir.file("broken.png"), "-o", dir.file("out/{index}/lit.png"),
+  const std::string map = test::data_path("rose_window.exr");
+  const auto r = run_vitrail({"relight", map, dir.file("broken.png"), "-o", dir.file("out/{index}/lit.png"),
                               "--floor", dir.file("out/{index}/pool/floor.png"), "--floor-px", "64", "--backend", "cpu",
                               "--quiet"});
   EXPECT_EQ(r.exit_code, 1) << r.err;
@@ -73,7 +75,7 @@ TEST(BatchCli, TemplateFoldersAreMadeAndAFailureLeavesNone) {
   EXPECT_TRUE(test::file_exists(dir.file("out/0/lit.png")));
   EXPECT_TRUE(test::file_exists(dir.file("out/0/pool/floor.png")));
   // Without a placeholder, a missing folder is still an error that names it.
-  const auto plain = run_vitrail({"relight", rose, "-o", dir.file("nowhere/lit.png"), "--backend", "cpu"});
+  const auto plain = run_vitrail({"relight", map, "-o", dir.file("nowhere/lit.png"), "--backend", "cpu"});
   EXPECT_EQ(plain.exit_code, 1);
   EXPECT_NE(plain.err.find("does not exist"), std::string::npos) << plain.err;
 }
