@@ -32,10 +32,14 @@ void print_error(const std::string& line) { std::fprintf(user_stderr(), "vitrail
 
 int exit_code_for(const Error& e) { return e.kind == ErrorKind::usage ? exit_usage : exit_failure; }
 
+// '-0.3,0.5,-0.8', '-07:00', '-.5': a value, not an option.
+bool is_negative_value(const std::string& arg) {
+  return arg.size() > 1 && arg[0] == '-' && (std::isdigit(static_cast<unsigned char>(arg[1])) || arg[1] == '.');
+}
+
 // CLI11 2.1 would read '-0.3,0.5,-0.8' as a short option.  Every table option that takes a
 // value is rewritten '--name=value' when its value starts with '-', as is '-o -'.
-std::vector<std::string> normalise_args(int argc, char** argv) {
-  std::vector<std::string> args(argv, argv + argc);
+std::vector<std::string> normalise_args(const std::vector<std::string>& args) {
   std::vector<std::string> out;
   out.reserve(args.size());
   for (std::size_t k = 0; k < args.size(); ++k) {
@@ -46,11 +50,9 @@ std::vector<std::string> normalise_args(int argc, char** argv) {
       ++k;
       continue;
     }
-    // Only a value that reads as a number or a vector ('-0.3,0.5,-0.8', '-07:00', '-.5'): in
-    // '--tiles -o out.png' the '-o' is the next option, and --tiles has no value.
-    const bool negative_value = has_next && args[k + 1].size() > 1 && args[k + 1][0] == '-' &&
-                                (std::isdigit(static_cast<unsigned char>(args[k + 1][1])) || args[k + 1][1] == '.');
-    if (negative_value && a.rfind("--", 0) == 0) {
+    // Only a value that reads as a number or a vector: in '--tiles -o out.png' the '-o' is
+    // the next option, and --tiles has no value.
+    if (has_next && is_negative_value(args[k + 1]) && a.rfind("--", 0) == 0) {
       const ParamDef* def = find_param(a.substr(2));
       if (def && def->type != ParamType::flag) {
         out.push_back(a + "=" + args[k + 1]);
@@ -75,9 +77,7 @@ std::string option_missing_its_value(const std::vector<std::string>& args) {
     if (!is_output && (!def || def->type == ParamType::flag)) continue;
     if (k + 1 == args.size()) return a;
     const std::string& next = args[k + 1];
-    const bool looks_like_option = next.size() > 1 && next[0] == '-' &&
-                                   !std::isdigit(static_cast<unsigned char>(next[1])) && next[1] != '.';
-    if (looks_like_option) return a;
+    if (next.size() > 1 && next[0] == '-' && !is_negative_value(next)) return a; // the next option
     ++k; // the value
   }
   return "";
@@ -244,19 +244,16 @@ int run_file_command(const FileCommand& c) {
         // it fails.
         TemplateFolders folders;
         VT_TRY(folders.make(shared, c.output, item));
-        Result<Json> r = Error::runtime("", "");
-        if (item.input != "-") {
-          r = c.run(item.input, item.output, p, log);
-        } else {
+        auto run_item = [&]() -> Result<Json> {
+          if (item.input != "-") return c.run(item.input, item.output, p, log);
           auto in = StdinFile::read_all(std::size_t(4) << 30);
-          if (!in) {
-            r = in.error();
-          } else {
-            r = c.run(in->path(), item.output, p, log);
-            if (!r) r = in->rename(r.error());
-            else r->set("input", "-");
-          }
-        }
+          if (!in) return in.error();
+          auto r = c.run(in->path(), item.output, p, log);
+          if (!r) return in->rename(r.error());
+          r->set("input", "-");
+          return r;
+        };
+        Result<Json> r = run_item();
         if (!r) folders.remove_if_empty();
         return r;
       },
@@ -288,6 +285,17 @@ int run_file_command(const FileCommand& c) {
   if (failed == 0) return exit_ok;
   if (!single) log.note(std::to_string(failed) + " of " + std::to_string(items->size()) + " inputs failed");
   return single ? last_code : exit_failure;
+}
+
+// The command that the first argument names, if it names one, and where its help is.
+const CommandDef* command_named(const std::vector<std::string>& args) {
+  if (args.size() > 1)
+    for (const CommandDef& c : command_table())
+      if (args[1] == c.name) return &c;
+  return nullptr;
+}
+std::string help_for(const CommandDef* command) {
+  return command ? std::string("vitrail ") + command->name + " --help" : "vitrail --help";
 }
 
 // Levenshtein distance, for "did you mean" (names are short).
@@ -330,12 +338,8 @@ std::vector<std::string> option_names(unsigned command) {
 // match for a mistyped option or command, and no CLI11 jargon.
 std::string parse_error_line(const CLI::ParseError& e, const std::vector<std::string>& args) {
   std::string what = one_line(e.what());
-  // The command, if the first argument names one.
-  const CommandDef* command = nullptr;
-  if (args.size() > 1)
-    for (const CommandDef& c : command_table())
-      if (args[1] == c.name) command = &c;
-  const std::string help = command ? std::string("vitrail ") + command->name + " --help" : "vitrail --help";
+  const CommandDef* command = command_named(args);
+  const std::string help = help_for(command);
   if (!command && args.size() > 1 && !args[1].empty() && args[1][0] != '-') {
     std::vector<std::string> names;
     for (const CommandDef& c : command_table()) names.emplace_back(c.name);
@@ -400,14 +404,12 @@ int run(int argc, char** argv) {
   TableOptions sun_opts{cmd_sun, {}, {}, {}};
   sun_opts.add_to(*sun);
 
-  if (const std::string opt = option_missing_its_value(std::vector<std::string>(argv, argv + argc)); !opt.empty()) {
-    std::string help = "vitrail --help";
-    for (const CommandDef& c : command_table())
-      if (argc > 1 && std::string(argv[1]) == c.name) help = std::string("vitrail ") + c.name + " --help";
-    print_error(opt + ": needs a value (see '" + help + "')");
+  const std::vector<std::string> given(argv, argv + argc);
+  if (const std::string opt = option_missing_its_value(given); !opt.empty()) {
+    print_error(opt + ": needs a value (see '" + help_for(command_named(given)) + "')");
     return exit_usage;
   }
-  const std::vector<std::string> args = normalise_args(argc, argv);
+  const std::vector<std::string> args = normalise_args(given);
   std::vector<std::string> reversed(args.rbegin(), args.rend() - 1); // CLI11 parses a reversed vector
   try {
     app.parse(reversed);

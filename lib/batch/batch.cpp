@@ -163,14 +163,9 @@ int run_batch(const std::vector<BatchItem>& items, const Params& params, int job
 }
 
 Result<StdinFile> StdinFile::read_all(std::size_t max_bytes) {
-  const char* base = std::getenv("TMPDIR");
-  std::string tmpl = std::string(base && *base ? base : "/tmp") + "/vitrail-stdin-XXXXXX";
-  std::vector<char> name(tmpl.begin(), tmpl.end());
-  name.push_back(0);
-  const int fd = ::mkstemp(name.data());
-  if (fd < 0) return Error::runtime("standard input", std::string("cannot buffer it: ") + std::strerror(errno));
   StdinFile f;
-  f.path_ = name.data();
+  const int fd = make_temp_file("stdin", "", f.path_);
+  if (fd < 0) return Error::runtime("standard input", std::string("cannot buffer it: ") + std::strerror(errno));
   f.cleanup_ = std::make_unique<TempFileCleanup>(f.path_);
   std::vector<char> buf(1 << 16);
   std::size_t total = 0;
@@ -187,15 +182,10 @@ Result<StdinFile> StdinFile::read_all(std::size_t max_bytes) {
       ::close(fd);
       return Error::input("standard input", "is larger than " + std::to_string(max_bytes >> 20) + " MiB");
     }
-    for (ssize_t done = 0; done < n;) { // a short write is not an error; EINTR is retried
-      const ssize_t w = ::write(fd, buf.data() + done, static_cast<std::size_t>(n - done));
-      if (w < 0 && errno == EINTR) continue;
-      if (w <= 0) {
-        const int e = w < 0 ? errno : ENOSPC;
-        ::close(fd);
-        return Error::runtime("standard input", std::string("cannot buffer it in the temporary folder ($TMPDIR): ") + std::strerror(e));
-      }
-      done += w;
+    if (const int e = write_all(fd, buf.data(), static_cast<std::size_t>(n))) {
+      ::close(fd);
+      return Error::runtime("standard input", std::string("cannot buffer it in the temporary folder ($TMPDIR): ") +
+                                                  std::strerror(e));
     }
   }
   ::close(fd);

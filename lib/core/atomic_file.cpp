@@ -88,6 +88,32 @@ std::atomic<unsigned> temp_counter{0};
 
 } // namespace
 
+std::string temp_folder() {
+  const char* base = std::getenv("TMPDIR");
+  return base && *base ? base : "/tmp";
+}
+
+int make_temp_file(const std::string& stem, const std::string& suffix, std::string& path) {
+  const std::string tmpl = temp_folder() + "/vitrail-" + stem + "-XXXXXX" + suffix;
+  std::vector<char> name(tmpl.begin(), tmpl.end());
+  name.push_back(0);
+  const int fd = ::mkstemps(name.data(), static_cast<int>(suffix.size()));
+  if (fd >= 0) path = name.data();
+  return fd;
+}
+
+int write_all(int fd, const void* data, std::size_t n) {
+  const char* p = static_cast<const char*>(data);
+  std::size_t done = 0;
+  while (done < n) {
+    const ssize_t w = ::write(fd, p + done, n - done);
+    if (w < 0 && errno == EINTR) continue;
+    if (w <= 0) return w < 0 ? errno : EIO;
+    done += static_cast<std::size_t>(w);
+  }
+  return 0;
+}
+
 std::string link_target(const std::string& path) {
   std::string p = path;
   for (int hops = 0; hops < 40; ++hops) { // the kernel's own limit on a chain of links
@@ -116,18 +142,13 @@ AtomicFile::AtomicFile(std::string final_path, const std::string& suffix) : fina
   if (stream_) {
     // A stream gets the whole file at once: the writers (OIIO, OpenCV) want a seekable path.
     target_ = final_ == "-" ? "standard output" : final_;
-    const char* base = std::getenv("TMPDIR");
-    std::string tmpl = std::string(base && *base ? base : "/tmp") + "/vitrail-stream-XXXXXX" + suffix;
-    std::vector<char> name(tmpl.begin(), tmpl.end());
-    name.push_back(0);
-    const int fd = ::mkstemps(name.data(), static_cast<int>(suffix.size()));
+    const int fd = make_temp_file("stream", suffix, temp_);
     if (fd < 0) {
-      status_ = Error::output(target_, std::string("cannot make a temporary file for it in '") +
-                                           (base && *base ? base : "/tmp") + "': " + std::strerror(errno));
+      status_ = Error::output(target_, "cannot make a temporary file for it in '" + temp_folder() +
+                                           "': " + std::strerror(errno));
       return;
     }
     ::close(fd);
-    temp_ = name.data();
     register_live(temp_);
     return;
   }
@@ -172,17 +193,10 @@ Status copy_into_stream(const std::string& temp, const std::string& final, const
       break;
     }
     if (n == 0) break;
-    ssize_t done = 0;
-    while (done < n) {
-      const ssize_t w = ::write(out, buf.data() + done, static_cast<std::size_t>(n - done));
-      if (w < 0 && errno == EINTR) continue;
-      if (w <= 0) {
-        result = Error::output(shown, std::string("write failed: ") + std::strerror(w < 0 ? errno : EIO));
-        break;
-      }
-      done += w;
+    if (const int e = write_all(out, buf.data(), static_cast<std::size_t>(n))) {
+      result = Error::output(shown, std::string("write failed: ") + std::strerror(e));
+      break;
     }
-    if (!result.ok()) break;
   }
   ::close(in);
   if (!to_stdout && ::close(out) != 0 && result.ok())
@@ -229,11 +243,13 @@ Status check_distinct_outputs(const std::vector<std::pair<std::string, std::stri
     const fs::path c = fs::weakly_canonical(fs::path(p), ec);
     return ec ? fs::path(p).lexically_normal().string() : c.string();
   };
+  std::vector<std::string> keys;
+  for (const auto& o : outputs) keys.push_back(o.second.empty() ? "" : key(o.second));
   for (std::size_t i = 0; i < outputs.size(); ++i)
     for (std::size_t j = i + 1; j < outputs.size(); ++j) {
-      if (outputs[i].second.empty() || outputs[j].second.empty()) continue;
+      if (keys[i].empty() || keys[j].empty()) continue;
       // A sink takes any number of outputs.
-      if (key(outputs[i].second) == key(outputs[j].second) && key(outputs[i].second) != "/dev/null")
+      if (keys[i] == keys[j] && keys[i] != "/dev/null")
         return Error::usage(outputs[j].first, "names the same file as " + outputs[i].first + " ('" +
                                                   outputs[j].second + "'): one would replace the other");
     }

@@ -75,6 +75,17 @@ Status check_destination(const std::string& path, bool folders_may_be_made = fal
 // path); empty paths are skipped.
 Status check_distinct_outputs(const std::vector<std::pair<std::string, std::string>>& outputs);
 
+// A new, private temporary file in $TMPDIR (else /tmp), named vitrail-STEM-XXXXXX plus
+// `suffix`: its descriptor, open for writing, and its path in `path`; -1 (errno set) when it
+// cannot be made.  The caller closes and removes it.
+int make_temp_file(const std::string& stem, const std::string& suffix, std::string& path);
+// The folder make_temp_file uses, for messages.
+std::string temp_folder();
+
+// Writes all `n` bytes to `fd`, retrying short writes and EINTR: 0, or the errno of the
+// failure (EIO for a write that made no progress).
+int write_all(int fd, const void* data, std::size_t n);
+
 // Creates the folders of `path` that do not exist yet (mkdir -p); errors name the path.
 Status make_output_folders(const std::string& path);
 

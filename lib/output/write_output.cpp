@@ -12,8 +12,6 @@
 #include <cstdlib>
 #include <cstring>
 #include <fcntl.h>
-#include <fstream>
-#include <iterator>
 #include <memory>
 #include <unistd.h>
 
@@ -187,45 +185,23 @@ Status write_output(const LinearRGB& image, const std::string& path, const Write
   enc.sample = options.format.sample;
   const EncodedImage img = encode_image(image, enc);
 
-  if (path == "-") {
+  const std::string shown = path == "-" ? "standard output" : path;
+  if (path == "-" && writes_through_proxy(options.format)) {
+    // Encoded in memory and written out, without a temporary file.
     std::vector<unsigned char> buffer;
-    if (writes_through_proxy(options.format)) {
-      OIIO::Filesystem::IOVecOutput proxy(buffer);
-      VT_TRY(write_encoded(img, "standard output", "stdout." + options.format.name, options, &proxy));
-    } else {
-      // Written to a temporary file by path, then copied out.
-      const char* base = std::getenv("TMPDIR");
-      std::string tmpl = std::string(base && *base ? base : "/tmp") + "/vitrail-stdout-XXXXXX";
-      std::vector<char> name(tmpl.begin(), tmpl.end());
-      name.push_back(0);
-      const int fd = ::mkstemp(name.data());
-      if (fd < 0) return Error::output("standard output", std::string("cannot make a temporary file: ") + std::strerror(errno));
-      ::close(fd);
-      const std::string temp = name.data();
-      const TempFileCleanup on_signal(temp);
-      const Status s = write_encoded(img, "standard output", temp, options, nullptr);
-      if (s.ok()) {
-        std::ifstream in(temp, std::ios::binary);
-        buffer.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-      }
-      ::unlink(temp.c_str());
-      VT_TRY(s);
-    }
-    std::size_t done = 0;
-    while (done < buffer.size()) {
-      const ssize_t n = ::write(STDOUT_FILENO, buffer.data() + done, buffer.size() - done);
-      if (n < 0 && errno == EINTR) continue;
-      if (n <= 0)
-        return Error::output("standard output", std::string("write failed: ") + std::strerror(n < 0 ? errno : EIO));
-      done += static_cast<std::size_t>(n);
-    }
+    OIIO::Filesystem::IOVecOutput proxy(buffer);
+    VT_TRY(write_encoded(img, shown, "stdout." + options.format.name, options, &proxy));
+    if (const int e = write_all(STDOUT_FILENO, buffer.data(), buffer.size()))
+      return Error::output(shown, std::string("write failed: ") + std::strerror(e));
     return {};
   }
 
+  // A file, a link, a device, a pipe or (for the writers that need a path) standard output:
+  // AtomicFile knows how each is written.
   VT_TRY(check_destination(path));
   auto file = std::make_unique<AtomicFile>(path);
   VT_TRY(file->status());
-  VT_TRY(write_encoded(img, path, file->temp_path(), options, nullptr));
+  VT_TRY(write_encoded(img, shown, file->temp_path(), options, nullptr));
   if (options.defer_commit) {
     options.defer_commit->push_back(std::move(file));
     return {};

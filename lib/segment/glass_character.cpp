@@ -288,6 +288,16 @@ void add_slope(float* nx, float* ny, float* nz, std::size_t i, double gx_image, 
   nz[i] = static_cast<float>(1.0 / len);
 }
 
+// The channels the character draws into, in one row of a map being drawn.
+struct GlassRow {
+  float* rgb[3];
+  float *thick, *nx, *ny, *nz;
+  const float* tile;
+  GlassRow(const MapRows& rows, int y)
+      : rgb{rows.row(ch_r, y), rows.row(ch_g, y), rows.row(ch_b, y)}, thick(rows.row(ch_thickness, y)),
+        nx(rows.row(ch_nx, y)), ny(rows.row(ch_ny, y)), nz(rows.row(ch_nz, y)), tile(rows.row(ch_tile, y)) {}
+};
+
 } // namespace glass_detail
 using namespace glass_detail;
 
@@ -442,12 +452,10 @@ void CharacterDrawing::apply(const MapRows& rows, int y0, int y1, int threads) c
   const bool per_pixel = c.streaks > 0 || c.blown > 0 || c.surface != Surface::ream;
   if (per_pixel) parallel_rows(y1 - y0, threads, [&](int r0, int r1) {
     for (int y = y0 + r0; y < y0 + r1; ++y) {
-      float* rgb[3] = {rows.row(ch_r, y), rows.row(ch_g, y), rows.row(ch_b, y)};
-      float* thick = rows.row(ch_thickness, y);
-      float* nx = rows.row(ch_nx, y);
-      float* ny = rows.row(ch_ny, y);
-      float* nz = rows.row(ch_nz, y);
-      const float* tile = rows.row(ch_tile, y);
+      const GlassRow g(rows, y);
+      float* const* rgb = g.rgb;
+      float *thick = g.thick, *nx = g.nx, *ny = g.ny, *nz = g.nz;
+      const float* tile = g.tile;
       for (int x = 0; x < W; ++x) {
         const std::size_t i = static_cast<std::size_t>(x);
         const std::size_t l = static_cast<std::size_t>(tile[i]);
@@ -497,12 +505,10 @@ void CharacterDrawing::apply(const MapRows& rows, int y0, int y1, int threads) c
     const int bx0 = std::max(0, static_cast<int>(bu.x - bu.ra - 2)), bx1 = std::min(W - 1, static_cast<int>(bu.x + bu.ra + 2));
     const int by0 = std::max(y0, static_cast<int>(bu.y - bu.ra - 2)), by1 = std::min(std::min(m.H - 1, y1 - 1), static_cast<int>(bu.y + bu.ra + 2));
     for (int y = by0; y <= by1; ++y) {
-      float* rgb[3] = {rows.row(ch_r, y), rows.row(ch_g, y), rows.row(ch_b, y)};
-      float* thick = rows.row(ch_thickness, y);
-      float* nx = rows.row(ch_nx, y);
-      float* ny = rows.row(ch_ny, y);
-      float* nz = rows.row(ch_nz, y);
-      const float* tile = rows.row(ch_tile, y);
+      const GlassRow g(rows, y);
+      float* const* rgb = g.rgb;
+      float *thick = g.thick, *nx = g.nx, *ny = g.ny, *nz = g.nz;
+      const float* tile = g.tile;
       for (int x = bx0; x <= bx1; ++x) {
         const std::size_t i = static_cast<std::size_t>(x);
         if (static_cast<std::size_t>(tile[i]) != sd.l) continue;

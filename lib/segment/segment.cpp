@@ -30,6 +30,9 @@ namespace {
 
 constexpr double map_ref_thickness_mm = 3.0; // d_ref written into the map (docs/map-source.md)
 
+// The window's width that segment writes into the map (and turns --lead-mm into pixels by).
+double window_width_m(const Params& params) { return params.map.window_width_m.value_or(1.0); }
+
 Attributes map_attributes(const Params& params, unsigned command, const std::string& input,
                           const SegmentResult& r, const std::string& palette) {
   const TilingTargets& t = r.targets;
@@ -44,7 +47,7 @@ Attributes map_attributes(const Params& params, unsigned command, const std::str
   a.emplace_back("vitrail:lead_width_px", format_number(t.lead_width));
   if (r.map.width() > 0)
     a.emplace_back("vitrail:lead_width_mm",
-                   format_number(t.lead_width / r.map.width() * 1000.0 * params.map.window_width_m.value_or(1.0)));
+                   format_number(t.lead_width / r.map.width() * 1000.0 * window_width_m(params)));
   a.emplace_back("vitrail:min_tile_area_px", format_number(t.min_area));
   a.emplace_back("vitrail:orientation", orientation_applied(r.orientation));
   return a;
@@ -56,6 +59,15 @@ Status check_optional_destination(const std::string& option, const std::string& 
   if (path == "-") return Error::usage(option, "cannot write to standard output (only -o can)");
   return check_destination(path);
 }
+
+} // namespace
+
+Status check_save_map(const std::string& path) {
+  VT_TRY(check_map_extension("--save-map", path));
+  return check_optional_destination("--save-map", path);
+}
+
+namespace {
 
 // Options that cannot both hold: one would silently win over the other.
 Status check_segment_options(const SegmentParams& sp) {
@@ -186,7 +198,7 @@ Result<PlannedWindow> plan_window(const Photo& photo, const Params& params, cons
   cv::setNumThreads(threads); // OpenCV's own loops; all of them are row-partitioned
 
   SegmentResult out;
-  out.targets = tiling_targets(sp, photo.width, photo.height, params.map.window_width_m.value_or(1.0));
+  out.targets = tiling_targets(sp, photo.width, photo.height, window_width_m(params));
   const TilingTargets& t = out.targets;
   out.timings = Json::object();
 
@@ -396,7 +408,7 @@ Result<ReadPhoto> read_segment_photo(const std::string& photo_path, const Params
   if (!palette) return palette.error();
   auto size = photo_size(photo_path);
   if (!size) return size.error();
-  const double window_m = params.map.window_width_m.value_or(1.0);
+  const double window_m = window_width_m(params);
   const TilingTargets t = tiling_targets(params.segment, size->first, size->second, window_m);
   if (params.segment.lead_mm && t.lead_width < 1.0)
     return Error::usage("--lead-mm", format_for_people(*params.segment.lead_mm) + " mm of a " +
@@ -443,7 +455,7 @@ namespace {
 // drawn, 8 after, plus 12 for --preview: a 100 MP photo in about 1.6 GB (README).  The bytes
 // are those of the whole-map path (tests/segment/segment_cli_test.cpp).
 Result<SegmentResult> segment_streamed(const std::string& photo_path, const std::string& map_path, const Params& params,
-                                       const Log& log, PendingFiles& pending, Planes& preview) {
+                                       const Log& log, PendingFiles& pending, Planes& preview, Attributes& meta) {
   auto photo = read_segment_photo(photo_path, params, streamed_segment(!params.segment.preview.empty()));
   if (!photo) return photo.error();
   auto planned = without_exceptions("segmentation", [&] { return plan_window(photo->photo, params, log); });
@@ -457,14 +469,14 @@ Result<SegmentResult> segment_streamed(const std::string& photo_path, const std:
   const seg::WindowPlan& plan = pw.plan;
   const int W = plan.width, H = plan.height, threads = pw.threads;
   out.map.planes = Planes(W, H, 0); // the size, for the header and the report; the samples go to disk
-  const Attributes meta = map_attributes(params, cmd_segment, photo_path, out, params.segment.palette);
+  meta = map_attributes(params, cmd_segment, photo_path, out, params.segment.palette);
   return without_exceptions("segmentation", [&]() -> Result<SegmentResult> {
     auto t0 = Clock::now();
     const seg::MapDrawing drawing(plan, params.segment.glass_variation, threads);
     const seg::CharacterDrawing character(plan, pw.character, pw.seed);
     if (pw.character.bubbles > 0) log.note("glass with " + std::to_string(character.report().bubbles) + " bubbles");
     MapStripWriter writer;
-    VT_TRY(writer.open(map_path, W, H, plan.paint.on, map_ref_thickness_mm, params.map.window_width_m.value_or(1.0),
+    VT_TRY(writer.open(map_path, W, H, plan.paint.on, map_ref_thickness_mm, window_width_m(params),
                        meta, &pending));
     if (!params.segment.preview.empty()) preview = Planes(W, H, 3, Planes::Unwritten{});
     Planes strip(W, std::min(H, MapStripWriter::rows_per_strip), map_channel_count, Planes::Unwritten{});
@@ -500,26 +512,22 @@ Result<Json> segment_file(const std::string& photo_path, const std::string& map_
   }
   // The map and the preview are committed together: a failure leaves neither.
   PendingFiles pending;
-  Result<SegmentResult> r = Error::runtime("", "");
   Planes preview;
+  Attributes meta;
+  // --json's statistics measure the whole map; otherwise it is drawn and written in strips.
+  auto r = !params.run.json ? segment_streamed(photo_path, map_path, params, log, pending, preview, meta)
+                            : segment_photo_file(photo_path, params, log, true);
+  if (!r) return r.error();
   auto t0 = Clock::now();
-  if (!params.run.json) {
-    r = segment_streamed(photo_path, map_path, params, log, pending, preview);
-    if (!r) return r.error();
-  } else {
-    // --json's statistics measure the whole map.
-    r = segment_photo_file(photo_path, params, log, true);
-    if (!r) return r.error();
-    const Attributes meta = map_attributes(params, cmd_segment, photo_path, *r, params.segment.palette);
-    t0 = Clock::now();
-    VT_TRY(write_map_source(r->map, map_path, map_ref_thickness_mm, params.map.window_width_m.value_or(1.0), meta,
+  if (params.run.json) {
+    meta = map_attributes(params, cmd_segment, photo_path, *r, params.segment.palette);
+    VT_TRY(write_map_source(r->map, map_path, map_ref_thickness_mm, window_width_m(params), meta,
                             &pending));
     r->timings.set("write_ms", ms_since(t0));
     if (!params.segment.preview.empty()) preview = flat_window(r->map, r->shown);
   }
   if (!params.segment.preview.empty()) {
     t0 = Clock::now();
-    const Attributes meta = map_attributes(params, cmd_segment, photo_path, *r, params.segment.palette);
     VT_TRY(write_preview_image(preview, params.segment.preview, params, meta, &pending));
     r->timings.set("preview_ms", ms_since(t0));
   }
@@ -549,8 +557,7 @@ Result<Json> render_file(const std::string& photo_path, const std::string& out_p
   VT_TRY(check_distinct_outputs({{"-o", out_path}, {"--save-map", params.segment.save_map},
                                  {"--preview", params.segment.preview}}));
   VT_TRY(check_room_paths(params, params.room.floor, params.room.scene, out_path));
-  VT_TRY(check_map_extension("--save-map", params.segment.save_map));
-  VT_TRY(check_optional_destination("--save-map", params.segment.save_map));
+  VT_TRY(check_save_map(params.segment.save_map));
   VT_TRY(check_optional_destination("--preview", params.segment.preview));
   const Params for_model = glass_for_the_model(params);
   auto r = segment_photo_file(photo_path, for_model, log, params.run.json);

@@ -62,6 +62,10 @@ Params glass_for_the_model(const Params& params);
 // --json's report of the glass choice.
 Json glass_json(const GlassReport& g);
 
+// --save-map's checks before any work: an OpenEXR name, not standard output, a destination
+// that can be written.  Errors name --save-map.
+Status check_save_map(const std::string& path);
+
 Result<Json> segment_file(const std::string& photo_path, const std::string& map_path,
                           const Params& params, const Log& log);
 

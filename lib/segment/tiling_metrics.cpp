@@ -22,31 +22,60 @@ int root(std::vector<int>& p, int i) {
   return i;
 }
 
-// Number of tiles made of more than one 4-connected part.
-int count_disconnected(const TilingView& v, int n) {
+// Per tile, the 4-connected parts of its pixels where `member(i)` holds: how many, their
+// pixels together, and the pixels of the largest.
+struct TileParts {
+  std::vector<int> parts, largest;
+  std::vector<long long> total;
+};
+
+template <class Member> TileParts tile_parts(const TilingView& v, int n, const Member& member) {
   const int W = v.width, H = v.height;
   std::vector<int> parent(v.tiles.size());
   std::iota(parent.begin(), parent.end(), 0);
   for (int y = 0; y < H; ++y)
     for (int x = 0; x < W; ++x) {
-      const int i = y * W + x, t = v.tiles[i];
-      if (!t) continue;
+      const int i = y * W + x;
+      if (!member(i)) continue;
       for (int j : {x + 1 < W ? i + 1 : -1, y + 1 < H ? i + W : -1})
-        if (j >= 0 && v.tiles[j] == t) {
+        if (j >= 0 && member(j) && v.tiles[j] == v.tiles[i]) {
           const int a = root(parent, i), b = root(parent, j);
           if (a != b) parent[std::max(a, b)] = std::min(a, b);
         }
     }
-  std::vector<int> first(static_cast<std::size_t>(n) + 1, -1);
-  std::vector<char> split(static_cast<std::size_t>(n) + 1, 0);
+  std::vector<int> size(v.tiles.size(), 0);
+  for (int i = 0; i < static_cast<int>(v.tiles.size()); ++i)
+    if (member(i)) ++size[root(parent, i)];
+  TileParts p;
+  p.parts.assign(static_cast<std::size_t>(n) + 1, 0);
+  p.largest.assign(static_cast<std::size_t>(n) + 1, 0);
+  p.total.assign(static_cast<std::size_t>(n) + 1, 0);
   for (int i = 0; i < static_cast<int>(v.tiles.size()); ++i) {
+    if (!member(i) || root(parent, i) != i) continue;
     const int t = v.tiles[i];
-    if (!t) continue;
-    const int r = root(parent, i);
-    if (first[t] < 0) first[t] = r;
-    else if (first[t] != r) split[t] = 1;
+    ++p.parts[t];
+    p.total[t] += size[i];
+    p.largest[t] = std::max(p.largest[t], size[i]);
   }
-  return static_cast<int>(std::count(split.begin(), split.end(), 1));
+  return p;
+}
+
+// Number of tiles made of more than one 4-connected part.
+int count_disconnected(const TilingView& v, int n) {
+  const TileParts p = tile_parts(v, n, [&](int i) { return v.tiles[i] != 0; });
+  return static_cast<int>(std::count_if(p.parts.begin(), p.parts.end(), [](int k) { return k > 1; }));
+}
+
+// Glass on the wrong side of a came (issue 13, item 8): per tile, the 4-connected parts of its
+// solid glass (coverage >= 0.5) other than the largest, and their pixels.  Lit from behind,
+// each shows as a point of light in the lead.
+std::pair<int, long long> count_glass_specks(const TilingView& v, int n) {
+  const TileParts p = tile_parts(v, n, [&](int i) { return v.tiles[i] != 0 && v.coverage[i] >= 0.5f; });
+  int specks = 0;
+  long long pixels = 0;
+  for (int t = 1; t <= n; ++t)
+    if (p.parts[t] > 1) specks += p.parts[t] - 1, pixels += p.total[t] - p.largest[t];
+  return {specks, pixels};
 }
 
 // Ranks 1..n, ties the mean of the ranks they span.
@@ -67,43 +96,6 @@ std::vector<double> ranks_of(const std::vector<double>& v) {
 // Spearman's rho over 6 x 6 blocks between the pieces whose centroid lies in a block and the
 // block's mean lightness gradient (Gaussian sigma 1% of the longer side); NaN when either is
 // constant.
-// Glass on the wrong side of a came (issue 13, item 8): per tile, the 4-connected parts of its
-// solid glass (coverage >= 0.5) other than the largest, and their pixels.  Lit from behind,
-// each shows as a point of light in the lead.
-std::pair<int, long long> count_glass_specks(const TilingView& v, int n) {
-  const int W = v.width, H = v.height;
-  auto solid = [&](int i) { return v.tiles[i] != 0 && v.coverage[i] >= 0.5f; };
-  std::vector<int> parent(v.tiles.size());
-  std::iota(parent.begin(), parent.end(), 0);
-  for (int y = 0; y < H; ++y)
-    for (int x = 0; x < W; ++x) {
-      const int i = y * W + x;
-      if (!solid(i)) continue;
-      for (int j : {x + 1 < W ? i + 1 : -1, y + 1 < H ? i + W : -1})
-        if (j >= 0 && solid(j) && v.tiles[j] == v.tiles[i]) {
-          const int a = root(parent, i), b = root(parent, j);
-          if (a != b) parent[std::max(a, b)] = std::min(a, b);
-        }
-    }
-  std::vector<int> size(v.tiles.size(), 0);
-  for (int i = 0; i < static_cast<int>(v.tiles.size()); ++i)
-    if (solid(i)) ++size[root(parent, i)];
-  std::vector<int> largest(static_cast<std::size_t>(n) + 1, 0), parts(static_cast<std::size_t>(n) + 1, 0);
-  std::vector<long long> total(static_cast<std::size_t>(n) + 1, 0);
-  for (int i = 0; i < static_cast<int>(v.tiles.size()); ++i) {
-    if (!solid(i) || root(parent, i) != i) continue;
-    const int t = v.tiles[i];
-    ++parts[t];
-    total[t] += size[i];
-    largest[t] = std::max(largest[t], size[i]);
-  }
-  int specks = 0;
-  long long pixels = 0;
-  for (int t = 1; t <= n; ++t)
-    if (parts[t] > 1) specks += parts[t] - 1, pixels += total[t] - largest[t];
-  return {specks, pixels};
-}
-
 double detail_rho(const seg::WorkingCopy& wc, const TilingView& v, int n) {
   constexpr int blocks = 6;
   cv::Mat1f L;

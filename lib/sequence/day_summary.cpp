@@ -5,6 +5,7 @@
 #include "core/srgb.hpp"
 #include "output/encode.hpp"
 #include "output/write_output.hpp"
+#include "sun/time_zone.hpp"
 
 #include <OpenImageIO/imageio.h>
 #include <opencv2/imgproc.hpp>
@@ -131,8 +132,9 @@ Status contact_sheet(const std::vector<PlannedFrame>& frames, const std::string&
   const int rows = (n + cols - 1) / cols;
   cv::Mat sheet(title_h + rows * (th + label_h + gap) + gap, gap + cols * (tw + gap), CV_8UC3, cv::Scalar(24, 24, 24));
   char title[256];
-  const std::string zone =
-      !params.sequence.tz.empty() ? params.sequence.tz : "UTC" + params.sequence.utc_offset;
+  // The zone as the plan read it (planning has already checked it).
+  const auto tz = time_zone_from_options(params.sequence.tz, params.sequence.utc_offset, "");
+  const std::string zone = tz ? tz->label() : "";
   std::snprintf(title, sizeof title, "%s  lat %.4f  lon %.4f  facing %.0f  %s", params.sequence.date.c_str(),
                 params.sequence.lat.value_or(0), params.sequence.lon.value_or(0), params.sequence.facing.value_or(180),
                 zone.c_str());

@@ -335,11 +335,7 @@ Result<Json> sequence_file_unguarded(const std::string& input, const std::string
     return run_planned(*plan, *map, input, params, log, emit);
   }
   // A photo: segmented once, then the day is lit over that one map.
-  if (!params.segment.save_map.empty()) {
-    VT_TRY(check_map_extension("--save-map", params.segment.save_map));
-    if (params.segment.save_map == "-") return Error::usage("--save-map", "cannot write to standard output");
-    VT_TRY(check_destination(params.segment.save_map));
-  }
+  VT_TRY(check_save_map(params.segment.save_map));
   auto seg = segment_photo_file(input, glass_for_the_model(params), log, false);
   if (!seg) return seg.error();
   if (!params.segment.save_map.empty()) {
