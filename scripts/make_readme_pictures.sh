@@ -20,3 +20,10 @@ for photo in data/photos/*.png data/photos/*.jpg; do
     --resize 1280x0 -d uint8 -o "docs/images/$name.png"
   echo "docs/images/$name.png"
 done
+# The cartoon beside the lit window (issue 12): a 0.6 m window, its SVG drawn by librsvg.
+"$vitrail" render data/photos/coffee.png -o "$work/lit.png" --window-width 0.6 --pattern "$work/cartoon.svg" --quiet
+width=$(oiiotool --info "$work/lit.png" | sed -E 's/.*: *([0-9]+) x.*/\1/')
+rsvg-convert -w "$width" -b white "$work/cartoon.svg" -o "$work/cartoon.png"
+oiiotool "$work/lit.png" -ch R,G,B "$work/cartoon.png" -ch R,G,B --mosaic 2x1 --resize 1280x0 -d uint8 \
+  -o docs/images/cartoon_coffee.png
+echo docs/images/cartoon_coffee.png

@@ -15,7 +15,9 @@ cd "$(dirname "$0")/.."
 # opencv-data: the Haar cascades with which segment finds faces to paint (read at run time).
 # dpkg-dev: dpkg-shlibdeps, with which cpack finds the Debian package's dependencies.
 # tzdata: the tz database that --tz names zones from (read at run time).
-packages=(cmake g++ make pkg-config
+# libcairo2-dev, libpolyclipping-dev: the cartoon's PDF pages and its cut lines (--pattern);
+# librsvg2-bin, poppler-utils: the tests read the SVG and the PDF back with rsvg-convert and pdfinfo.
+packages=(cmake g++ make pkg-config libcairo2-dev libpolyclipping-dev librsvg2-bin poppler-utils
   libopencv-dev libopencv-contrib-dev libopenimageio-dev openimageio-tools
   libcli11-dev libosmesa6-dev libegl-dev libgtest-dev libbenchmark-dev
   clang libclang-rt-14-dev colord-data opencv-data dpkg-dev tzdata)

@@ -11,6 +11,8 @@ vitrail_add_test_binary(vitrail_segment_tests SOURCES
   segment/piece_size_test.cpp
   segment/lead_edge_test.cpp
   segment/large_photo_test.cpp
+  segment/cartoon_test.cpp
+  segment/planar_tiling_test.cpp
 )
 
 add_executable(vitrail-measure-window segment/measure_window.cpp)

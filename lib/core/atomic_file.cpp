@@ -230,6 +230,21 @@ Status AtomicFile::commit() {
   return {};
 }
 
+Status write_file_atomically(const std::string& path, const std::string& bytes, PendingFiles* defer) {
+  auto file = std::make_unique<AtomicFile>(path);
+  VT_TRY(file->status());
+  const int fd = ::open(file->temp_path().c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+  if (fd < 0) return Error::output(path, std::string("cannot write: ") + std::strerror(errno));
+  const int err = write_all(fd, bytes.data(), bytes.size());
+  if (::close(fd) != 0 && err == 0) return Error::output(path, std::string("cannot write: ") + std::strerror(errno));
+  if (err != 0) return Error::output(path, std::string("cannot write: ") + std::strerror(err));
+  if (defer) {
+    defer->push_back(std::move(file));
+    return {};
+  }
+  return file->commit();
+}
+
 Status commit_all(PendingFiles& files) {
   for (auto& f : files) VT_TRY(f->commit());
   files.clear();

@@ -63,6 +63,10 @@ using PendingFiles = std::vector<std::unique_ptr<AtomicFile>>;
 // Commits every pending file, in order; stops at the first failure.
 Status commit_all(PendingFiles& files);
 
+// Writes `bytes` to `path` atomically (a text output: the cartoon, the cut list); with
+// `defer`, the file joins it uncommitted.  Errors name the path.
+Status write_file_atomically(const std::string& path, const std::string& bytes, PendingFiles* defer);
+
 // Checks, before any work is done, that `path` can be written: '-', a writable character
 // device or FIFO, or a file (through its links) whose folder exists and is writable; never a
 // folder, a block device or a socket.  Errors name the path.

@@ -92,6 +92,29 @@ void add_segment_params(std::vector<ParamDef>& t) {
   add({"save-map", ParamType::path, cmd_render | cmd_sequence, "Segmentation", nullptr,
        "also keep the map source made from the photo (EXR)", unbounded_lo, unbounded_hi,
        nullptr, nullptr, +[](Params& p) -> std::string& { return p.segment.save_map; }});
+
+  // The cartoon (design.md §9): the window's geometry for the glazier.
+  constexpr unsigned cmd_cartoon = cmd_segment | cmd_render;
+  add({"pattern", ParamType::path, cmd_cartoon, "Cartoon", nullptr,
+       "also write the full-size cartoon: FILE.svg (in millimetres) or FILE.pdf (1:1, tiled over "
+       "--page pages with overlaps, registration crosses and a 25 mm check square); each piece is "
+       "its cut line, numbered as the map's tiles, with the lead and a key of the glass",
+       unbounded_lo, unbounded_hi, nullptr, nullptr, +[](Params& p) -> std::string& { return p.segment.pattern; }});
+  add({"cut-list", ParamType::path, cmd_cartoon, "Cartoon", nullptr,
+       "also write the bill of materials as CSV, one row per piece: piece, glass, colour, area_mm2, "
+       "perimeter_mm, width_mm, height_mm, min_width_mm (of the cut piece)",
+       unbounded_lo, unbounded_hi, nullptr, nullptr, +[](Params& p) -> std::string& { return p.segment.cut_list; }});
+  add({"heart-mm", ParamType::real, cmd_cartoon, "Cartoon", "1.6",
+       "width of the came's heart (the web between its flanges) in mm: each cut line is the lead's "
+       "centreline moved in by half of it",
+       0, 10, nullptr, nullptr, +[](Params& p) -> double& { return p.segment.heart_mm; }});
+  add({"min-width-mm", ParamType::real, cmd_cartoon, "Cartoon", "6",
+       "narrowest piece a glazier can cut and groze, in mm: a narrower piece, or one with a neck "
+       "narrower than this, is listed in --json's pattern.warnings",
+       0.5, 100, nullptr, nullptr, +[](Params& p) -> double& { return p.segment.min_width_mm; }});
+  add({"page", ParamType::choice, cmd_cartoon, "Cartoon", "a4",
+       "paper that a PDF --pattern is tiled over", unbounded_lo, unbounded_hi, "a4|letter", nullptr,
+       +[](Params& p) -> std::string& { return p.segment.page; }});
 }
 
 } // namespace vitrail

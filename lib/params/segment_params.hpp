@@ -29,6 +29,11 @@ struct SegmentParams {
   std::int64_t work_pixels = 0;         // --work-pixels: size of the segmented working copy
   std::string preview;                  // --preview FILE.png: flat unlit window, sRGB
   std::string save_map;                 // --save-map MAP.exr (render, sequence)
+  std::string pattern;                  // --pattern FILE.svg|FILE.pdf: the cartoon
+  std::string cut_list;                 // --cut-list FILE.csv
+  double heart_mm = 1.6;                // --heart-mm: the came's heart
+  double min_width_mm = 6;              // --min-width-mm: narrower pieces are warned of
+  std::string page;                     // --page: a4|letter, for a PDF pattern
 };
 
 } // namespace vitrail

@@ -163,7 +163,7 @@ void fill_stray_glass(std::vector<std::int32_t>& tile, std::vector<float>& cov, 
 
 // The bilinear taps of one column (the same arithmetic as Bilinear).
 struct Column {
-  int x0, x1, nx;
+  int x0, x1;
   float fx;
 };
 
@@ -176,30 +176,29 @@ struct MapDrawing::Setup {
   int W, H, w, h;
   double s, half;
   bool smooth_edges;
-  std::vector<BSplineTaps> xtaps, xtaps1;
+  std::vector<BSplineTaps> xtaps1;
   std::vector<Column> cols;
   float lead_thickness, ream_depth;
+  NearestCurve lead; // the paint's trace lines fade out within two came widths of it
 
   Setup(const WindowPlan& p, double variation)
-      : plan(p), W(p.width), H(p.height), w(p.labels.cols), h(p.labels.rows), s(p.scale), half(p.lead_width / 2.0) {
-    // Above 1.5 full pixels per working pixel, the lead's edge is drawn from a cubic B-spline
-    // of the signed distance with knots two working pixels apart (16 taps, a smoothing of
-    // sigma about 1.2 working pixels) instead of its bilinear interpolation: bilinear, the
-    // working copy's pixel staircase showed as beads and waves along every came at 12 MP.
+      : plan(p), W(p.width), H(p.height), w(p.labels.cols), h(p.labels.rows), s(p.scale), half(p.lead_width / 2.0),
+        lead(p.geometry, 2.0 * p.lead_width + 1.0) {
+    // Above 1.5 full pixels per working pixel, the paint's trace lines are drawn from a cubic
+    // B-spline of their distance field instead of its bilinear interpolation, whose working
+    // pixel staircase would show as beads along every line.  (The lead is drawn from the
+    // planar tiling's curves: draw_lead.cpp.)
     smooth_edges = s > 1.5;
-    xtaps.resize(smooth_edges ? W : 0);
     xtaps1.resize(smooth_edges && plan.paint.on ? W : 0);
-    for (int x = 0; x < static_cast<int>(xtaps.size()); ++x) xtaps[x] = BSplineTaps((x + 0.5) / s - 0.5, w, knot);
     for (int x = 0; x < static_cast<int>(xtaps1.size()); ++x) xtaps1[x] = BSplineTaps((x + 0.5) / s - 0.5, w, 1);
     cols.resize(W);
     for (int x = 0; x < W; ++x) {
       const Bilinear b((x + 0.5) / s - 0.5, 0.0, w, h);
-      cols[x] = {b.x0, b.x1, std::min(w - 1, static_cast<int>((x + 0.5) / s)), b.fx};
+      cols[x] = {b.x0, b.x1, b.fx};
     }
     lead_thickness = static_cast<float>(plan.ref_thickness_mm);
     ream_depth = static_cast<float>(0.06 * variation * plan.ref_thickness_mm);
   }
-  static constexpr int knot = 2;
 };
 
 namespace {
@@ -208,41 +207,13 @@ namespace {
 struct RowTaps {
   const MapDrawing::Setup& d;
   double v;
-  BSplineTaps ytaps, ytaps1;
-  const int* yrows[4];
-  const float* ydist[4];
-  int ny;
-  double fy;
+  BSplineTaps ytaps1;
   Bilinear by;
-  const int* label_row;
-  const int *l0, *l1;
-  const float *d0, *d1;
 
   RowTaps(const MapDrawing::Setup& setup, int y)
       : d(setup), v((y + 0.5) / setup.s - 0.5),
-        ytaps(setup.smooth_edges ? BSplineTaps(v, setup.h, MapDrawing::Setup::knot) : BSplineTaps()),
         ytaps1(setup.smooth_edges ? BSplineTaps(v, setup.h, 1) : BSplineTaps()),
-        ny(std::min(setup.h - 1, static_cast<int>((y + 0.5) / setup.s))), fy(std::min(y + 0.5, setup.H - y - 0.5)),
-        by(0.0, v, setup.w, setup.h) {
-    const WindowPlan& plan = setup.plan;
-    for (int j = 0; j < 4; ++j) yrows[j] = plan.labels[ytaps.col[j]], ydist[j] = plan.boundary[ytaps.col[j]];
-    label_row = plan.labels[ny];
-    l0 = plan.labels[by.y0], l1 = plan.labels[by.y1];
-    d0 = plan.boundary[by.y0], d1 = plan.boundary[by.y1];
-  }
-
-  // Signed distance to the boundary of piece `label`: positive inside, negative across, so
-  // the zero crossing is the midline between pieces at any scale.
-  static float sd(int label, const int* l, const float* dist, int xx) { return l[xx] == label ? dist[xx] : -dist[xx]; }
-
-  // Bilinear signed distance (full pixels) of column c's pixel to piece `label`'s boundary.
-  double inside(int label, const Column& c) const {
-    const float s00 = sd(label, l0, d0, c.x0), s01 = sd(label, l0, d0, c.x1), s10 = sd(label, l1, d1, c.x0),
-                s11 = sd(label, l1, d1, c.x1);
-    const float a0 = s00 + c.fx * (s01 - s00);
-    const float a1 = s10 + c.fx * (s11 - s10);
-    return (a0 + by.fy * (a1 - a0)) * d.s;
-  }
+        by(0.0, v, setup.w, setup.h) {}
 
   // A working-size field's bilinear sample at this row and column c.
   float at(const cv::Mat1f& f, const Column& c) const {
@@ -259,35 +230,7 @@ struct RowTaps {
 MapDrawing::MapDrawing(const WindowPlan& plan, double variation, int threads)
     : setup_(std::make_unique<Setup>(plan, variation)), width_(plan.width), height_(plan.height) {
   const Setup& d = *setup_;
-  const std::size_t N = static_cast<std::size_t>(d.W) * static_cast<std::size_t>(d.H);
-  tiles_.resize(N);
-  coverage_.resize(N);
-  parallel_rows(d.H, threads, [&](int y0, int y1) {
-    for (int y = y0; y < y1; ++y) {
-      const RowTaps r(d, y);
-      const std::size_t row = static_cast<std::size_t>(y) * d.W;
-      for (int x = 0; x < d.W; ++x) {
-        const Column& c = d.cols[x];
-        const int label = r.label_row[c.nx];
-        const double inside = r.inside(label, c);
-        // The came's edge, smoothed where it is near.  Farther in, both say glass: the
-        // B-spline stays within 1.5 working pixels of the bilinear value (a map of 12 MP drawn
-        // with a margin of five knots and with this one is the same map; half a working pixel
-        // changed 809 pixels).
-        double edge = inside;
-        if (d.smooth_edges && inside < d.half + 1.0 + 1.5 * d.s)
-          edge = bspline_sum(d.xtaps[x], r.ytaps,
-                             [&](int j, int cc) { return RowTaps::sd(label, r.yrows[j], r.ydist[j], cc); }) *
-                 d.s;
-        const double frame = std::min(r.fy, std::min(x + 0.5, d.W - x - 0.5));
-        // Coverage: a one-pixel ramp at the came's edge (the fraction of the pixel that is
-        // glass), for a came of width w centred on each boundary and round the frame.
-        const double cov = std::clamp(std::min(edge - d.half, frame - d.plan.lead_width) + 0.5, 0.0, 1.0);
-        tiles_[row + x] = cov > 0.0 ? label : 0;
-        coverage_[row + x] = static_cast<float>(cov);
-      }
-    }
-  });
+  draw_tiling(plan.geometry, tiles_, coverage_, threads);
   fill_stray_glass(tiles_, coverage_, d.W, d.H, threads);
 }
 
@@ -327,7 +270,6 @@ void MapDrawing::draw_rows(int y0, int y1, const MapRows& out, int threads) cons
         out_b[x] = g.rgb[2];
         out_tile[x] = static_cast<float>(label);
         if (plan.paint.on) {
-          const double inside = r.inside(label, c);
           // The trace lines' edges are smoothed too, near a line (a B-spline with knots one
           // working pixel apart: wider would thin the lines).
           float line_d = r.at(plan.paint.line_distance, c);
@@ -335,7 +277,7 @@ void MapDrawing::draw_rows(int y0, int y1, const MapRows& out, int threads) cons
             line_d = bspline_sum(d.xtaps1[x], r.ytaps1,
                                  [&](int j, int cc) { return plan.paint.line_distance(r.ytaps1.col[j], cc); });
           auto sample = [&](const cv::Mat1f& f) { return &f == &plan.paint.line_distance ? line_d : r.at(f, c); };
-          out_paint[x] = paint_at(plan.paint, inside, plan.lead_width, d.s, sample);
+          out_paint[x] = paint_at(plan.paint, [&] { return d.lead.distance(x + 0.5, y + 0.5); }, plan.lead_width, d.s, sample);
         } else {
           out_paint[x] = 0;
         }

@@ -179,7 +179,7 @@ std::vector<double> paint_transmission(const WindowPlan& plan, const Grisaille& 
       const int l = plan.labels(y, x);
       const double inside = plan.boundary(y, x) * s;
       if (l <= 0 || static_cast<std::size_t>(l) >= n || inside < plan.lead_width / 2) continue;
-      const float p = paint_at(g, inside, plan.lead_width, s, [&](const cv::Mat1f& m) { return m(y, x); });
+      const float p = paint_at(g, [inside] { return inside; }, plan.lead_width, s, [&](const cv::Mat1f& m) { return m(y, x); });
       sum[l] += 1.0 - p;
       count[l] += 1.0;
     }

@@ -37,14 +37,17 @@ Grisaille design_grisaille(const WindowPlan& plan, const WorkingCopy& wc, const 
 
 // The paint of one full-size pixel: the trace line (its anti-aliased profile, faded out
 // within two lead widths of the piece's boundary, where the lead draws the contour) layered
-// with the matting.  (u, v): working coordinates; inside: full-size distance to the piece's
-// boundary; sample(field) the bilinear sample of a working-size field there.
-template <class Sample>
-float paint_at(const Grisaille& g, double inside, double lead_width, double scale, const Sample& sample) {
+// with the matting.  inside(): the pixel's full-size distance to the lead's centreline (asked
+// only where a line is, as it costs a search); sample(field) the bilinear sample of a
+// working-size field there.
+template <class Inside, class Sample>
+float paint_at(const Grisaille& g, const Inside& inside, double lead_width, double scale, const Sample& sample) {
   const double d = sample(g.line_distance) * scale;
   double line = std::min(1.0, std::max(0.0, g.line_width / 2 + 0.5 - d));
-  const double fade = std::min(1.0, std::max(0.0, (inside - lead_width) / lead_width));
-  line *= fade * sample(g.line_opacity);
+  if (line > 0) {
+    const double fade = std::min(1.0, std::max(0.0, (inside() - lead_width) / lead_width));
+    line *= fade * sample(g.line_opacity);
+  }
   const double wash = sample(g.matting);
   return static_cast<float>(1.0 - (1.0 - line) * (1.0 - wash));
 }

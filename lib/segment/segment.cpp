@@ -1,5 +1,6 @@
 #include "segment/segment.hpp"
 
+#include "cartoon/pattern.hpp"
 #include "core/atomic_file.hpp"
 #include "core/memory.hpp"
 #include "output/output_format.hpp"
@@ -58,6 +59,32 @@ Status check_optional_destination(const std::string& option, const std::string& 
   if (path.empty()) return {};
   if (path == "-") return Error::usage(option, "cannot write to standard output (only -o can)");
   return check_destination(path);
+}
+
+} // namespace
+
+namespace {
+
+Status check_cartoon_outputs(const SegmentParams& sp) {
+  if (!sp.pattern.empty()) {
+    auto f = cartoon::pattern_format(sp.pattern);
+    if (!f) return f.error();
+    VT_TRY(check_optional_destination("--pattern", sp.pattern));
+  }
+  return check_optional_destination("--cut-list", sp.cut_list);
+}
+
+// The cartoon's files, pending with the map's.
+Status write_cartoon(const SegmentResult& r, const SegmentParams& sp, PendingFiles& pending) {
+  if (!r.pattern) return {};
+  if (!sp.pattern.empty()) {
+    if (*cartoon::pattern_format(sp.pattern) == "pdf")
+      VT_TRY(cartoon::write_pattern_pdf(*r.pattern, sp.pattern, sp.page.empty() ? "a4" : sp.page, &pending));
+    else
+      VT_TRY(cartoon::write_pattern_svg(*r.pattern, sp.pattern, &pending));
+  }
+  if (!sp.cut_list.empty()) VT_TRY(cartoon::write_cut_list(*r.pattern, sp.cut_list, &pending));
+  return {};
 }
 
 } // namespace
@@ -190,6 +217,28 @@ Result<SegmentResult> segment_photo(const Photo& photo, const Params& params, co
 }
 
 namespace {
+// The cartoon of the plan: each piece's glass by name, its sheet's colour and the colour it
+// shows lit.
+cartoon::Pattern make_window_pattern(const seg::WindowPlan& plan, const seg::Palette& palette, const Params& params) {
+  std::vector<cartoon::PieceGlass> glass(plan.pieces.size());
+  for (std::size_t l = 1; l < plan.pieces.size(); ++l) {
+    const seg::PieceGlass& g = plan.pieces[l];
+    cartoon::PieceGlass& c = glass[l];
+    const bool from_palette = g.glass >= 0 && static_cast<std::size_t>(g.glass) < palette.glasses.size();
+    for (int k = 0; k < 3; ++k) {
+      c.shown[static_cast<std::size_t>(k)] = g.shown[k];
+      c.sheet[static_cast<std::size_t>(k)] = from_palette ? palette.glasses[static_cast<std::size_t>(g.glass)].linear[k] : g.rgb[k];
+    }
+    c.glass = from_palette ? palette.glasses[static_cast<std::size_t>(g.glass)].name : "photo " + cartoon::srgb_hex(c.sheet);
+  }
+  cartoon::PatternSettings s;
+  s.window_width_m = window_width_m(params);
+  s.heart_mm = params.segment.heart_mm;
+  s.min_width_mm = params.segment.min_width_mm;
+  s.threads = resolve_threads(static_cast<int>(params.run.threads));
+  return cartoon::make_pattern(plan.geometry, glass, s);
+}
+
 Result<PlannedWindow> plan_window(const Photo& photo, const Params& params, const Log& log) {
   const SegmentParams& sp = params.segment;
   auto palette = seg::load_palette(sp.palette);
@@ -250,16 +299,20 @@ Result<PlannedWindow> plan_window(const Photo& photo, const Params& params, cons
   seg::mould_smooth(labels, wc.grad, radius, 0.3 * min_area);
   // Regrowth along contours can hollow a piece out again: cut what is still concave.
   seg::split_pieces(labels, 1e300, 0.68, min_area);
-  cv::Mat1f glass;
-  for (int pass = 0; pass < 4; ++pass) {
-    const cv::Mat1f bd = seg::boundary_distance(labels);
-    glass.create(labels.size());
-    const int w = labels.cols, h = labels.rows;
+  // Where a piece's glass shows: half a came from its boundary and a came from the frame.
+  auto glass_weight = [&](const cv::Mat1i& l) {
+    const cv::Mat1f bd = seg::boundary_distance(l);
+    cv::Mat1f glass(l.size());
+    const int w = l.cols, h = l.rows;
     for (int y = 0; y < h; ++y)
       for (int x = 0; x < w; ++x) {
         const double frame = std::min(std::min(x + 0.5, w - x - 0.5), std::min(y + 0.5, h - y - 0.5));
         glass(y, x) = bd(y, x) >= 0.5 * lead && frame >= lead ? 1.0f : 0.0f;
       }
+    return glass;
+  };
+  for (int pass = 0; pass < 4; ++pass) {
+    const cv::Mat1f glass = glass_weight(labels);
     const int before = seg::relabel(labels);
     seg::absorb_small(labels, wc, glass, min_area);
     if (seg::relabel(labels) == before) break;
@@ -300,6 +353,31 @@ Result<PlannedWindow> plan_window(const Photo& photo, const Params& params, cons
       seg::choose_glass(plan, wc, *palette, seed, sp.glass_variation);
     }
   }
+  {
+    // What a glazier cannot cut as drawn (a bay deeper than half its mouth, a piece round a
+    // hole) is cut in two, as the cartoon would otherwise warn (lib/cartoon/cuttability.hpp).
+    const double mm_per_working_px = window_width_m(params) * 1000.0 / wc.rgb8.cols;
+    // The narrowest cut piece, --min-width-mm, is the centreline's width less the heart.
+    const double narrowest = (sp.min_width_mm + sp.heart_mm) / 2 / mm_per_working_px;
+    // Narrow parts first (a relief cut through a neck would leave slivers), then the cuts,
+    // then the narrow parts the cuts left.
+    int changed = seg::trim_narrow_parts(plan.labels, narrowest, min_area);
+    // Each part a quarter above the smallest piece: the cut's came takes its share.
+    if (seg::relief_cuts(plan.labels, 4.0 / mm_per_working_px, 1.25 * min_area) > 0)
+      changed += 1 + seg::trim_narrow_parts(plan.labels, narrowest, min_area);
+    if (changed > 0) {
+      // A tail given away can leave a crumb of its piece: crumbs join a neighbour.
+      seg::absorb_small(plan.labels, wc, glass_weight(plan.labels), min_area);
+      seg::relabel(plan.labels);
+      plan.boundary = seg::boundary_distance(plan.labels);
+      seg::choose_glass(plan, wc, *palette, seed, sp.glass_variation);
+    }
+  }
+  // The labels are final: their boundaries become the window's one geometry, from which the
+  // lead is drawn (and the cartoon).
+  const auto t_geometry = Clock::now();
+  plan.geometry = seg::planar_tiling(plan.labels, s, plan.width, plan.height, plan.lead_width);
+  out.timings.set("geometry_ms", ms_since(t_geometry));
   const auto t_paint = Clock::now();
   plan.paint = seg::design_grisaille(plan, wc, faces.faces, sp.paint);
   if (plan.paint.on) {
@@ -327,6 +405,11 @@ Result<PlannedWindow> plan_window(const Photo& photo, const Params& params, cons
   const seg::GlassCharacter character = seg::glass_character(sp);
   seg::prepare_surface(plan, character);
   out.timings.set("glass_ms", ms_since(t0));
+  if (!sp.pattern.empty() || !sp.cut_list.empty() || params.run.json) {
+    t0 = Clock::now();
+    out.pattern = std::make_shared<const cartoon::Pattern>(make_window_pattern(plan, *palette, params));
+    out.timings.set("pattern_ms", ms_since(t0));
+  }
   PlannedWindow pw{std::move(out), std::move(plan), wc, character, seed, threads};
   return pw;
 }
@@ -500,8 +583,10 @@ Result<SegmentResult> segment_streamed(const std::string& photo_path, const std:
 Result<Json> segment_file(const std::string& photo_path, const std::string& map_path,
                           const Params& params, const Log& log) {
   // Fail on the outputs before spending time on the input.
-  VT_TRY(check_distinct_outputs({{"-o", map_path}, {"--preview", params.segment.preview}}));
+  VT_TRY(check_distinct_outputs({{"-o", map_path}, {"--preview", params.segment.preview},
+                                 {"--pattern", params.segment.pattern}, {"--cut-list", params.segment.cut_list}}));
   VT_TRY(check_map_extension("-o", map_path));
+  VT_TRY(check_cartoon_outputs(params.segment));
   if (map_path == "-" && params.run.json)
     return Error::usage("--json", "cannot be combined with -o - (both would write to standard output)");
   VT_TRY(check_destination(map_path));
@@ -531,12 +616,15 @@ Result<Json> segment_file(const std::string& photo_path, const std::string& map_
     VT_TRY(write_preview_image(preview, params.segment.preview, params, meta, &pending));
     r->timings.set("preview_ms", ms_since(t0));
   }
+  VT_TRY(write_cartoon(*r, params.segment, pending));
   VT_TRY(commit_all(pending));
   Json j = Json::object();
   j.set("command", "segment");
   j.set("input", photo_path);
   j.set("output", map_path);
   if (!params.segment.preview.empty()) j.set("preview", params.segment.preview);
+  if (!params.segment.pattern.empty()) j.set("pattern_file", params.segment.pattern);
+  if (!params.segment.cut_list.empty()) j.set("cut_list", params.segment.cut_list);
   j.set("width", r->map.width());
   j.set("height", r->map.height());
   j.set("work_width", r->work_width);
@@ -547,6 +635,7 @@ Result<Json> segment_file(const std::string& photo_path, const std::string& map_
   j.set("tiling", r->stats); // the same key as render's
   j.set("glass", glass_json(r->glass));
   j.set("paint", r->paint);
+  if (r->pattern) j.set("pattern", cartoon::pattern_json(*r->pattern));
   return j;
 }
 
@@ -555,7 +644,9 @@ Result<Json> render_file(const std::string& photo_path, const std::string& out_p
   auto wopt = output_options(params, out_path);
   if (!wopt) return wopt.error();
   VT_TRY(check_distinct_outputs({{"-o", out_path}, {"--save-map", params.segment.save_map},
-                                 {"--preview", params.segment.preview}}));
+                                 {"--preview", params.segment.preview}, {"--pattern", params.segment.pattern},
+                                 {"--cut-list", params.segment.cut_list}}));
+  VT_TRY(check_cartoon_outputs(params.segment));
   VT_TRY(check_room_paths(params, params.room.floor, params.room.scene, out_path));
   VT_TRY(check_save_map(params.segment.save_map));
   VT_TRY(check_optional_destination("--preview", params.segment.preview));
@@ -572,6 +663,7 @@ Result<Json> render_file(const std::string& photo_path, const std::string& out_p
   }
   if (!params.segment.preview.empty())
     VT_TRY(write_preview_image(flat_window(r->map, r->shown), params.segment.preview, params, meta, &pending));
+  VT_TRY(write_cartoon(*r, params.segment, pending));
   r->map.attributes.emplace_back("vitrail:orientation", orientation_applied(r->orientation));
   // Nothing needs the map once it is prepared: the relight releases it (430 MB at 12 MP).
   auto j = relight_map(std::move(r->map), photo_path, out_path, params, log, "render", cmd_render, r->timings);
@@ -583,6 +675,11 @@ Result<Json> render_file(const std::string& photo_path, const std::string& out_p
   j->set("orientation", orientation_applied(r->orientation));
   j->set("glass", glass_json(r->glass));
   j->set("paint", r->paint);
+  if (r->pattern) {
+    if (!params.segment.pattern.empty()) j->set("pattern_file", params.segment.pattern);
+    if (!params.segment.cut_list.empty()) j->set("cut_list", params.segment.cut_list);
+    j->set("pattern", cartoon::pattern_json(*r->pattern));
+  }
   return j;
 }
 

@@ -14,10 +14,15 @@
 #include "segment/photo.hpp"
 
 #include <array>
+#include <memory>
 #include <string>
 #include <vector>
 
 namespace vitrail {
+
+namespace cartoon {
+struct Pattern; // cartoon/pattern.hpp
+}
 
 // The sizes that follow from the options and the photo's size (full-size pixels).
 struct TilingTargets {
@@ -46,6 +51,8 @@ struct SegmentResult {
   int work_width = 0, work_height = 0;
   int faces = 0; // faces found for the painter
   int orientation = 1; // the photo's EXIF orientation, applied (segment_photo_file)
+  // The cartoon, made when --pattern, --cut-list or --json asks for it.
+  std::shared_ptr<const cartoon::Pattern> pattern;
 };
 
 // The whole segmentation of an in-memory photo.  Errors: --palette (usage / input).

@@ -12,6 +12,9 @@ target_sources(vitrail_lib PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/faces.cpp
   ${CMAKE_CURRENT_LIST_DIR}/grisaille.cpp
   ${CMAKE_CURRENT_LIST_DIR}/lit_glass.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/relief_cuts.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/planar_tiling.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/draw_lead.cpp
   ${CMAKE_CURRENT_LIST_DIR}/draw_map.cpp
   ${CMAKE_CURRENT_LIST_DIR}/glass_character.cpp
   ${CMAKE_CURRENT_LIST_DIR}/tiling_metrics.cpp

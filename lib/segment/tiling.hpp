@@ -82,6 +82,19 @@ void split_pieces(cv::Mat1i& labels, double max_area, double min_solidity, doubl
 // Necks thinner than 2*radius are cut.
 void mould_smooth(cv::Mat1i& labels, const cv::Mat1f& grad, double radius, double min_keep);
 
+// Relief cuts (relief_cuts.cpp): a piece with a bay deeper than half its mouth and than
+// `min_depth`, or round a hole, is cut in two along the shortest straight chord from the bay's
+// deepest point (or through the hole), where both parts keep `min_area`.  Returns the cuts
+// made; labels end renumbered 1..n.
+int relief_cuts(cv::Mat1i& labels, double min_depth, double min_area);
+
+// Narrow parts, as the disc of `radius` rolled inside each piece finds them: a piece whose
+// opening falls in two or more parts (of `min_area` / 2 at least) is split at its necks;
+// otherwise the narrow tails the opening leaves (each larger than a corner's loss) go to the
+// neighbour they touch most, and a piece that is narrow throughout goes whole.  Returns the
+// pieces changed; labels end renumbered 1..n.
+int trim_narrow_parts(cv::Mat1i& labels, double radius, double min_area);
+
 // Distance in working pixels from each pixel centre to the nearest boundary between labels
 // (the midline between two pixels of different labels), CV_32F; exact Euclidean.
 cv::Mat1f boundary_distance(const cv::Mat1i& labels);

@@ -5,6 +5,7 @@
 #include "mapsource/map_source.hpp"
 #include "segment/grisaille.hpp"
 #include "segment/palette.hpp"
+#include "segment/planar_tiling.hpp"
 #include "segment/tiling.hpp"
 
 #include <cstdint>
@@ -30,6 +31,8 @@ struct WindowPlan {
   double ref_thickness_mm = 3;
   cv::Mat1i labels;          // working size, 1..n
   cv::Mat1f boundary;        // working size: distance to the nearest label boundary
+  PlanarTiling geometry;     // full size: the pieces' shared, faired curves (the lead is drawn
+                             // from them, and the cartoon)
   cv::Mat1f ream_dx, ream_dy, ream; // working size: slopes and height of the ream texture
   std::vector<PieceGlass> pieces;   // indexed by label (0 unused)
   Grisaille paint;                  // the painted detail (off: no paint channel)

@@ -1,0 +1,222 @@
+#include "cartoon/pattern.hpp"
+
+#include "cartoon/cuttability.hpp"
+#include "core/parallel.hpp"
+#include "core/srgb.hpp"
+
+#include <polyclipping/clipper.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+
+namespace vitrail::cartoon {
+namespace {
+
+constexpr double um_per_mm = 1000.0; // Clipper works in integers: micrometres
+
+ClipperLib::Path to_clipper(const std::vector<Pt>& poly) {
+  ClipperLib::Path p;
+  p.reserve(poly.size());
+  for (const Pt& q : poly)
+    p.emplace_back(static_cast<ClipperLib::cInt>(std::llround(q.x * um_per_mm)),
+                   static_cast<ClipperLib::cInt>(std::llround(q.y * um_per_mm)));
+  return p;
+}
+
+std::vector<Pt> from_clipper(const ClipperLib::Path& p) {
+  std::vector<Pt> out;
+  out.reserve(p.size());
+  for (const auto& q : p) out.push_back({static_cast<double>(q.X) / um_per_mm, static_cast<double>(q.Y) / um_per_mm});
+  return out;
+}
+
+// The outlines moved inward by `inset` mm (mitred corners, as a came's heart follows them).
+ClipperLib::Paths inset_paths(const std::vector<std::vector<Pt>>& outlines, double inset) {
+  ClipperLib::ClipperOffset off(3.0, 0.25 * um_per_mm / 100);
+  for (const auto& o : outlines) off.AddPath(to_clipper(o), ClipperLib::jtMiter, ClipperLib::etClosedPolygon);
+  ClipperLib::Paths out;
+  off.Execute(out, -inset * um_per_mm);
+  return out;
+}
+
+double area_mm2(const ClipperLib::Paths& paths) {
+  double a = 0;
+  for (const auto& p : paths) a += ClipperLib::Area(p);
+  return std::abs(a) / (um_per_mm * um_per_mm);
+}
+
+double polygon_area(const std::vector<Pt>& poly) {
+  double a = 0;
+  for (std::size_t i = 0, n = poly.size(); i < n; ++i)
+    a += poly[i].x * poly[(i + 1) % n].y - poly[(i + 1) % n].x * poly[i].y;
+  return a / 2;
+}
+
+std::string mm_text(double v, int decimals = 1) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
+  return buf;
+}
+
+} // namespace
+
+std::string srgb_hex(const std::array<float, 3>& linear) {
+  char buf[8];
+  int c[3];
+  for (int k = 0; k < 3; ++k)
+    c[k] = static_cast<int>(std::lround(255.0 * linear_to_srgb(std::clamp(static_cast<double>(linear[k]), 0.0, 1.0))));
+  std::snprintf(buf, sizeof buf, "#%02x%02x%02x", c[0], c[1], c[2]);
+  return buf;
+}
+
+Pattern make_pattern(const seg::PlanarTiling& t, const std::vector<PieceGlass>& glass, const PatternSettings& s) {
+  Pattern p;
+  p.mm_per_px = s.window_width_m * 1000.0 / t.width;
+  p.width_mm = t.width * p.mm_per_px, p.height_mm = t.height * p.mm_per_px;
+  p.face_mm = t.lead_width * p.mm_per_px;
+  p.heart_mm = s.heart_mm, p.min_width_mm = s.min_width_mm;
+  auto to_mm = [&](const std::vector<Pt>& px) {
+    std::vector<Pt> out(px.size());
+    for (std::size_t i = 0; i < px.size(); ++i) out[i] = {px[i].x * p.mm_per_px, px[i].y * p.mm_per_px};
+    return out;
+  };
+  for (const seg::Curve& c : t.curves) {
+    p.lead.push_back(to_mm(c.pts));
+    p.lead_length_m += seg::polyline_length(c.pts) * p.mm_per_px / 1000.0;
+  }
+  for (const seg::Junction& j : t.junctions) p.solder_joints += j.degree >= 3;
+
+  // Each piece's cut line and measures, in parallel (each is its own); the warnings and the
+  // key after, in piece order.
+  p.pieces.resize(static_cast<std::size_t>(t.pieces));
+  std::vector<Cuttability> measured(p.pieces.size());
+  parallel_rows(t.pieces, s.threads, [&](int i0, int i1) {
+    for (int i = i0; i < i1; ++i) {
+      const int id = i + 1;
+      CutPiece& piece = p.pieces[static_cast<std::size_t>(i)];
+      piece.id = id;
+      const PieceGlass& g = static_cast<std::size_t>(id) < glass.size() ? glass[static_cast<std::size_t>(id)] : PieceGlass{};
+      piece.glass = g.glass;
+      piece.colour = srgb_hex(g.shown);
+      for (const auto& outline : t.outlines[static_cast<std::size_t>(id)]) piece.centreline.push_back(to_mm(t.polygon(outline)));
+      for (const auto& o : piece.centreline) piece.centreline_mm2 += polygon_area(o);
+      const ClipperLib::Paths cut = inset_paths(piece.centreline, s.heart_mm / 2);
+      piece.visible_mm2 = area_mm2(inset_paths(piece.centreline, p.face_mm / 2));
+      piece.area_mm2 = area_mm2(cut);
+      double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
+      for (const auto& path : cut) {
+        std::vector<Pt> q = from_clipper(path);
+        for (std::size_t k = 0; k < q.size(); ++k) {
+          piece.perimeter_mm += std::hypot(q[(k + 1) % q.size()].x - q[k].x, q[(k + 1) % q.size()].y - q[k].y);
+          x0 = std::min(x0, q[k].x), x1 = std::max(x1, q[k].x), y0 = std::min(y0, q[k].y), y1 = std::max(y1, q[k].y);
+        }
+        piece.cut.push_back(std::move(q));
+      }
+      if (!piece.cut.empty()) piece.width_mm = x1 - x0, piece.height_mm = y1 - y0;
+      Cuttability& c = measured[static_cast<std::size_t>(i)];
+      c = measure_cuttability(piece.cut, s.min_width_mm);
+      piece.min_width_mm = c.min_width_mm;
+      piece.label = c.label;
+      if (piece.cut.empty())
+        piece.label = piece.centreline.empty() || piece.centreline[0].empty() ? Pt{} : piece.centreline[0][0];
+    }
+  }, 1);
+  std::map<std::string, std::size_t> total_of;
+  for (CutPiece& piece : p.pieces) {
+    const int id = piece.id;
+    const Cuttability& c = measured[static_cast<std::size_t>(id - 1)];
+    const PieceGlass& g = static_cast<std::size_t>(id) < glass.size() ? glass[static_cast<std::size_t>(id)] : PieceGlass{};
+    if (piece.cut.empty()) {
+      p.warnings.push_back({id, "narrow", "piece " + std::to_string(id) + " vanishes when its cut line is moved in by "
+                                              "half the heart (" + mm_text(s.heart_mm / 2) + " mm): it is a sliver"});
+    } else if (c.narrow) {
+      p.warnings.push_back({id, "narrow", "piece " + std::to_string(id) + " is " + mm_text(c.min_width_mm) +
+                                              " mm wide at its narrowest, under --min-width-mm " + mm_text(s.min_width_mm) +
+                                              ": a strip that narrow snaps when it is grozed"});
+    } else if (c.neck) {
+      p.warnings.push_back({id, "neck", "piece " + std::to_string(id) + " has a neck " + mm_text(c.min_width_mm) +
+                                            " mm wide between wider parts, under --min-width-mm " + mm_text(s.min_width_mm) +
+                                            ": it breaks there; cut it as two pieces"});
+    }
+    for (const InsideCurve& ic : c.inside_curves)
+      p.warnings.push_back({id, "inside-curve", "piece " + std::to_string(id) + " has an inside curve " + mm_text(ic.depth_mm) +
+                                                    " mm deep across a mouth of " + mm_text(ic.mouth_mm) +
+                                                    " mm: deeper than a hand cutter can follow"});
+    if (piece.centreline.size() > 1)
+      p.warnings.push_back({id, "hole", "piece " + std::to_string(id) + " surrounds " +
+                                            std::to_string(piece.centreline.size() - 1) +
+                                            " other piece(s): glass is not cut round a hole; cut it in two across it"});
+    auto it = total_of.find(piece.glass);
+    if (it == total_of.end()) {
+      it = total_of.emplace(piece.glass, p.glasses.size()).first;
+      p.glasses.push_back({piece.glass, srgb_hex(g.sheet), 0, 0});
+    }
+    ++p.glasses[it->second].pieces;
+    p.glasses[it->second].area_mm2 += piece.area_mm2;
+  }
+  std::stable_sort(p.glasses.begin(), p.glasses.end(),
+                   [](const GlassTotal& a, const GlassTotal& b) { return a.pieces > b.pieces; });
+  return p;
+}
+
+Json pattern_json(const Pattern& p) {
+  Json j = Json::object();
+  j.set("pieces", static_cast<int>(p.pieces.size()));
+  j.set("width_mm", p.width_mm);
+  j.set("height_mm", p.height_mm);
+  j.set("face_mm", p.face_mm);
+  j.set("heart_mm", p.heart_mm);
+  j.set("lead_length_m", p.lead_length_m);
+  j.set("solder_joints", p.solder_joints);
+  Json glasses = Json::array();
+  for (const GlassTotal& g : p.glasses) {
+    Json o = Json::object();
+    o.set("glass", g.glass);
+    o.set("colour", g.colour);
+    o.set("pieces", g.pieces);
+    o.set("area_m2", g.area_mm2 / 1e6);
+    glasses.push(std::move(o));
+  }
+  j.set("glass", std::move(glasses));
+  const CutPiece* smallest = nullptr;
+  const CutPiece* narrowest = nullptr;
+  for (const CutPiece& c : p.pieces) {
+    if (!smallest || c.area_mm2 < smallest->area_mm2) smallest = &c;
+    if (!narrowest || c.min_width_mm < narrowest->min_width_mm) narrowest = &c;
+  }
+  if (smallest) {
+    Json o = Json::object();
+    o.set("piece", smallest->id);
+    o.set("area_mm2", smallest->area_mm2);
+    j.set("smallest_piece", std::move(o));
+  }
+  if (narrowest) {
+    Json o = Json::object();
+    o.set("piece", narrowest->id);
+    o.set("min_width_mm", narrowest->min_width_mm);
+    j.set("narrowest_piece", std::move(o));
+  }
+  j.set("min_width_mm", p.min_width_mm);
+  Json warnings = Json::array();
+  for (const Warning& w : p.warnings) {
+    Json o = Json::object();
+    o.set("piece", w.piece);
+    o.set("kind", w.kind);
+    o.set("message", w.message);
+    warnings.push(std::move(o));
+  }
+  j.set("warnings", std::move(warnings));
+  return j;
+}
+
+Result<std::string> pattern_format(const std::string& path) {
+  const auto dot = path.find_last_of('.');
+  std::string ext = dot == std::string::npos ? "" : path.substr(dot + 1);
+  for (char& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+  if (ext == "svg" || ext == "pdf") return ext;
+  return Error::usage("--pattern", "'" + path + "' must end in .svg or .pdf (the cartoon's format)");
+}
+
+} // namespace vitrail::cartoon

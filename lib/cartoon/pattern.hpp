@@ -1,0 +1,93 @@
+// The cartoon (design.md §9, issue 12): the window's pieces as a glazier cuts and leads them,
+// in millimetres, from the planar tiling's curves (segment/planar_tiling.hpp), the same curves
+// that the map's lead is drawn from.
+//
+// A piece's cut line is its lead centreline moved inward by half the came's heart: the heart
+// is the web between the came's two flanges, and the glass goes up to it.  Its visible glass
+// ends where the came's face (--lead-mm, the face width) covers it.
+#pragma once
+
+#include "core/atomic_file.hpp"
+#include "core/json.hpp"
+#include "core/result.hpp"
+#include "segment/planar_tiling.hpp"
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace vitrail::cartoon {
+
+using seg::Pt;
+
+// What the segmentation knows of each piece: its glass's name and sheet colour, and the
+// colour it shows lit (both linear RGB).
+struct PieceGlass {
+  std::string glass;
+  std::array<float, 3> sheet{1, 1, 1};
+  std::array<float, 3> shown{1, 1, 1};
+};
+
+struct PatternSettings {
+  double window_width_m = 1;
+  double heart_mm = 1.6;     // --heart-mm
+  double min_width_mm = 6;   // --min-width-mm: narrower than this, a piece is warned of
+  int threads = 1;           // pieces are measured in parallel; the pattern does not depend on it
+};
+
+struct CutPiece {
+  int id = 0;                 // the map's tile value
+  std::string glass;          // the glass's name
+  std::string colour;         // "#rrggbb", the lit colour (sRGB)
+  std::vector<std::vector<Pt>> cut; // the cut line's closed paths (mm); holes run the other way
+  std::vector<std::vector<Pt>> centreline; // the outlines on the lead's centreline (mm)
+  double area_mm2 = 0, perimeter_mm = 0, width_mm = 0, height_mm = 0;
+  double min_width_mm = 0;    // the widest disc that reaches all of the piece but its corners
+  double visible_mm2 = 0;     // the glass the came's face leaves showing
+  double centreline_mm2 = 0;  // inside the lead's centreline (the piece's share of the lead)
+  Pt label;                   // the centre of the largest disc inside it: where its number goes
+};
+
+struct Warning {
+  int piece = 0;
+  std::string kind;    // "narrow", "neck", "inside-curve" or "hole"
+  std::string message; // for people: what and by how much
+};
+
+struct GlassTotal {
+  std::string glass, colour; // the sheet's colour (sRGB)
+  int pieces = 0;
+  double area_mm2 = 0;
+};
+
+struct Pattern {
+  double width_mm = 0, height_mm = 0; // the window
+  double mm_per_px = 1;               // of the full-size map
+  double face_mm = 0, heart_mm = 0, min_width_mm = 0;
+  std::vector<CutPiece> pieces;       // by id, 1..n (pieces[0] is id 1)
+  std::vector<std::vector<Pt>> lead;  // every curve's centreline (mm), the frame's included
+  double lead_length_m = 0;
+  int solder_joints = 0;              // junctions where three or more cames meet
+  std::vector<GlassTotal> glasses;    // the key: each glass, most pieces first
+  std::vector<Warning> warnings;
+};
+
+// The pattern of `tiling` (full-size pixels, `width` of them across the window);
+// `glass[id]` for each piece id (index 0 unused).
+Pattern make_pattern(const seg::PlanarTiling& tiling, const std::vector<PieceGlass>& glass, const PatternSettings& s);
+
+// --json's "pattern" object.
+Json pattern_json(const Pattern& p);
+
+// "#rrggbb" of a linear RGB colour.
+std::string srgb_hex(const std::array<float, 3>& linear);
+
+// The writers (atomically, committed with `defer` when given).  Errors name the file.
+Status write_pattern_svg(const Pattern& p, const std::string& path, PendingFiles* defer);
+Status write_pattern_pdf(const Pattern& p, const std::string& path, const std::string& page, PendingFiles* defer);
+Status write_cut_list(const Pattern& p, const std::string& path, PendingFiles* defer);
+
+// --pattern's format from its name: "svg" or "pdf"; a usage error naming --pattern otherwise.
+Result<std::string> pattern_format(const std::string& path);
+
+} // namespace vitrail::cartoon

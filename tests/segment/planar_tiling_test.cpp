@@ -1,0 +1,127 @@
+// Issue 12, item 1: the tiling is one planar subdivision.  Every boundary is one curve that
+// both its pieces use, the pieces' outlines close, they cover the window inside the frame's
+// centreline exactly once (their areas add up to it), and fairing turns a raster T junction
+// towards 120 degrees and smooths the staircase of a slanted boundary away.
+#include "segment/planar_tiling.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+using namespace vitrail::seg;
+
+namespace {
+
+double area(const std::vector<Pt>& poly) {
+  double a = 0;
+  for (std::size_t i = 0; i < poly.size(); ++i) {
+    const Pt& p = poly[i];
+    const Pt& q = poly[(i + 1) % poly.size()];
+    a += p.x * q.y - q.x * p.y;
+  }
+  return a / 2;
+}
+
+// A T: piece 1 on the left, 2 top right, 3 bottom right, with a slanted boundary between 2
+// and 3 (a staircase), and an island, piece 4, inside piece 1.
+cv::Mat1i t_labels(int w, int h) {
+  cv::Mat1i l(h, w);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const bool island = std::hypot(x - w * 0.2, y - h * 0.5) < w * 0.08;
+      l(y, x) = x < w / 2 ? (island ? 4 : 1) : (y < h / 2 + (x - w / 2) / 5 ? 2 : 3);
+    }
+  return l;
+}
+
+// The angle (degrees) at which curve c leaves junction j: towards its point `reach` from the
+// junction (interpolated along the polyline).
+double leaving_angle(const PlanarTiling& t, const Curve& c, int j, double reach) {
+  const bool from = c.from == j;
+  const Pt o = t.junctions[static_cast<std::size_t>(j)].p;
+  const std::size_t n = c.pts.size();
+  Pt q = from ? c.pts.back() : c.pts.front();
+  for (std::size_t k = 1; k < n; ++k) {
+    const Pt& a = c.pts[from ? k - 1 : n - k];
+    const Pt& b = c.pts[from ? k : n - 1 - k];
+    if (std::hypot(b.x - o.x, b.y - o.y) >= reach) {
+      // The point of segment a-b at distance `reach` from o (bisection; a is nearer).
+      double lo = 0, hi = 1;
+      for (int it = 0; it < 40; ++it) {
+        const double m = (lo + hi) / 2;
+        (std::hypot(a.x + m * (b.x - a.x) - o.x, a.y + m * (b.y - a.y) - o.y) < reach ? lo : hi) = m;
+      }
+      q = {a.x + lo * (b.x - a.x), a.y + lo * (b.y - a.y)};
+      break;
+    }
+  }
+  return std::atan2(q.y - o.y, q.x - o.x) * 180 / M_PI;
+}
+
+} // namespace
+
+TEST(PlanarTiling, CurvesAreSharedAndOutlinesCoverTheWindowOnce) {
+  const int w = 120, h = 90;
+  const double scale = 4, lead = 6;
+  const PlanarTiling t = planar_tiling(t_labels(w, h), scale, w * 4, h * 4, lead);
+  ASSERT_EQ(t.pieces, 4);
+  for (const Curve& c : t.curves) {
+    EXPECT_NE(c.left, c.right) << "a curve between a piece and itself";
+    EXPECT_GE(c.pts.size(), 2u);
+  }
+  double total = 0;
+  for (int p = 1; p <= t.pieces; ++p) {
+    const auto& outlines = t.outlines[static_cast<std::size_t>(p)];
+    ASSERT_FALSE(outlines.empty()) << p;
+    for (const auto& outline : outlines) {
+      // Closed: each curve ends where the next begins, the last where the first begins.
+      for (std::size_t k = 0; k < outline.size(); ++k) {
+        const Curve& a = t.curves[static_cast<std::size_t>(outline[k].curve)];
+        const Curve& b = t.curves[static_cast<std::size_t>(outline[(k + 1) % outline.size()].curve)];
+        const Pt& end = outline[k].reversed ? a.pts.front() : a.pts.back();
+        const Pt& start = outline[(k + 1) % outline.size()].reversed ? b.pts.back() : b.pts.front();
+        EXPECT_NEAR(end.x, start.x, 1e-9);
+        EXPECT_NEAR(end.y, start.y, 1e-9);
+      }
+      total += area(t.polygon(outline));
+    }
+  }
+  // Piece 1 has the island's hole: two outlines, the hole's area negative.
+  EXPECT_EQ(t.outlines[1].size(), 2u);
+  EXPECT_LT(area(t.polygon(t.outlines[1][1])), 0);
+  // Each curve is used once by each of its pieces, so the areas add up to the frame's inside.
+  EXPECT_NEAR(total, (w * 4 - lead) * (h * 4 - lead), 1e-6 * w * h * 16);
+}
+
+TEST(PlanarTiling, FairingTurnsATJunctionTowards120DegreesAndSmoothsTheStaircase) {
+  const int w = 120, h = 90;
+  const PlanarTiling t = planar_tiling(t_labels(w, h), 1, w, h, 2);
+  int interior = -1;
+  for (std::size_t j = 0; j < t.junctions.size(); ++j)
+    if (!t.junctions[j].on_frame) interior = static_cast<int>(j);
+  ASSERT_GE(interior, 0);
+  std::vector<double> angles;
+  for (const Curve& c : t.curves)
+    if (c.from == interior || c.to == interior) angles.push_back(leaving_angle(t, c, interior, 3));
+  ASSERT_EQ(angles.size(), 3u);
+  std::sort(angles.begin(), angles.end());
+  // The raster's T meets at 90, 90 and 180 degrees; faired, every angle is nearer 120.
+  for (std::size_t k = 0; k < 3; ++k) {
+    const double gap = k < 2 ? angles[k + 1] - angles[k] : angles[0] + 360 - angles[2];
+    EXPECT_GT(gap, 100) << "angle " << k;
+    EXPECT_LT(gap, 150) << "angle " << k;
+  }
+  // The slanted boundary (a slope of 1/5, a staircase of steps five pixels long) comes out
+  // straight: within 0.15 pixel of its line away from its ends (the raster's steps are a pixel).
+  for (const Curve& c : t.curves) {
+    if (!((c.left == 2 && c.right == 3) || (c.left == 3 && c.right == 2))) continue;
+    for (const Pt& p : c.pts) {
+      if (p.x < w / 2 + 10 || p.x > w - 10) continue;
+      // The staircase's mean: the crack under column x (centre x + 0.5) is at
+      // h/2 + floor((x - w/2) / 5), half a pixel under the line on average.
+      const double line = h / 2.0 + (p.x - w / 2.0) / 5.0 - 0.5;
+      EXPECT_NEAR(p.y, line, 0.15) << p.x;
+    }
+  }
+}
