@@ -23,7 +23,7 @@ using namespace vitrail::test;
 
 namespace {
 
-std::string photo(const char* name) { return data_path(std::string("photos/") + name); }
+std::string shipped(const char* name) { return data_path(std::string("photos/") + name); }
 
 MapSource read_map(const std::string& path) {
   auto m = read_map_source(path, MapReadOptions{});
@@ -69,11 +69,15 @@ std::map<int, CutRow> read_cut_list(const std::string& path, std::string* header
   return rows;
 }
 
+} // namespace
+
+// One segment run that the three agreement tests read (a named class: GoogleTest derives
+// each test from it, and a unity build warns of bases in an anonymous namespace).
 class Cartoon : public ::testing::Test {
 protected:
   static void SetUpTestSuite() {
     dir = new TempDir;
-    result = new RunResult(run_vitrail({"segment", photo("chelsea.png"), "-o", dir->file("m.exr"), "--window-width",
+    result = new RunResult(run_vitrail({"segment", shipped("chelsea.png"), "-o", dir->file("m.exr"), "--window-width",
                                         "0.6", "--pattern", dir->file("c.svg"), "--cut-list", dir->file("c.csv"),
                                         "--json", "--quiet"}));
   }
@@ -87,7 +91,6 @@ protected:
 TempDir* Cartoon::dir = nullptr;
 RunResult* Cartoon::result = nullptr;
 
-} // namespace
 
 TEST_F(Cartoon, SvgPiecesAndCutListRowsAreTheMapsTiles) {
   ASSERT_EQ(result->exit_code, 0) << result->err;
@@ -228,7 +231,7 @@ TEST(CartoonPdf, PopplerReadsThePagesAtTheirSize) {
   for (const auto& [page, size] : {std::pair<const char*, const char*>{"a4", "595.276 x 841.89 pts (A4)"},
                                    std::pair<const char*, const char*>{"letter", "612 x 792 pts (letter)"}}) {
     const std::string pdf = d.file(std::string("c-") + page + ".pdf");
-    auto r = run_vitrail({"segment", photo("chelsea.png"), "-o", d.file("m.exr"), "--window-width", "0.6", "--pattern",
+    auto r = run_vitrail({"segment", shipped("chelsea.png"), "-o", d.file("m.exr"), "--window-width", "0.6", "--pattern",
                           pdf, "--page", page, "--quiet"});
     ASSERT_EQ(r.exit_code, 0) << r.err;
     int status = 0;
@@ -262,14 +265,14 @@ TEST(CartoonCli, HostilePhotoOrOptionLeavesNoneOfTheFiles) {
   EXPECT_EQ(d.entries().size(), 1u); // no temporary file left either
 
   // --pattern must name a format; the pattern and the cut list cannot be one file.
-  r = run_vitrail({"segment", photo("chelsea.png"), "-o", d.file("m.exr"), "--pattern", d.file("c.png")});
+  r = run_vitrail({"segment", shipped("chelsea.png"), "-o", d.file("m.exr"), "--pattern", d.file("c.png")});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("--pattern"), std::string::npos) << r.err;
-  r = run_vitrail({"segment", photo("chelsea.png"), "-o", d.file("m.exr"), "--pattern", d.file("c.svg"), "--cut-list",
+  r = run_vitrail({"segment", shipped("chelsea.png"), "-o", d.file("m.exr"), "--pattern", d.file("c.svg"), "--cut-list",
                    d.file("c.svg")});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("--cut-list"), std::string::npos) << r.err;
-  r = run_vitrail({"render", photo("chelsea.png"), "-o", d.file("w.png"), "--cut-list", "-"});
+  r = run_vitrail({"render", shipped("chelsea.png"), "-o", d.file("w.png"), "--cut-list", "-"});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("--cut-list"), std::string::npos) << r.err;
   EXPECT_EQ(d.entries().size(), 1u);
@@ -277,7 +280,7 @@ TEST(CartoonCli, HostilePhotoOrOptionLeavesNoneOfTheFiles) {
 
 TEST(CartoonCli, RenderWritesTheCartoonWithTheLitWindow) {
   TempDir d;
-  auto r = run_vitrail({"render", photo("coffee.png"), "-o", d.file("w.png"), "--pattern", d.file("c.svg"), "--cut-list",
+  auto r = run_vitrail({"render", shipped("coffee.png"), "-o", d.file("w.png"), "--pattern", d.file("c.svg"), "--cut-list",
                         d.file("c.csv"), "--json", "--quiet"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(file_exists(d.file("w.png")));
