@@ -8,13 +8,6 @@
 namespace vitrail::cartoon {
 namespace {
 
-double cut_path_area(const std::vector<seg::Pt>& poly) {
-  double a = 0;
-  for (std::size_t i = 0, n = poly.size(); i < n; ++i)
-    a += poly[i].x * poly[(i + 1) % n].y - poly[(i + 1) % n].x * poly[i].y;
-  return a / 2;
-}
-
 // The inside curves of the outer cut line: the convex hull's defects, deeper than half their
 // mouth and than 5 mm (a shallower bay is grozed away).
 std::vector<InsideCurve> inside_curves(const std::vector<seg::Pt>& outer) {
@@ -113,7 +106,7 @@ Cuttability measure_cuttability(const std::vector<std::vector<seg::Pt>>& cut, do
   // The outer cut line: the path of largest area.
   const std::vector<seg::Pt>* outer = &cut.front();
   for (const auto& path : cut)
-    if (std::abs(cut_path_area(path)) > std::abs(cut_path_area(*outer))) outer = &path;
+    if (std::abs(seg::polygon_area(path)) > std::abs(seg::polygon_area(*outer))) outer = &path;
   c.inside_curves = inside_curves(*outer);
   return c;
 }

@@ -47,12 +47,6 @@ double area_mm2(const ClipperLib::Paths& paths) {
   return std::abs(a) / (um_per_mm * um_per_mm);
 }
 
-double polygon_area(const std::vector<Pt>& poly) {
-  double a = 0;
-  for (std::size_t i = 0, n = poly.size(); i < n; ++i)
-    a += poly[i].x * poly[(i + 1) % n].y - poly[(i + 1) % n].x * poly[i].y;
-  return a / 2;
-}
 
 std::string mm_text(double v, int decimals = 1) {
   char buf[32];
@@ -101,7 +95,7 @@ Pattern make_pattern(const seg::PlanarTiling& t, const std::vector<PieceGlass>& 
       piece.glass = g.glass;
       piece.colour = srgb_hex(g.shown);
       for (const auto& outline : t.outlines[static_cast<std::size_t>(id)]) piece.centreline.push_back(to_mm(t.polygon(outline)));
-      for (const auto& o : piece.centreline) piece.centreline_mm2 += polygon_area(o);
+      for (const auto& o : piece.centreline) piece.centreline_mm2 += seg::polygon_area(o);
       const ClipperLib::Paths cut = inset_paths(piece.centreline, s.heart_mm / 2);
       piece.visible_mm2 = area_mm2(inset_paths(piece.centreline, p.face_mm / 2));
       piece.area_mm2 = area_mm2(cut);

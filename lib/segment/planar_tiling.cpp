@@ -137,15 +137,6 @@ void simplify_curve(std::vector<Pt>& p, double tol) {
   p.resize(n);
 }
 
-double outline_area(const std::vector<Pt>& poly) {
-  double a = 0;
-  for (std::size_t i = 0, n = poly.size(); i < n; ++i) {
-    const Pt& p = poly[i];
-    const Pt& q = poly[(i + 1) % n];
-    a += p.x * q.y - q.x * p.y;
-  }
-  return a / 2;
-}
 
 // Where three curves meet, each is turned about the junction, most at the junction and not
 // at all `reach` along it (a smoothstep), so that they leave it at 120 degrees to each other:
@@ -153,7 +144,7 @@ double outline_area(const std::vector<Pt>& poly) {
 // by 35 degrees at most (where the form does not allow 120, they only come nearer).  A curve
 // that meets the frame turns towards its perpendicular.  Curves shorter than two reaches
 // turn over less of their length.
-void turn_junctions(PlanarTiling& t, int w, int h, double reach) {
+void turn_junctions(PlanarTiling& t, int w, double reach) {
   constexpr double max_turn = 35 * M_PI / 180;
   std::vector<std::vector<std::pair<int, bool>>> at(t.junctions.size()); // (curve, starts here)
   for (int k = 0; k < static_cast<int>(t.curves.size()); ++k) {
@@ -188,7 +179,6 @@ void turn_junctions(PlanarTiling& t, int w, int h, double reach) {
     if (frame) {
       // The inward perpendicular of the side the junction is on.
       target[0] = jn.p.x <= 0 ? 0 : jn.p.x >= w ? M_PI : jn.p.y <= 0 ? M_PI / 2 : -M_PI / 2;
-      (void)h;
     } else {
       double sx = 0, sy = 0;
       for (double d : dir) sx += std::cos(3 * d), sy += std::sin(3 * d);
@@ -220,6 +210,16 @@ void turn_junctions(PlanarTiling& t, int w, int h, double reach) {
 
 } // namespace
 
+double polygon_area(const std::vector<Pt>& poly) {
+  double a = 0;
+  for (std::size_t i = 0, n = poly.size(); i < n; ++i) {
+    const Pt& p = poly[i];
+    const Pt& q = poly[(i + 1) % n];
+    a += p.x * q.y - q.x * p.y;
+  }
+  return a / 2;
+}
+
 double polyline_length(const std::vector<Pt>& pts) {
   double len = 0;
   for (std::size_t i = 1; i < pts.size(); ++i) len += std::hypot(pts[i].x - pts[i - 1].x, pts[i].y - pts[i - 1].y);
@@ -237,7 +237,7 @@ std::vector<Pt> PlanarTiling::polygon(const std::vector<CurveUse>& outline) cons
   return poly;
 }
 
-PlanarTiling planar_tiling(const cv::Mat1i& labels, double /*scale*/, int width, int height, double lead_width) {
+PlanarTiling planar_tiling(const cv::Mat1i& labels, int width, int height, double lead_width) {
   PlanarTiling t;
   t.width = width, t.height = height, t.lead_width = lead_width;
   Cracks g(labels);
@@ -340,7 +340,7 @@ PlanarTiling planar_tiling(const cv::Mat1i& labels, double /*scale*/, int width,
     if (c.to >= 0) c.pts.back() = t.junctions[static_cast<std::size_t>(c.to)].p;
   }
 
-  turn_junctions(t, w, h, 12.0);
+  turn_junctions(t, w, 12.0);
   for (Curve& c : t.curves) { // the turn can push a point past the frame
     if (c.frame()) continue;
     for (Pt& p : c.pts) p.x = std::clamp(p.x, 0.0, static_cast<double>(w)), p.y = std::clamp(p.y, 0.0, static_cast<double>(h));
@@ -428,7 +428,7 @@ PlanarTiling planar_tiling(const cv::Mat1i& labels, double /*scale*/, int width,
       loops.push_back(std::move(loop));
     }
     std::vector<double> area(loops.size());
-    for (std::size_t k = 0; k < loops.size(); ++k) area[k] = outline_area(t.polygon(loops[k]));
+    for (std::size_t k = 0; k < loops.size(); ++k) area[k] = polygon_area(t.polygon(loops[k]));
     std::vector<std::size_t> order(loops.size());
     for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
     std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return area[a] > area[b]; });

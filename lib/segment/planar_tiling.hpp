@@ -59,10 +59,10 @@ struct PlanarTiling {
   std::vector<Pt> polygon(const std::vector<CurveUse>& outline) const;
 };
 
-// Traces the labels' (1..n, working size) boundaries and faires them; `scale` full pixels per
-// working pixel.  The frame's curves are the straight sides of the window's rectangle half a
+// Traces the labels' (1..n, working size) boundaries and faires them, then scales them to the
+// full size (width x height).  The frame's curves are the straight sides of the window's rectangle half a
 // came in from the image's edge; a curve that meets the frame ends on it.
-PlanarTiling planar_tiling(const cv::Mat1i& labels, double scale, int width, int height, double lead_width);
+PlanarTiling planar_tiling(const cv::Mat1i& labels, int width, int height, double lead_width);
 
 // Draws the tiling at full size: `tile` is the piece whose outlines hold each pixel's centre,
 // and `cov` a one-pixel ramp on the pixel's distance to the nearest curve, where the came of
@@ -87,6 +87,10 @@ private:
   std::vector<Seg> segs_;
   std::vector<int> start_, items_; // segments of cell k: items_[start_[k] .. start_[k + 1])
 };
+
+// Signed area of a closed polygon (shoelace; positive for an outer outline, the piece on the
+// right of travel with y down; negative for a hole).
+double polygon_area(const std::vector<Pt>& poly);
 
 // Length of a polyline (full pixels).
 double polyline_length(const std::vector<Pt>& pts);

@@ -376,7 +376,7 @@ Result<PlannedWindow> plan_window(const Photo& photo, const Params& params, cons
   // The labels are final: their boundaries become the window's one geometry, from which the
   // lead is drawn (and the cartoon).
   const auto t_geometry = Clock::now();
-  plan.geometry = seg::planar_tiling(plan.labels, s, plan.width, plan.height, plan.lead_width);
+  plan.geometry = seg::planar_tiling(plan.labels, plan.width, plan.height, plan.lead_width);
   out.timings.set("geometry_ms", ms_since(t_geometry));
   const auto t_paint = Clock::now();
   plan.paint = seg::design_grisaille(plan, wc, faces.faces, sp.paint);

@@ -63,8 +63,8 @@ double leaving_angle(const PlanarTiling& t, const Curve& c, int j, double reach)
 
 TEST(PlanarTiling, CurvesAreSharedAndOutlinesCoverTheWindowOnce) {
   const int w = 120, h = 90;
-  const double scale = 4, lead = 6;
-  const PlanarTiling t = planar_tiling(t_labels(w, h), scale, w * 4, h * 4, lead);
+  const double lead = 6; // four full pixels to a working pixel
+  const PlanarTiling t = planar_tiling(t_labels(w, h), w * 4, h * 4, lead);
   ASSERT_EQ(t.pieces, 4);
   for (const Curve& c : t.curves) {
     EXPECT_NE(c.left, c.right) << "a curve between a piece and itself";
@@ -96,7 +96,7 @@ TEST(PlanarTiling, CurvesAreSharedAndOutlinesCoverTheWindowOnce) {
 
 TEST(PlanarTiling, FairingTurnsATJunctionTowards120DegreesAndSmoothsTheStaircase) {
   const int w = 120, h = 90;
-  const PlanarTiling t = planar_tiling(t_labels(w, h), 1, w, h, 2);
+  const PlanarTiling t = planar_tiling(t_labels(w, h), w, h, 2);
   int interior = -1;
   for (std::size_t j = 0; j < t.junctions.size(); ++j)
     if (!t.junctions[j].on_frame) interior = static_cast<int>(j);
