@@ -13,6 +13,7 @@ vitrail_add_test_binary(vitrail_segment_tests SOURCES
   segment/large_photo_test.cpp
   segment/cartoon_test.cpp
   segment/planar_tiling_test.cpp
+  segment/relief_cuts_test.cpp
 )
 
 add_executable(vitrail-measure-window segment/measure_window.cpp)

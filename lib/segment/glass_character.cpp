@@ -193,9 +193,11 @@ Blown make_blown(std::uint64_t seed, std::size_t l) {
   return b;
 }
 
-// -1..1 over the piece.
+// -1..1 over the piece.  Across a long thin piece the unit is half the one along it at least:
+// a sheet's thickness does not change faster across a strip because the strip was cut thin.
 double blown_profile(const Blown& b, const PieceFrame& f, double X, double Y) {
-  const double xi = (X * f.ux + Y * f.uy) / (2 * f.s1), eta = (Y * f.ux - X * f.uy) / (2 * f.s2);
+  const double across = std::max(f.s2, 0.5 * f.s1);
+  const double xi = (X * f.ux + Y * f.uy) / (2 * f.s1), eta = (Y * f.ux - X * f.uy) / (2 * across);
   const double rx = xi - b.r0x, ry = eta - b.r0y;
   return std::clamp(b.wx * xi + b.wy * eta + b.radial * (1 - rx * rx - ry * ry), -1.0, 1.0);
 }

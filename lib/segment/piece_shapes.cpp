@@ -40,38 +40,6 @@ cv::Mat1f distance_to(const cv::Mat1b& edge) {
   return dist;
 }
 
-// Gives every 4-connected piece of a label its own label (the first keeps the old one).
-int split_disconnected(cv::Mat1i& labels) {
-  const int W = labels.cols, H = labels.rows;
-  double lo = 0, hi = 0;
-  cv::minMaxLoc(labels, &lo, &hi);
-  int next = static_cast<int>(hi) + 1;
-  std::vector<char> used(static_cast<std::size_t>(next), 0);
-  cv::Mat1b seen(H, W, static_cast<std::uint8_t>(0));
-  std::vector<cv::Point> stack;
-  for (int y = 0; y < H; ++y)
-    for (int x = 0; x < W; ++x) {
-      if (seen(y, x)) continue;
-      const int l = labels(y, x);
-      const int id = used[l] ? next++ : l;
-      used[l] = 1;
-      stack.assign(1, cv::Point(x, y));
-      seen(y, x) = 1;
-      while (!stack.empty()) {
-        const cv::Point p = stack.back();
-        stack.pop_back();
-        labels(p) = id;
-        const cv::Point nb[4] = {{p.x + 1, p.y}, {p.x - 1, p.y}, {p.x, p.y + 1}, {p.x, p.y - 1}};
-        for (const auto& q : nb)
-          if (q.x >= 0 && q.y >= 0 && q.x < W && q.y < H && !seen(q) && labels(q) == l) {
-            seen(q) = 1;
-            stack.push_back(q);
-          }
-      }
-    }
-  return next;
-}
-
 // Pixel indices of each label 0..n-1, in raster order (a counting sort).
 std::vector<std::vector<int>> pixels_of(const cv::Mat1i& labels, int n) {
   std::vector<std::vector<int>> out(static_cast<std::size_t>(n));
@@ -119,6 +87,38 @@ void split_two(cv::Mat1i& labels, const std::vector<int>& px, int new_id) {
 }
 
 } // namespace
+
+// Gives every 4-connected piece of a label its own label (the first keeps the old one).
+int split_disconnected(cv::Mat1i& labels) {
+  const int W = labels.cols, H = labels.rows;
+  double lo = 0, hi = 0;
+  cv::minMaxLoc(labels, &lo, &hi);
+  int next = static_cast<int>(hi) + 1;
+  std::vector<char> used(static_cast<std::size_t>(next), 0);
+  cv::Mat1b seen(H, W, static_cast<std::uint8_t>(0));
+  std::vector<cv::Point> stack;
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x) {
+      if (seen(y, x)) continue;
+      const int l = labels(y, x);
+      const int id = used[l] ? next++ : l;
+      used[l] = 1;
+      stack.assign(1, cv::Point(x, y));
+      seen(y, x) = 1;
+      while (!stack.empty()) {
+        const cv::Point p = stack.back();
+        stack.pop_back();
+        labels(p) = id;
+        const cv::Point nb[4] = {{p.x + 1, p.y}, {p.x - 1, p.y}, {p.x, p.y + 1}, {p.x, p.y - 1}};
+        for (const auto& q : nb)
+          if (q.x >= 0 && q.y >= 0 && q.x < W && q.y < H && !seen(q) && labels(q) == l) {
+            seen(q) = 1;
+            stack.push_back(q);
+          }
+      }
+    }
+  return next;
+}
 
 int relabel(cv::Mat1i& labels) {
   double lo = 0, hi = 0;

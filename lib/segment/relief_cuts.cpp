@@ -2,8 +2,10 @@
 // deeper than half its mouth cannot be scored in one curve, and glass is never cut round a
 // hole; both become two pieces, split along the shortest straight line across the piece from
 // the bay's deepest point that leaves both parts pieces of the smallest size (or through the
-// hole), which a came then covers.  And a piece with a neck narrower than a cutter can
-// follow is split at it, while a narrow tail goes to the piece it touches most.
+// hole), which a came then covers.  Where no such line exists, the horn beside the bay goes
+// to a neighbour.  And a piece with a neck narrower than a cutter can follow is split at it,
+// while a narrow tail goes to the piece it touches most.  Pieces are measured without the
+// pixels outside the frame's came, as the cartoon's cut lines are drawn.
 #include "segment/tiling.hpp"
 
 #include <opencv2/imgproc.hpp>
@@ -16,8 +18,11 @@ namespace {
 
 // Pixels of `mask` (CV_8U, 255 = the piece) split by the line a-b drawn through them, as
 // labels 1 and 2 of the two largest parts (4-connected); the line's own pixels join the part
-// of a 4-neighbour.  Empty when the line does not split the piece in two parts of `min_area`.
-cv::Mat1i split_by_line(const cv::Mat1b& mask, cv::Point a, cv::Point b, double min_area) {
+// of a 4-neighbour.  Empty when the line does not split the piece in two parts of `min_glass`
+// glass pixels each: those half the lead's width (`lead`) inside the part, as absorb_small
+// counts them, which would otherwise give a part back.
+cv::Mat1i split_by_line(const cv::Mat1b& mask, cv::Point a, cv::Point b, double min_glass, double lead) {
+  const double min_area = std::max(1.0, min_glass);
   cv::Mat1b cut = mask.clone();
   // Drawn two pixels past both ends, so that it meets the outside at both.
   const double len = std::max(1.0, std::hypot(b.x - a.x, b.y - a.y));
@@ -57,7 +62,33 @@ cv::Mat1i split_by_line(const cv::Mat1b& mask, cv::Point a, cv::Point b, double 
       }
     if (!left) break;
   }
+  if (min_glass > 0)
+    for (int k = 1; k <= 2; ++k) {
+      cv::Mat1b part;
+      cv::compare(out, k, part, cv::CMP_EQ);
+      cv::Mat1f dt;
+      cv::distanceTransform(part, dt, cv::DIST_L2, cv::DIST_MASK_5);
+      // The distance to the crack between pixels is half a pixel less than to the pixel.
+      if (cv::countNonZero(dt >= 0.5 * lead + 0.5) < min_glass) return {};
+    }
   return out;
+}
+
+// The opening of `mask` by a disc of `radius` (what the disc, rolled about inside, reaches),
+// labelled 8-connected in `parts`: the labels of its parts of `min_body` pixels or more, the
+// bodies that are pieces of their own.  None: the piece is narrow throughout.
+std::vector<int> opening_bodies(const cv::Mat1b& mask, double radius, double min_body, cv::Mat1i& parts) {
+  cv::Mat1f dt, to_core;
+  cv::distanceTransform(mask, dt, cv::DIST_L2, cv::DIST_MASK_5);
+  const cv::Mat core = dt >= radius;
+  cv::distanceTransform(~core, to_core, cv::DIST_L2, cv::DIST_MASK_5);
+  const cv::Mat opened = (to_core <= radius) & mask;
+  cv::Mat stats, centroids;
+  const int np = cv::connectedComponentsWithStats(opened, parts, stats, centroids, 8, CV_32S);
+  std::vector<int> big;
+  for (int k = 1; k < np; ++k)
+    if (stats.at<int>(k, cv::CC_STAT_AREA) >= min_body) big.push_back(k);
+  return big;
 }
 
 // Straight cuts across the piece from the bay's deepest point f, away from the bay's mouth
@@ -129,9 +160,62 @@ cv::Rect padded(const cv::Rect& box, int pad, const cv::Mat1i& labels) {
   return {x0, y0, std::min(labels.cols, box.br().x + pad) - x0, std::min(labels.rows, box.br().y + pad) - y0};
 }
 
+// Whether pixel (x, y)'s centre lies within `inset` of the image's edge: outside the frame's
+// came, which runs that far in, so not glass.
+bool outside_frame(int x, int y, int w, int h, double inset) {
+  return std::min(std::min(x + 0.5, w - x - 0.5), std::min(y + 0.5, h - y - 0.5)) < inset;
+}
+
+// The labels of the pixels outside the frame's came (which piece masks leave out) follow the
+// glass just inside them, so that no piece keeps a crumb out there.
+void frame_strip_follows(cv::Mat1i& labels, double inset) {
+  if (inset <= 0) return;
+  const int W = labels.cols, H = labels.rows;
+  const int s = static_cast<int>(std::ceil(inset - 0.5)); // the first row or column inside
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x) {
+      if (!outside_frame(x, y, W, H, inset)) continue;
+      const int ix = std::clamp(x, std::min(s, W - 1), std::max(0, W - 1 - s));
+      const int iy = std::clamp(y, std::min(s, H - 1), std::max(0, H - 1 - s));
+      labels(y, x) = labels(iy, ix);
+    }
+}
+
+// The pixels of label `l` in `roi`, less those outside the frame's came.
+cv::Mat1b piece_mask(const cv::Mat1i& labels, const cv::Rect& roi, int l, double frame_inset) {
+  cv::Mat1b mask;
+  cv::compare(labels(roi), l, mask, cv::CMP_EQ);
+  for (int y = 0; y < roi.height; ++y)
+    for (int x = 0; x < roi.width; ++x)
+      if (outside_frame(roi.x + x, roi.y + y, labels.cols, labels.rows, frame_inset)) mask(y, x) = 0;
+  return mask;
+}
+
 } // namespace
 
-int trim_narrow_parts(cv::Mat1i& labels, double radius, double min_area) {
+std::vector<char> changed_pieces(const cv::Mat1i& before, const cv::Mat1i& after) {
+  double lo = 0, hi = 0, hb = 0;
+  cv::minMaxLoc(after, &lo, &hi);
+  cv::minMaxLoc(before, &lo, &hb);
+  const auto na = static_cast<std::size_t>(hi) + 1, nb = static_cast<std::size_t>(hb) + 1;
+  std::vector<int> was(na, -1);            // the before label of each after label's pixels
+  std::vector<std::size_t> count_a(na, 0), count_b(nb, 0);
+  std::vector<char> changed(na, 0);
+  for (int y = 0; y < after.rows; ++y)
+    for (int x = 0; x < after.cols; ++x) {
+      const auto a = static_cast<std::size_t>(std::max(0, after(y, x)));
+      const int b = before(y, x);
+      ++count_a[a], ++count_b[static_cast<std::size_t>(std::max(0, b))];
+      if (was[a] < 0) was[a] = b;
+      else if (was[a] != b) changed[a] = 1;
+    }
+  for (std::size_t a = 0; a < na; ++a)
+    if (was[a] >= 0 && count_a[a] != count_b[static_cast<std::size_t>(was[a])]) changed[a] = 1;
+  return changed;
+}
+
+int trim_narrow_parts(cv::Mat1i& labels, double radius, double min_area, double frame_inset,
+                      const std::vector<char>* only) {
   int changed = 0;
   const int n = relabel(labels);
   int next = n + 1;
@@ -139,21 +223,14 @@ int trim_narrow_parts(cv::Mat1i& labels, double radius, double min_area) {
   const std::vector<cv::Rect> boxes = label_boxes(labels, n);
   for (int l = 1; l <= n; ++l) {
     if (boxes[static_cast<std::size_t>(l)].area() == 0) continue;
+    if (only && (static_cast<std::size_t>(l) >= only->size() || !(*only)[static_cast<std::size_t>(l)])) continue;
     const cv::Rect roi = padded(boxes[static_cast<std::size_t>(l)], static_cast<int>(std::ceil(radius)) + 2, labels);
-    cv::Mat1b mask;
-    cv::compare(labels(roi), l, mask, cv::CMP_EQ);
-    // The opening by a disc of `radius`: what the disc, rolled about inside, reaches.
-    cv::Mat1f dt, to_core;
-    cv::distanceTransform(mask, dt, cv::DIST_L2, cv::DIST_MASK_5);
-    const cv::Mat core = dt >= radius;
-    cv::distanceTransform(~core, to_core, cv::DIST_L2, cv::DIST_MASK_5);
-    const cv::Mat opened = (to_core <= radius) & mask;
+    // Measured without the pixels outside the frame's came.
+    cv::Mat1b whole;
+    cv::compare(labels(roi), l, whole, cv::CMP_EQ);
+    const cv::Mat1b mask = piece_mask(labels, roi, l, frame_inset);
     cv::Mat1i parts;
-    cv::Mat stats, centroids;
-    const int np = cv::connectedComponentsWithStats(opened, parts, stats, centroids, 8, CV_32S);
-    std::vector<int> big; // the parts that are pieces of their own
-    for (int k = 1; k < np; ++k)
-      if (stats.at<int>(k, cv::CC_STAT_AREA) >= std::max(min_area, corner)) big.push_back(k);
+    const std::vector<int> big = opening_bodies(mask, radius, std::max(min_area, corner), parts);
     // Grow the big parts through the piece (a breadth-first flood, so each stays whole);
     // what they do not reach stays unassigned.
     cv::Mat1i owner(mask.size(), 0);
@@ -171,7 +248,7 @@ int trim_narrow_parts(cv::Mat1i& labels, double radius, double min_area) {
         const cv::Point p = queue[qi];
         const cv::Point nb[4] = {{p.x - 1, p.y}, {p.x + 1, p.y}, {p.x, p.y - 1}, {p.x, p.y + 1}};
         for (const cv::Point& q : nb)
-          if (q.x >= 0 && q.y >= 0 && q.x < mask.cols && q.y < mask.rows && mask(q.y, q.x) && !owner(q.y, q.x)) {
+          if (q.x >= 0 && q.y >= 0 && q.x < mask.cols && q.y < mask.rows && whole(q.y, q.x) && !owner(q.y, q.x)) {
             owner(q.y, q.x) = owner(p.y, p.x);
             queue.push_back(q);
           }
@@ -201,22 +278,31 @@ int trim_narrow_parts(cv::Mat1i& labels, double radius, double min_area) {
       ++changed;
     }
   }
+  if (changed > 0) frame_strip_follows(labels, frame_inset);
   // A tail given away can leave its piece in two: each part is a piece.
+  split_disconnected(labels);
   relabel(labels);
   return changed;
 }
 
-int relief_cuts(cv::Mat1i& labels, double min_depth, double min_area) {
+int relief_cuts(cv::Mat1i& labels, const ReliefRule& rule, const std::vector<char>* only) {
+  const double min_depth = rule.min_depth, min_glass = rule.min_glass, narrow_radius = rule.narrow_radius;
   int cuts = 0;
+  std::vector<char> dirty; // after the first round, the pieces it changed
+  if (only) dirty = *only;
   for (int round = 0; round < 3; ++round) {
     const int n = relabel(labels);
+    const cv::Mat1i start = labels.clone();
     int next = n + 1, made = 0;
     const std::vector<cv::Rect> boxes = label_boxes(labels, n);
     for (int l = 1; l <= n; ++l) {
       if (boxes[static_cast<std::size_t>(l)].area() == 0) continue;
+      if ((only || round > 0) && (static_cast<std::size_t>(l) >= dirty.size() || !dirty[static_cast<std::size_t>(l)]))
+        continue;
       const cv::Rect roi = padded(boxes[static_cast<std::size_t>(l)], 1, labels);
-      cv::Mat1b mask;
-    cv::compare(labels(roi), l, mask, cv::CMP_EQ);
+      // Measured without the pixels outside the frame's came: a piece that meets the frame
+      // only there is surrounded.
+      const cv::Mat1b mask = piece_mask(labels, roi, l, rule.frame_inset);
       std::vector<std::vector<cv::Point>> contours;
       std::vector<cv::Vec4i> tree;
       cv::findContours(mask, contours, tree, cv::RETR_CCOMP, cv::CHAIN_APPROX_NONE);
@@ -224,8 +310,9 @@ int relief_cuts(cv::Mat1i& labels, double min_depth, double min_area) {
       std::size_t outer = 0;
       for (std::size_t k = 0; k < contours.size(); ++k)
         if (tree[k][3] < 0 && cv::contourArea(contours[k]) > cv::contourArea(contours[outer])) outer = k;
-      cv::Point a, b;
+      cv::Point a, b, horn_a, horn_b;
       bool found = false;
+      double deepest_horn = 0;
       // A hole: the shortest straight cut from it to the outside, through it and on to the
       // other side (the hole's centre, across).
       for (std::size_t k = 0; k < contours.size() && !found; ++k) {
@@ -241,7 +328,8 @@ int relief_cuts(cv::Mat1i& labels, double min_depth, double min_area) {
         else a = {centre.x, 0}, b = {centre.x, h - 1};
         found = true;
       }
-      // The deepest bay deeper than half its mouth.
+      // The deepest bay deeper than 0.45 of its mouth: a little under the cartoon's half,
+      // because fairing rounds the horns beside a bay and so narrows its mouth.
       const std::vector<cv::Point>& c = contours[outer];
       if (!found && c.size() >= 8) {
         std::vector<int> hull;
@@ -255,35 +343,69 @@ int relief_cuts(cv::Mat1i& labels, double min_depth, double min_area) {
           }
         }
         double deepest = 0;
+        // Where no cut leaves two pieces of the smallest size (a small piece wrapped round its
+        // neighbour), the shortest cut that splits off a horn: the horn goes to the piece it
+        // touches most, usually the one in the bay, as a narrow tail does.
         for (const cv::Vec4i& d : defects) {
           const double depth = d[3] / 256.0;
           const double mouth = std::hypot(c[static_cast<std::size_t>(d[0])].x - c[static_cast<std::size_t>(d[1])].x,
                                           c[static_cast<std::size_t>(d[0])].y - c[static_cast<std::size_t>(d[1])].y);
-          if (depth >= min_depth && depth > 0.5 * mouth && depth > deepest) {
+          if (depth >= min_depth && depth > 0.45 * mouth && depth > deepest) {
             const cv::Point fp = c[static_cast<std::size_t>(d[2])];
             const cv::Point2d mid((c[static_cast<std::size_t>(d[0])].x + c[static_cast<std::size_t>(d[1])].x) / 2.0,
                                   (c[static_cast<std::size_t>(d[0])].y + c[static_cast<std::size_t>(d[1])].y) / 2.0);
             // The shortest cut that leaves both parts pieces of the smallest size.
-            for (const cv::Point& to : chords(fp, cv::Point2d(fp.x - mid.x, fp.y - mid.y), mask))
-              if (!split_by_line(mask, fp, to, min_area).empty()) {
+            const std::vector<cv::Point> ends = chords(fp, cv::Point2d(fp.x - mid.x, fp.y - mid.y), mask);
+            for (const cv::Point& to : ends)
+              if (!split_by_line(mask, fp, to, min_glass, rule.lead).empty()) {
                 deepest = depth;
                 a = fp, b = to;
                 found = true;
                 break;
               }
+            if (!found && depth > deepest_horn)
+              for (const cv::Point& to : ends)
+                if (!split_by_line(mask, fp, to, 0, rule.lead).empty()) {
+                  deepest_horn = depth;
+                  horn_a = fp, horn_b = to;
+                  break;
+                }
           }
         }
       }
-      if (!found) continue;
-      const cv::Mat1i parts = split_by_line(mask, a, b, min_area);
+      bool horn = !found && deepest_horn > 0;
+      if (horn) a = horn_a, b = horn_b;
+      else if (!found) continue;
+      const cv::Mat1i parts = split_by_line(mask, a, b, horn ? 0 : min_glass, rule.lead);
       if (parts.empty()) continue;
+      std::vector<cv::Point> second;
       for (int y = 0; y < roi.height; ++y)
         for (int x = 0; x < roi.width; ++x)
-          if (parts(y, x) == 2) labels(roi.y + y, roi.x + x) = next;
-      ++next, ++made;
+          if (parts(y, x) == 2) second.push_back({roi.x + x, roi.y + y});
+      if (!horn) {
+        // A part narrow throughout would be given back whole by trim_narrow_parts, which
+        // restores the bay: it is a horn.
+        // (trim_narrow_parts' bodies: the smallest piece and a corner's loss.)
+        cv::Mat1b part2;
+        cv::compare(parts, 2, part2, cv::CMP_EQ);
+        cv::Mat1i unused;
+        horn = opening_bodies(part2, narrow_radius, std::max(rule.min_area, 3.0 * narrow_radius * narrow_radius), unused)
+                   .empty();
+      }
+      const int to = horn ? best_neighbour(labels, second, l) : next;
+      if (to == 0) continue;
+      for (const cv::Point& p : second) labels(p.y, p.x) = to;
+      if (!horn) ++next;
+      ++made;
+    }
+    if (made > 0) {
+      frame_strip_follows(labels, rule.frame_inset);
+      split_disconnected(labels); // a horn given away can leave a crumb behind it
     }
     cuts += made;
     if (made == 0) break;
+    relabel(labels);
+    dirty = changed_pieces(start, labels);
   }
   relabel(labels);
   return cuts;

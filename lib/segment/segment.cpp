@@ -358,17 +358,47 @@ Result<PlannedWindow> plan_window(const Photo& photo, const Params& params, cons
     // hole) is cut in two, as the cartoon would otherwise warn (lib/cartoon/cuttability.hpp).
     const double mm_per_working_px = window_width_m(params) * 1000.0 / wc.rgb8.cols;
     // The narrowest cut piece, --min-width-mm, is the centreline's width less the heart.
-    const double narrowest = (sp.min_width_mm + sp.heart_mm) / 2 / mm_per_working_px;
+    // A pixel's distance to the piece's edge is half a pixel more than its distance to the
+    // crack between pixels, where the centreline runs.
+    const double narrowest = (sp.min_width_mm + sp.heart_mm) / 2 / mm_per_working_px + 0.5;
     // Narrow parts first (a relief cut through a neck would leave slivers), then the cuts,
-    // then the narrow parts the cuts left.
-    int changed = seg::trim_narrow_parts(plan.labels, narrowest, min_area);
-    // Each part a quarter above the smallest piece: the cut's came takes its share.
-    if (seg::relief_cuts(plan.labels, 4.0 / mm_per_working_px, 1.25 * min_area) > 0)
-      changed += 1 + seg::trim_narrow_parts(plan.labels, narrowest, min_area);
-    if (changed > 0) {
-      // A tail given away can leave a crumb of its piece: crumbs join a neighbour.
+    // then the narrow parts the cuts left and the crumbs, until nothing changes.
+    seg::ReliefRule relief;
+    relief.min_depth = 4.0 / mm_per_working_px;
+    relief.min_glass = 1.1 * min_area; // a little above absorb_small's, which frames lower
+    relief.min_area = min_area;
+    relief.narrow_radius = narrowest;
+    relief.lead = lead;
+    relief.frame_inset = lead / 2; // where the frame's came runs (planar_tiling)
+    // After its first pass, each step looks again only at the pieces changed since it was last
+    // given them (its own changes among them: a tail given away can make its new piece narrow).
+    cv::Mat1i trim_seen, relief_seen;
+    auto trim = [&] {
+      std::vector<char> look;
+      if (!trim_seen.empty()) look = seg::changed_pieces(trim_seen, plan.labels);
+      trim_seen = plan.labels.clone();
+      return seg::trim_narrow_parts(plan.labels, narrowest, min_area, relief.frame_inset, look.empty() ? nullptr : &look);
+    };
+    auto cut = [&] {
+      std::vector<char> look;
+      if (!relief_seen.empty()) look = seg::changed_pieces(relief_seen, plan.labels);
+      relief_seen = plan.labels.clone();
+      return seg::relief_cuts(plan.labels, relief, look.empty() ? nullptr : &look);
+    };
+    int changed = trim();
+    for (int round = 0; round < 4; ++round) {
+      const int cuts = cut();
+      if (cuts > 0) changed += cuts + trim();
+      if (changed == 0 || (cuts == 0 && round > 0)) break;
+      // A tail given away can leave a crumb of its piece: crumbs join a neighbour, which can
+      // leave it with a narrow part.
       seg::absorb_small(plan.labels, wc, glass_weight(plan.labels), min_area);
       seg::relabel(plan.labels);
+      const int trimmed = trim();
+      if (cuts == 0 && trimmed == 0) break;
+      changed += trimmed;
+    }
+    if (changed > 0) {
       plan.boundary = seg::boundary_distance(plan.labels);
       seg::choose_glass(plan, wc, *palette, seed, sp.glass_variation);
     }

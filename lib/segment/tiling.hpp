@@ -82,18 +82,38 @@ void split_pieces(cv::Mat1i& labels, double max_area, double min_solidity, doubl
 // Necks thinner than 2*radius are cut.
 void mould_smooth(cv::Mat1i& labels, const cv::Mat1f& grad, double radius, double min_keep);
 
-// Relief cuts (relief_cuts.cpp): a piece with a bay deeper than half its mouth and than
+// Gives every 4-connected part of a label its own label (the first keeps the old one).
+// Returns one more than the largest label.
+int split_disconnected(cv::Mat1i& labels);
+
+// Relief cuts (relief_cuts.cpp): a piece with a bay deeper than 0.45 of its mouth and than
 // `min_depth`, or round a hole, is cut in two along the shortest straight chord from the bay's
-// deepest point (or through the hole), where both parts keep `min_area`.  Returns the cuts
-// made; labels end renumbered 1..n.
-int relief_cuts(cv::Mat1i& labels, double min_depth, double min_area);
+// deepest point (or through the hole), where both parts keep `min_glass` glass pixels (more
+// than half the `lead` width inside).  A part that no cut leaves that large, or that is
+// narrower than `narrow_radius` throughout (what trim_narrow_parts would give back; its bodies
+// are `min_area`), is a horn: it goes to the piece it touches most.  Pieces are measured
+// without the pixels within `frame_inset` of the image's edge (outside the frame's came), as
+// trim_narrow_parts does.  All in working pixels.  Returns the cuts made; labels end
+// renumbered 1..n.
+struct ReliefRule {
+  double min_depth = 0, min_glass = 0, min_area = 0, narrow_radius = 0, lead = 0, frame_inset = 0;
+};
+int relief_cuts(cv::Mat1i& labels, const ReliefRule& rule, const std::vector<char>* only = nullptr);
+
+// For each label of `after` (indexed by label), whether its pixels are not exactly those of
+// one label of `before`: the pieces a step changed, which are all that the next step need look
+// at again (`only` in relief_cuts and trim_narrow_parts; labels 1..n, as they leave them).
+std::vector<char> changed_pieces(const cv::Mat1i& before, const cv::Mat1i& after);
 
 // Narrow parts, as the disc of `radius` rolled inside each piece finds them: a piece whose
 // opening falls in two or more parts (of `min_area` / 2 at least) is split at its necks;
 // otherwise the narrow tails the opening leaves (each larger than a corner's loss) go to the
 // neighbour they touch most, and a piece that is narrow throughout goes whole.  Returns the
-// pieces changed; labels end renumbered 1..n.
-int trim_narrow_parts(cv::Mat1i& labels, double radius, double min_area);
+// pieces changed; labels end renumbered 1..n.  Pixels within `frame_inset` of the image's
+// edge lie outside the frame's came: a piece is measured without them, and they follow the
+// glass inside them.
+int trim_narrow_parts(cv::Mat1i& labels, double radius, double min_area, double frame_inset = 0,
+                      const std::vector<char>* only = nullptr);
 
 // Distance in working pixels from each pixel centre to the nearest boundary between labels
 // (the midline between two pixels of different labels), CV_32F; exact Euclidean.

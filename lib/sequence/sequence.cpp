@@ -336,7 +336,10 @@ Result<Json> sequence_file_unguarded(const std::string& input, const std::string
   }
   // A photo: segmented once, then the day is lit over that one map.
   VT_TRY(check_save_map(params.segment.save_map));
-  auto seg = segment_photo_file(input, glass_for_the_model(params), log, false);
+  // The day's --json reports no cartoon, so none is made (--json alone would make one).
+  Params for_segment = glass_for_the_model(params);
+  for_segment.run.json = false;
+  auto seg = segment_photo_file(input, for_segment, log, false);
   if (!seg) return seg.error();
   if (!params.segment.save_map.empty()) {
     const MapSettings s = resolve_map_settings(params, seg->map);

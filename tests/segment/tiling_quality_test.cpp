@@ -2,8 +2,9 @@
 // measured against the photo with the tests' own code (support/window_measures): every pixel
 // is lead or in exactly one connected piece, no piece under the minimum area, 40-3000 pieces,
 // 5th-percentile solidity >= 0.6, lead <= 15%, >= 60% of the photo's strong edges within 1.5
-// lead widths of lead, pieces close in colour to the photo under them; and the same map at
-// any thread count.
+// lead widths of lead, pieces close in colour to the photo under them, a cartoon without a
+// warning; and the same map at any thread count.
+#include "cartoon/pattern.hpp"
 #include "params/param_table.hpp"
 #include "segment/segment.hpp"
 #include "support/test_support.hpp"
@@ -32,6 +33,13 @@ double json_number(const Json& j, const std::string& key) {
 Params quiet_defaults(int threads = 0) {
   Params p = default_params();
   p.run.threads = threads;
+  return p;
+}
+
+// The defaults, with the cartoon made (as --json makes it) and so its warnings.
+Params with_cartoon() {
+  Params p = quiet_defaults();
+  p.run.json = true;
   return p;
 }
 
@@ -111,6 +119,10 @@ void expect_quality(const SegmentResult& r, const test::RgbImage& photo_any_size
   EXPECT_EQ(json_number(s, "glass_specks"), 0) << what;
   EXPECT_GE(json_number(s, "min"), r.targets.min_area) << what; // tile_area_px.min comes first
   expect_pixel_contract(r.map, r.targets.min_area, what);
+  // Issue 12: a glazier can cut every piece as drawn (no narrow strip, neck, deep inside curve
+  // or hole at --min-width-mm's default).
+  if (r.pattern)
+    for (const cartoon::Warning& w : r.pattern->warnings) ADD_FAILURE() << what << ": " << w.message;
 }
 
 } // namespace
@@ -119,8 +131,9 @@ class ShippedPhoto : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(ShippedPhoto, TilingMeetsTheQualityContract) {
   const std::string path = test::data_path(std::string("photos/") + GetParam());
-  auto r = segment_photo_file(path, quiet_defaults(), Log{}, true);
+  auto r = segment_photo_file(path, with_cartoon(), Log{}, true);
   ASSERT_TRUE(r.ok()) << r.error().what();
+  ASSERT_TRUE(r->pattern);
   const test::RgbImage photo = test::read_rgb(path);
   ASSERT_GT(photo.width, 0) << path;
   expect_quality(*r, photo, GetParam());
@@ -133,8 +146,9 @@ TEST(Segment, GeneralisesToUnseenPhotos) {
   const int sizes[][2] = {{700, 380}, {333, 500}, {420, 420}};
   for (unsigned seed = 1; seed <= 3; ++seed) {
     const Photo photo = test::blob_photo(seed, sizes[seed - 1][0], sizes[seed - 1][1]);
-    auto r = segment_photo(photo, quiet_defaults(), Log{}, true);
+    auto r = segment_photo(photo, with_cartoon(), Log{}, true);
     ASSERT_TRUE(r.ok()) << r.error().what();
+    ASSERT_TRUE(r->pattern);
     expect_quality(*r, test::as_rgb(photo), "synthetic photo " + std::to_string(seed));
   }
 }
