@@ -138,6 +138,100 @@ void simplify_curve(std::vector<Pt>& p, double tol) {
 }
 
 
+// Two junctions joined by a curve shorter than the came's face are one solder joint: the curve
+// would be hidden under the joint, and its two corners make the notch of a zigzag in each
+// piece beside it.  Such a curve goes, and its ends become one junction where the others meet
+// (at the frame's junction if one is on the frame; never at a corner of the frame, nor where
+// another curve joins the same two).  Before fairing, on the working copy's cracks.
+void merge_close_junctions(PlanarTiling& t, int w, int h, double min_length) {
+  auto is_corner = [&](const Junction& jn) { return (jn.p.x == 0 || jn.p.x == w) && (jn.p.y == 0 || jn.p.y == h); };
+  std::vector<int> alias(t.junctions.size());
+  for (std::size_t k = 0; k < alias.size(); ++k) alias[k] = static_cast<int>(k);
+  auto root = [&](int j) {
+    while (alias[static_cast<std::size_t>(j)] != j) j = alias[static_cast<std::size_t>(j)];
+    return j;
+  };
+  std::vector<char> gone(t.curves.size(), 0);
+  std::map<std::pair<int, int>, int> joining; // curves between each pair of junctions
+  for (const Curve& c : t.curves)
+    if (c.from >= 0) ++joining[{std::min(c.from, c.to), std::max(c.from, c.to)}];
+  for (std::size_t k = 0; k < t.curves.size(); ++k) {
+    Curve& c = t.curves[k];
+    if (c.frame() || c.from < 0) continue;
+    const int a = root(c.from), b = root(c.to);
+    if (a == b || polyline_length(c.pts) >= min_length) continue;
+    if (joining[{std::min(c.from, c.to), std::max(c.from, c.to)}] > 1) continue;
+    Junction &ja = t.junctions[static_cast<std::size_t>(a)], &jb = t.junctions[static_cast<std::size_t>(b)];
+    if (is_corner(ja) || is_corner(jb) || (ja.on_frame && jb.on_frame)) continue;
+    // The survivor: the one on the frame, if either is (it must stay on it).
+    Junction& keep = jb.on_frame ? jb : ja;
+    if (!keep.on_frame) keep.p = {(ja.p.x + jb.p.x) / 2, (ja.p.y + jb.p.y) / 2};
+    keep.degree = ja.degree + jb.degree - 2;
+    const int kept = jb.on_frame ? b : a, dropped = jb.on_frame ? a : b;
+    alias[static_cast<std::size_t>(dropped)] = kept;
+    t.junctions[static_cast<std::size_t>(dropped)].degree = 0; // no longer a joint
+    gone[k] = 1;
+  }
+  std::vector<Curve> kept;
+  kept.reserve(t.curves.size());
+  for (std::size_t k = 0; k < t.curves.size(); ++k) {
+    if (gone[k]) continue;
+    Curve c = std::move(t.curves[k]);
+    if (c.from >= 0) c.from = root(c.from), c.to = root(c.to);
+    kept.push_back(std::move(c));
+  }
+  t.curves = std::move(kept);
+}
+
+// The angle (radians, 0 to pi) by which curve `p` turns at point i, between its chords to the
+// points `arm` before and after it along the curve; -1 where the curve ends within `arm`.
+double turn_at(const std::vector<Pt>& p, std::size_t i, double arm) {
+  auto reach = [&](int step) -> std::ptrdiff_t {
+    double s = 0;
+    for (std::ptrdiff_t k = static_cast<std::ptrdiff_t>(i); k + step >= 0 && k + step < static_cast<std::ptrdiff_t>(p.size()); k += step) {
+      const Pt &u = p[static_cast<std::size_t>(k)], &v = p[static_cast<std::size_t>(k + step)];
+      s += std::hypot(v.x - u.x, v.y - u.y);
+      if (s >= arm) return k + step;
+    }
+    return -1;
+  };
+  const std::ptrdiff_t a = reach(-1), b = reach(1);
+  if (a < 0 || b < 0) return -1;
+  const Pt &pa = p[static_cast<std::size_t>(a)], &o = p[i], &pb = p[static_cast<std::size_t>(b)];
+  const double ux = o.x - pa.x, uy = o.y - pa.y, vx = pb.x - o.x, vy = pb.y - o.y;
+  return std::abs(std::atan2(ux * vy - uy * vx, ux * vx + uy * vy));
+}
+
+// A turn sharper than `max_turn` within `arm` of a point is a notch in the piece on its inside,
+// which a cutter cannot follow (and a point on the piece outside it, which snaps): the stretch
+// of three arms either side of it is smoothed further, 16 steps at a time, until no such turn
+// is left (a point as wide as the segmentation leaves one takes about 20 passes).  The
+// curve's ends (its junctions) stay.  Open curves only: a closed curve round an island is a
+// whole shape, and its fairing is enough.
+void relieve_sharp_turns(std::vector<Pt>& p, double arm, double max_turn) {
+  const std::size_t n = p.size();
+  if (n < 3) return;
+  std::vector<double> s(n, 0); // arc length
+  for (int pass = 0; pass < 40; ++pass) {
+    for (std::size_t k = 1; k < n; ++k) s[k] = s[k - 1] + std::hypot(p[k].x - p[k - 1].x, p[k].y - p[k - 1].y);
+    std::vector<char> in(n, 0);
+    bool any = false;
+    for (std::size_t i = 1; i + 1 < n; ++i) {
+      if (turn_at(p, i, arm) <= max_turn) continue;
+      any = true;
+      for (std::size_t k = i; k > 0 && s[i] - s[k] <= 3 * arm; --k) in[k] = 1;
+      for (std::size_t k = i; k + 1 < n && s[k] - s[i] <= 3 * arm; ++k) in[k] = 1;
+    }
+    if (!any) return;
+    std::vector<Pt> q = p;
+    for (int it = 0; it < 16; ++it) {
+      for (std::size_t i = 1; i + 1 < n; ++i)
+        if (in[i]) q[i] = {p[i].x + 0.5 * ((p[i - 1].x + p[i + 1].x) / 2 - p[i].x), p[i].y + 0.5 * ((p[i - 1].y + p[i + 1].y) / 2 - p[i].y)};
+      p = q;
+    }
+  }
+}
+
 // Where three curves meet, each is turned about the junction, most at the junction and not
 // at all `reach` along it (a smoothstep), so that they leave it at 120 degrees to each other:
 // the three directions are fitted with the nearest ideal star and each turns towards its ray,
@@ -301,6 +395,9 @@ PlanarTiling planar_tiling(const cv::Mat1i& labels, int width, int height, doubl
     for (int i = 0; i < w; ++i)
       if (g.exists(i, j, 0) && !g.visited(i, j, 0)) t.curves.push_back(walk(i, j, 0, -1));
 
+  // A curve shorter than the came's face joins two junctions into one joint.
+  merge_close_junctions(t, w, h, lead_width * w / width);
+
   // Fairing: the curves are smoothed with their ends held, then each junction moves half way
   // to the mean of its curves' nearest points (a Laplacian step, whose rest is where the
   // curves pull equally: 120 degrees for three), and again.  A junction on the frame slides
@@ -341,6 +438,10 @@ PlanarTiling planar_tiling(const cv::Mat1i& labels, int width, int height, doubl
   }
 
   turn_junctions(t, w, 12.0);
+  // No turn within a curve sharper than 50 degrees over 2.5 working pixels (3.3 mm of a metre
+  // wide window at the default working size).
+  for (Curve& c : t.curves)
+    if (!c.frame() && c.from >= 0) relieve_sharp_turns(c.pts, 2.5, 50 * M_PI / 180);
   for (Curve& c : t.curves) { // the turn can push a point past the frame
     if (c.frame()) continue;
     for (Pt& p : c.pts) p.x = std::clamp(p.x, 0.0, static_cast<double>(w)), p.y = std::clamp(p.y, 0.0, static_cast<double>(h));

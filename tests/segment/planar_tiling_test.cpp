@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -124,4 +125,81 @@ TEST(PlanarTiling, FairingTurnsATJunctionTowards120DegreesAndSmoothsTheStaircase
       EXPECT_NEAR(p.y, line, 0.15) << p.x;
     }
   }
+}
+
+namespace {
+
+// The largest angle (degrees) by which polyline `p` turns at one of its points, between the
+// chords to the points `arm` before and after it along it (points where the polyline ends
+// within `arm` are not measured).  Resampled at arm / 8 first.
+double sharpest_turn(const std::vector<Pt>& pts, double arm) {
+  std::vector<Pt> p{pts.front()};
+  const double step = arm / 8;
+  for (std::size_t k = 1; k < pts.size(); ++k) {
+    const Pt &a = pts[k - 1], &b = pts[k];
+    const int n = std::max(1, static_cast<int>(std::ceil(std::hypot(b.x - a.x, b.y - a.y) / step)));
+    for (int i = 1; i <= n; ++i) p.push_back({a.x + (b.x - a.x) * i / n, a.y + (b.y - a.y) * i / n});
+  }
+  std::vector<double> s(p.size(), 0);
+  for (std::size_t k = 1; k < p.size(); ++k) s[k] = s[k - 1] + std::hypot(p[k].x - p[k - 1].x, p[k].y - p[k - 1].y);
+  double worst = 0;
+  std::size_t a = 0, b = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    while (a < i && s[i] - s[a + 1] >= arm) ++a;
+    while (b < p.size() && s[b] - s[i] < arm) ++b;
+    if (s[i] - s[a] < arm || b >= p.size()) continue;
+    const double ux = p[i].x - p[a].x, uy = p[i].y - p[a].y, vx = p[b].x - p[i].x, vy = p[b].y - p[i].y;
+    worst = std::max(worst, std::abs(std::atan2(ux * vy - uy * vx, ux * vx + uy * vy)) * 180 / M_PI);
+  }
+  return worst;
+}
+
+} // namespace
+
+TEST(PlanarTiling, JunctionsCloserThanTheCamesFaceAreOneJoint) {
+  // Four pieces whose vertical boundary steps one pixel sideways where they meet: a raster
+  // four-way joint, traced as two junctions a crack apart.  With lead 3 pixels wide they are
+  // one joint of four curves, and the outlines still cover the window once.
+  const int w = 60, h = 40;
+  cv::Mat1i l(h, w);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) l(y, x) = y < h / 2 ? (x < 30 ? 1 : 2) : (x < 31 ? 3 : 4);
+  const double lead = 3;
+  const PlanarTiling t = planar_tiling(l, w, h, lead);
+  int joints = 0;
+  for (const Junction& j : t.junctions)
+    if (!j.on_frame && j.degree >= 3) {
+      ++joints;
+      EXPECT_EQ(j.degree, 4);
+      EXPECT_NEAR(j.p.x, 30.5, 1.0);
+      EXPECT_NEAR(j.p.y, h / 2.0, 1.0);
+    }
+  EXPECT_EQ(joints, 1);
+  for (const Curve& c : t.curves) EXPECT_GE(polyline_length(c.pts), lead) << c.left << "|" << c.right;
+  double total = 0;
+  for (int p = 1; p <= t.pieces; ++p)
+    for (const auto& outline : t.outlines[static_cast<std::size_t>(p)]) total += area(t.polygon(outline));
+  EXPECT_NEAR(total, (w - lead) * (h - lead), 1e-6 * w * h);
+}
+
+TEST(PlanarTiling, NoCurveTurnsSharperThanACutterCanFollow) {
+  // Piece 2 sends a spike up into piece 1, a triangle 12 pixels wide at its base and 16
+  // long (as wide as the segmentation leaves a part: narrower ones go to a neighbour): its
+  // tip turns the curve between them by about 140 degrees, a notch in piece 1 and a point
+  // that snaps in piece 2.  Faired, no curve turns by more than 60 degrees over 2.5 pixels.
+  const int w = 60, h = 60;
+  cv::Mat1i l(h, w);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const bool spike = y >= 20 && std::abs(x + 0.5 - 30) < 6 * (y - 20) / 16.0 + 0.5;
+      l(y, x) = y >= 36 || spike ? 2 : 1;
+    }
+  const PlanarTiling t = planar_tiling(l, w, h, 2);
+  bool found = false;
+  for (const Curve& c : t.curves) {
+    if (c.frame()) continue;
+    found |= (c.left == 1 && c.right == 2) || (c.left == 2 && c.right == 1);
+    EXPECT_LE(sharpest_turn(c.pts, 2.5), 60) << c.left << "|" << c.right;
+  }
+  EXPECT_TRUE(found);
 }
