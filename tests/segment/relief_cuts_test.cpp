@@ -74,6 +74,14 @@ bool only_from(const cv::Mat1i& before, const cv::Mat1i& after, int label, int o
   return true;
 }
 
+// Bays from 4 pixels deep; parts of `min_glass` glass pixels with lead `lead` wide; narrow
+// below a disc of radius 2.
+ReliefRule rule_of(double min_glass, double lead) {
+  ReliefRule rule;
+  rule.min_depth = 4, rule.min_glass = min_glass, rule.min_area = min_glass, rule.narrow_radius = 2, rule.lead = lead;
+  return rule;
+}
+
 // The C's fate: one piece made of its pixels alone (the rest of it), with no deep bay left;
 // its horns joined neighbours (pieces with other pixels too), so that no new piece was made.
 void expect_horn_given_away(const cv::Mat1i& before, const cv::Mat1i& after) {
@@ -94,9 +102,7 @@ TEST(ReliefCuts, ACutGivesTwoPiecesWhereBothKeepTheSmallestSize) {
   const cv::Mat1i before = c_round_a_disc();
   ASSERT_GT(deepest_bay(before, 2), 0.5);
   cv::Mat1i l = before.clone();
-  ReliefRule rule;
-  rule.min_depth = 4, rule.min_glass = 150, rule.min_area = 150, rule.narrow_radius = 2, rule.lead = 0;
-  EXPECT_GE(relief_cuts(l, rule), 1);
+  EXPECT_GE(relief_cuts(l, rule_of(150, 0)), 1);
   // (Piece 1, round the island, is cut through its hole too.)
   const std::set<int> now = labels_of(before, l, 2);
   ASSERT_EQ(now.size(), 2u) << "the C is cut in two";
@@ -110,10 +116,8 @@ TEST(ReliefCuts, ACutGivesTwoPiecesWhereBothKeepTheSmallestSize) {
 TEST(ReliefCuts, WhereNoCutLeavesTwoPiecesTheHornGoesToThePieceItTouchesMost) {
   const cv::Mat1i before = c_round_a_disc();
   cv::Mat1i l = before.clone();
-  ReliefRule rule;
   // The C holds about 690 pixels: no cut leaves two parts of 400.
-  rule.min_depth = 4, rule.min_glass = 400, rule.min_area = 400, rule.narrow_radius = 2, rule.lead = 0;
-  EXPECT_GE(relief_cuts(l, rule), 1);
+  EXPECT_GE(relief_cuts(l, rule_of(400, 0)), 1);
   expect_horn_given_away(before, l);
 }
 
@@ -122,9 +126,7 @@ TEST(ReliefCuts, APartMustKeepItsGlassOnceTheLeadIsDrawnNotOnlyItsPixels) {
   // keeps hardly any glass, so no cut makes two pieces, and its horn goes instead.
   const cv::Mat1i before = c_round_a_disc();
   cv::Mat1i l = before.clone();
-  ReliefRule rule;
-  rule.min_depth = 4, rule.min_glass = 150, rule.min_area = 150, rule.narrow_radius = 2, rule.lead = 8;
-  EXPECT_GE(relief_cuts(l, rule), 1);
+  EXPECT_GE(relief_cuts(l, rule_of(150, 8)), 1);
   expect_horn_given_away(before, l);
 }
 
