@@ -36,6 +36,10 @@ target_link_libraries(vitrail_test_main PRIVATE vitrail_test_support vitrail_war
 function(vitrail_add_test_binary name)
   cmake_parse_arguments(T "" "LABELS;TIMEOUT;ENVIRONMENT;COST" "SOURCES" ${ARGN})
   add_executable(${name} ${T_SOURCES})
+  # A unity build (8 sources a unit) parses GoogleTest's, OpenCV's and OIIO's headers once per
+  # batch instead of once per test file, in this build and the sanitizer build alike.  Small
+  # batches, so that the largest test binary is not one long compile at the end of the build.
+  set_target_properties(${name} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
   target_link_libraries(${name} PRIVATE vitrail_test_main vitrail_test_support vitrail_warnings)
   add_dependencies(${name} vitrail vitrail-make-window)
   set(props)
