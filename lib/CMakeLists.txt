@@ -41,7 +41,7 @@ target_link_libraries(vitrail_lib
 set_property(TARGET vitrail_lib PROPERTY VITRAIL_MODEL_DIR ${CMAKE_CURRENT_SOURCE_DIR}/model)
 
 # Areas that add their own sources to the library (segmentation, the GL pass, the sun).
-foreach(area segment cartoon backend/gl sun sequence batch spectral room)
+foreach(area segment cartoon backend/gl sun sequence batch spectral room web)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/sources.cmake)
     include(${CMAKE_CURRENT_SOURCE_DIR}/${area}/sources.cmake)
   endif()

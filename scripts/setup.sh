@@ -17,10 +17,12 @@ cd "$(dirname "$0")/.."
 # tzdata: the tz database that --tz names zones from (read at run time).
 # libcairo2-dev, libpolyclipping-dev: the cartoon's PDF pages and its cut lines (--pattern);
 # librsvg2-bin, poppler-utils: the tests read the SVG and the PDF back with rsvg-convert and pdfinfo.
+# chromium: the browser test opens the interactive window (-o FILE.html) in headless Chromium
+# (tests/web/browser_test.cpp); vitrail itself never needs it.
 packages=(cmake g++ make pkg-config libcairo2-dev libpolyclipping-dev librsvg2-bin poppler-utils
   libopencv-dev libopencv-contrib-dev libopenimageio-dev openimageio-tools
   libcli11-dev libosmesa6-dev libegl-dev libgtest-dev libbenchmark-dev
-  clang libclang-rt-14-dev colord-data opencv-data dpkg-dev tzdata)
+  clang libclang-rt-14-dev colord-data opencv-data dpkg-dev tzdata chromium)
 
 missing=()
 for p in "${packages[@]}"; do

@@ -85,7 +85,7 @@ target_compile_definitions(vitrail_cli_tests PRIVATE VITRAIL_MAN_PAGE="${VITRAIL
   VITRAIL_BASH_COMPLETION="${VITRAIL_BASH_COMPLETION}" VITRAIL_BINARY_DIR="${PROJECT_BINARY_DIR}")
 add_dependencies(vitrail_cli_tests vitrail_docs)
 
-foreach(area segment gl sun hardening fuzz spectral room)
+foreach(area segment gl sun hardening fuzz spectral room web)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}.cmake)
     include(${CMAKE_CURRENT_SOURCE_DIR}/${area}.cmake)
   endif()

@@ -1,7 +1,7 @@
 #include "output/encode.hpp"
 
 #include "core/parallel.hpp"
-#include "model/glsl_compat.hpp"
+#include "model/output_encoding.hpp"
 
 #include <OpenImageIO/half.h>
 
@@ -20,33 +20,24 @@ Tonemap tonemap_from_name(const std::string& name) {
 
 namespace {
 
-// Forced inline: the encoder's loop calls these per sample, and an out-of-line call there
-// keeps the loop scalar (a 12 MP PNG spent 0.5 s of a render's 4 s in them).
+// The tone maps and the sRGB curve are lib/model/output_encoding.glsl's, the text that the
+// browser window's shader runs too.  Forced inline: the encoder's loop calls these per
+// sample, and an out-of-line call there keeps the loop scalar (a 12 MP PNG spent 0.5 s of a
+// render's 4 s in them).
 VT_INLINE float tone_of(Tonemap t, float x) {
   x = x > 0.0f ? x : 0.0f; // NaN-safe: NaN compares false and becomes 0
   switch (t) {
   case Tonemap::none: break;
-  case Tonemap::soft: {
-    // Value and slope continuous at the knee: y = k + (1 - k)(1 - e^(-(x - k)/(1 - k))).
-    constexpr float knee = 0.9f, span = 1.0f - knee;
-    if (x > knee) x = knee + span * (1.0f - glsl::exp2(-1.44269504f * (x - knee) / span));
-    break;
-  }
-  case Tonemap::reinhard: x = x / (1.0f + x); break;
-  case Tonemap::aces: // Narkowicz 2015, fit of the ACES RRT+ODT
-    x = (x * (2.51f * x + 0.03f)) / (x * (2.43f * x + 0.59f) + 0.14f);
-    break;
+  case Tonemap::soft: x = glsl::tonemap_soft(x); break;
+  case Tonemap::reinhard: x = glsl::tonemap_reinhard(x); break;
+  case Tonemap::aces: x = glsl::tonemap_aces(x); break;
   }
   return x < 1.0f ? x : 1.0f;
 }
 
 // sRGB encoding with the vectorisable exp2/log2 of the model's math layer; accurate to
 // about 1e-6, far below half a step of 16-bit output.
-VT_INLINE float srgb_of(float v) {
-  const float lin = 12.92f * v;
-  const float curve = 1.055f * glsl::exp2(glsl::log2(v > 1e-30f ? v : 1e-30f) * (1.0f / 2.4f)) - 0.055f;
-  return v <= 0.0031308f ? lin : curve;
-}
+VT_INLINE float srgb_of(float v) { return glsl::srgb_encode(v); }
 
 template <Tonemap T> VT_INLINE float tonemapped(float x) { return tone_of(T, x); }
 

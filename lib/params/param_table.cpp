@@ -112,6 +112,10 @@ void add_relight_params(std::vector<ParamDef>& t) {
        "for a painted map without alpha: pixels with max(R,G,B) <= t (encoded 0..1) are lead",
        0, 1, nullptr, nullptr,
        +[](Params& p) -> std::optional<double>& { return p.map.lead_threshold; }});
+  add({"grisaille", ParamType::choice, cmd_lighting, "Map", "on",
+       "show the vitreous paint of the map's paint channel (on), or relight the glass as if it were "
+       "unpainted (off)",
+       unbounded_lo, unbounded_hi, "on|off", nullptr, +[](Params& p) -> std::string& { return p.map.grisaille; }});
   add({"max-pixels", ParamType::integer, cmd_all & ~cmd_sun, "Map", "100000000",
        "refuse inputs with more pixels than this, before decoding them", 1, 4e9, nullptr,
        nullptr, +[](Params& p) -> std::int64_t& { return p.map.max_pixels; }});

@@ -41,6 +41,7 @@ struct MapInputParams {
   std::optional<double> lead_threshold;   // --lead-threshold (painted maps)
   std::optional<double> window_width_m;   // --window-width (else the map's header, else 1)
   std::int64_t max_pixels = 0;            // --max-pixels
+  std::string grisaille;                  // --grisaille on|off: show the map's paint channel
 };
 
 struct OutputParams {

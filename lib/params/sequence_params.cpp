@@ -47,13 +47,16 @@ void add_sequence_params(std::vector<ParamDef>& t) {
     t.push_back(d);
   };
   constexpr unsigned seq = cmd_sequence, sun = cmd_sun, both = cmd_sequence | cmd_sun;
+  // relight and render take the place, the day and the facing for an .html window's time of
+  // day slider (lib/web/sun_table.cpp), and only for that.
+  constexpr unsigned page = cmd_relight | cmd_render;
   constexpr unsigned batch = cmd_segment | cmd_relight | cmd_render; // commands with many inputs
 
-  add({"lat", ParamType::real, both, "Sun", nullptr, "latitude in degrees, north positive (required)", -90, 90,
+  add({"lat", ParamType::real, both | page, "Sun", nullptr, "latitude in degrees, north positive (required; relight and render: only for an .html window's time of day)", -90, 90,
        nullptr, nullptr, +[](Params& p) -> std::optional<double>& { return p.sequence.lat; }});
-  add({"lon", ParamType::real, both, "Sun", nullptr, "longitude in degrees, east positive (required)", -180, 180,
+  add({"lon", ParamType::real, both | page, "Sun", nullptr, "longitude in degrees, east positive (required; relight and render: only for an .html window's time of day)", -180, 180,
        nullptr, nullptr, +[](Params& p) -> std::optional<double>& { return p.sequence.lon; }});
-  add_text({"date", ParamType::text, seq, "Sun", nullptr, "local date of the day, YYYY-MM-DD (required)",
+  add_text({"date", ParamType::text, seq | page, "Sun", nullptr, "local date of the day, YYYY-MM-DD (required)",
             unbounded_lo, unbounded_hi, nullptr, nullptr, +[](Params& p) -> std::string& { return p.sequence.date; }},
            check_date);
   add_text({"from", ParamType::text, seq, "Sun", "06:00", "local time of the first frame, HH:MM", unbounded_lo,
@@ -69,12 +72,12 @@ void add_sequence_params(std::vector<ParamDef>& t) {
        "the most frames a sequence may have; a day of --every 1s is 54,001 frames, far more than "
        "anyone means by accident, so more than this is refused unless this is raised",
        1, 10000000, nullptr, nullptr, +[](Params& p) -> std::int64_t& { return p.sequence.max_frames; }});
-  add_text({"tz", ParamType::text, both, "Sun", nullptr,
+  add_text({"tz", ParamType::text, both | page, "Sun", nullptr,
             "time zone of the local times, an IANA name from the system's tz database (Europe/Paris, "
             "America/New_York, Asia/Tokyo), daylight saving included; this or --utc-offset is required",
             unbounded_lo, unbounded_hi, nullptr, nullptr, +[](Params& p) -> std::string& { return p.sequence.tz; }},
            check_tz);
-  add_text({"utc-offset", ParamType::text, both, "Sun", nullptr,
+  add_text({"utc-offset", ParamType::text, both | page, "Sun", nullptr,
             "fixed offset of the local times from UTC, +HH:MM or -HH:MM (no daylight saving); this or --tz "
             "is required",
             unbounded_lo, unbounded_hi, nullptr, nullptr,
@@ -85,11 +88,11 @@ void add_sequence_params(std::vector<ParamDef>& t) {
             "(required)",
             unbounded_lo, unbounded_hi, nullptr, nullptr, +[](Params& p) -> std::string& { return p.sequence.time; }},
            check_time);
-  add({"facing", ParamType::real, both, "Sun", nullptr,
+  add({"facing", ParamType::real, both | page, "Sun", nullptr,
        "azimuth (degrees from north, clockwise) that the window's outside face looks towards; "
        "sequence default 180 (a south window)",
        0, 360, nullptr, nullptr, +[](Params& p) -> std::optional<double>& { return p.sequence.facing; }});
-  add({"sun-color", ParamType::choice, seq, "Sun", "on",
+  add({"sun-color", ParamType::choice, seq | page, "Sun", "on",
        "colour and strength of the direct sun from its elevation (air mass): on, or off for a "
        "constant white sun",
        unbounded_lo, unbounded_hi, "on|off", nullptr, +[](Params& p) -> std::string& { return p.sequence.sun_color; }});

@@ -52,10 +52,12 @@ Result<ModelFrame> make_model_frame(const Params& params, const FrameGeometry& g
 
 Result<PreparedMap> prepare_for_model(const Params& params, const MapSource& map, double ref_thickness_mm,
                                       double window_width_m, int threads, Json* stats) {
-  if (model_kind(params) == ModelKind::paper) return prepare_map(map, ref_thickness_mm, window_width_m, threads);
+  const bool with_paint = params.map.grisaille != "off";
+  if (model_kind(params) == ModelKind::paper)
+    return prepare_map(map, ref_thickness_mm, window_width_m, threads, with_paint);
   const auto t0 = Clock::now();
   SpectralPrepStats s;
-  auto pm = prepare_physical_map(map, ref_thickness_mm, window_width_m, threads, &s);
+  auto pm = prepare_physical_map(map, ref_thickness_mm, window_width_m, threads, &s, with_paint);
   if (!pm) return pm.error();
   if (stats) {
     Json j = Json::object();

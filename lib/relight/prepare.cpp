@@ -21,7 +21,7 @@ void copy_normals(const Planes& in, Planes& out, int y) {
 } // namespace
 
 PreparedMap prepare_map(const MapSource& map, double ref_thickness_mm, double window_width_m,
-                        int threads) {
+                        int threads, bool with_paint) {
   PreparedMap pm;
   const int W = map.width(), H = map.height();
   pm.planes = Planes(W, H, prepared_channel_count);
@@ -41,7 +41,7 @@ PreparedMap prepare_map(const MapSource& map, double ref_thickness_mm, double wi
         float* cov = out.row(pc_cov_r + c, y);
         float* depth = out.row(pc_depth_r + c, y);
         for (int x = 0; x < W; ++x) {
-          cov[x] = glsl::glass_coverage(a[x], p[x]) * g[x];
+          cov[x] = glsl::glass_coverage(a[x], with_paint ? p[x] : 0.0f) * g[x];
           depth[x] = glsl::optical_depth(g[x], d[x], dref);
         }
       }
@@ -52,7 +52,7 @@ PreparedMap prepare_map(const MapSource& map, double ref_thickness_mm, double wi
 }
 
 Result<PreparedMap> prepare_physical_map(const MapSource& map, double ref_thickness_mm, double window_width_m,
-                                         int threads, SpectralPrepStats* stats) {
+                                         int threads, SpectralPrepStats* stats, bool with_paint) {
   auto cs = spectral::colour_system();
   if (!cs) return cs.error();
   PreparedMap pm;
@@ -75,7 +75,7 @@ Result<PreparedMap> prepare_physical_map(const MapSource& map, double ref_thickn
       float* cov = out.row(pc_coverage, y);
       float* ratio = out.row(pc_thickness_ratio, y);
       for (int x = 0; x < W; ++x) {
-        cov[x] = glsl::glass_coverage(a[x], p[x]);
+        cov[x] = glsl::glass_coverage(a[x], with_paint ? p[x] : 0.0f);
         ratio[x] = d[x] * inv_dref;
       }
       copy_normals(in, out, y);

@@ -52,8 +52,9 @@ struct PreparedMap {
 };
 
 // Uses the shared model's optical_depth(), so the precomputation is part of the one model.
+// `with_paint` false relights the glass as if it were unpainted (--grisaille off).
 PreparedMap prepare_map(const MapSource& map, double ref_thickness_mm, double window_width_m,
-                        int threads);
+                        int threads, bool with_paint = true);
 
 struct SpectralPrepStats {
   std::size_t distinct_colours = 0;
@@ -63,6 +64,7 @@ struct SpectralPrepStats {
 // For --model physical: every distinct glass colour's spectrum fitted once (lib/spectral),
 // coverage and thickness ratio.  Fails only when the CIE tables cannot be read.
 Result<PreparedMap> prepare_physical_map(const MapSource& map, double ref_thickness_mm, double window_width_m,
-                                         int threads, SpectralPrepStats* stats = nullptr);
+                                         int threads, SpectralPrepStats* stats = nullptr,
+                                         bool with_paint = true);
 
 } // namespace vitrail

@@ -8,6 +8,7 @@
 #include "params/param_table.hpp"
 #include "relight/model_frame.hpp"
 #include "relight/room_outputs.hpp"
+#include "web/window_page.hpp"
 
 #include <algorithm>
 
@@ -65,6 +66,23 @@ Result<WriteOptions> output_options(const Params& params, const std::string& out
   return w;
 }
 
+Result<WriteOptions> lit_output_options(const Params& params, const std::string& out_path) {
+  const bool page = is_window_page_path(out_path);
+  VT_TRY(check_window_page_options(params, page));
+  if (!page) return output_options(params, out_path);
+  if (!params.output.format.empty())
+    return Error::usage("--format", "cannot be combined with -o " + out_path + ", an .html window");
+  if (params.output.bit_depth != "auto" && !params.output.bit_depth.empty())
+    return Error::usage("--bit-depth", "cannot be combined with -o " + out_path + ", an .html window (8-bit)");
+  VT_TRY(check_destination(out_path));
+  WriteOptions w;
+  w.format.name = "html";
+  w.encode.exposure_ev = params.output.exposure;
+  w.encode.tonemap = tonemap_from_name(params.output.tonemap);
+  w.encode.threads = static_cast<int>(params.run.threads);
+  return w;
+}
+
 Attributes output_metadata(const std::string& command, const std::string& backend,
                            const Params& params, unsigned command_bit, const Json& frame,
                            const std::string& input, bool with_segmentation) {
@@ -100,7 +118,7 @@ namespace {
 Result<Json> relight(const MapSource& map, MapSource* owned, const std::string& input_name,
                      const std::string& out_path, const Params& params, const Log& log,
                      const std::string& command, unsigned command_bit, Json timings) {
-  auto wopt = output_options(params, out_path);
+  auto wopt = lit_output_options(params, out_path);
   if (!wopt) return wopt.error();
   const int threads = static_cast<int>(params.run.threads);
 
@@ -129,11 +147,64 @@ Result<Json> relight(const MapSource& map, MapSource* owned, const std::string& 
   const PreparedMap& prepared = *prepared_or;
   timings.set("prepare_ms", ms_since(t0));
   const int W = prepared.width(), H = prepared.height();
+  // The page takes what it needs of the map now, before the map is released.
+  const bool page = wopt->format.name == "html";
+  WindowPage window_page;
+  if (page) {
+    t0 = Clock::now();
+    WindowPageInputs in;
+    in.input_name = input_name;
+    in.command = command;
+    in.command_bit = command_bit;
+    // A render that saved its map: the page's command line relights that map, which gives
+    // the frame without segmenting again.
+    if (command == "render" && !params.segment.save_map.empty()) {
+      in.input_name = params.segment.save_map;
+      in.command = "relight";
+      in.command_bit = cmd_relight;
+    }
+    in.ref_thickness_mm = settings.ref_thickness_mm;
+    in.geometry = geom;
+    in.frame = *frame;
+    in.threads = threads;
+    auto made = make_window_page(map, params, in);
+    if (!made) return made.error();
+    window_page = std::move(*made);
+    timings.set("page_ms", ms_since(t0));
+  }
   // What was done to the photo on the way in stays with the picture made from it.
   Attributes carried;
   for (const auto& [k, v] : map.attributes)
     if (k == "vitrail:orientation") carried.emplace_back(k, v);
   if (owned) *owned = MapSource{};
+
+  Json frame_info = frame_json(*frame);
+  frame_info.set("ref_thickness_mm", settings.ref_thickness_mm);
+  const Json model_info = model_json(*model_frame, params);
+  for (const auto& [k, v] : model_info.members()) frame_info.set(k, v);
+  const auto page_result = [&](const std::string& backend_name) {
+    Json j = Json::object();
+    j.set("command", command);
+    j.set("input", input_name);
+    j.set("output", out_path);
+    j.set("width", W);
+    j.set("height", H);
+    j.set("backend", backend_name);
+    j.set("format", "html");
+    j.set("frame", frame_info);
+    j.set("params", params_json(params, command_bit));
+    j.set("page", window_page.info);
+    return j;
+  };
+  // A page without a floor file renders nothing here: the browser does.
+  if (page && !wants_room(params)) {
+    t0 = Clock::now();
+    VT_TRY(write_file_atomically(out_path, window_page.html, nullptr));
+    timings.set("write_ms", ms_since(t0));
+    Json j = page_result("webgl2");
+    j.set("timings", timings);
+    return j;
+  }
 
   auto choice = select_backend(params.run.backend, threads, log);
   if (!choice) return choice.error();
@@ -178,10 +249,17 @@ Result<Json> relight(const MapSource& map, MapSource* owned, const std::string& 
     }
   }
 
-  Json frame_info = frame_json(*frame);
-  frame_info.set("ref_thickness_mm", settings.ref_thickness_mm);
-  const Json model_info = model_json(*model_frame, params);
-  for (const auto& [k, v] : model_info.members()) frame_info.set(k, v);
+  if (page) { // with the floor file, committed together
+    t0 = Clock::now();
+    VT_TRY(write_file_atomically(out_path, window_page.html, &pending));
+    VT_TRY(commit_all(pending));
+    timings.set("write_ms", ms_since(t0));
+    Json j = page_result("webgl2");
+    j.set("timings", timings);
+    j.set("floor", params.room.floor);
+    j.set("room", room_info);
+    return j;
+  }
   WriteOptions w = *wopt;
   w.metadata = output_metadata(command, backend.name(), params, command_bit, frame_info, input_name);
   w.metadata.insert(w.metadata.end(), carried.begin(), carried.end());
@@ -235,7 +313,7 @@ Result<Json> relight_map(MapSource&& map, const std::string& input_name, const s
 Result<Json> relight_file(const std::string& map_path, const std::string& out_path,
                           const Params& params, const Log& log) {
   // Fail on the output before spending time on the input.
-  auto wopt = output_options(params, out_path);
+  auto wopt = lit_output_options(params, out_path);
   if (!wopt) return wopt.error();
   VT_TRY(check_room_paths(params, params.room.floor, params.room.scene, out_path));
   const auto t0 = Clock::now();

@@ -30,6 +30,10 @@ MapReadOptions map_read_options(const Params& params);
 // frame is written (design.md section 4), so they need not exist yet.
 Result<WriteOptions> output_options(const Params& params, const std::string& out_path, bool template_folders = false);
 
+// output_options, or for an interactive window (-o FILE.html, lib/web) the page's: what relight
+// and render write.  Also refuses what only a page takes for an image, and the reverse.
+Result<WriteOptions> lit_output_options(const Params& params, const std::string& out_path);
+
 // Metadata stored in every output: version, command, back end, parameters, frame.
 Attributes output_metadata(const std::string& command, const std::string& backend,
                            const Params& params, unsigned command_bit, const Json& frame,

@@ -671,7 +671,7 @@ Result<Json> segment_file(const std::string& photo_path, const std::string& map_
 
 Result<Json> render_file(const std::string& photo_path, const std::string& out_path,
                          const Params& params, const Log& log) {
-  auto wopt = output_options(params, out_path);
+  auto wopt = lit_output_options(params, out_path);
   if (!wopt) return wopt.error();
   VT_TRY(check_distinct_outputs({{"-o", out_path}, {"--save-map", params.segment.save_map},
                                  {"--preview", params.segment.preview}, {"--pattern", params.segment.pattern},

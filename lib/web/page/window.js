@@ -1,0 +1,413 @@
+// The interactive window: the map's textures, the model's fragment shader (assembled at build
+// time from lib/model/*.glsl), and the controls.  Everything the page needs is in the page.
+//
+// URL parameters set the first frame, for links and for tests:
+//   light=x,y,z  intensity=E  exposure=EV  tonemap=none|soft|reinhard|aces  eye=x,y,z
+//   paint=0|1  time=K (the K-th entry of the sun table)  test=1 (write the first frame's
+//   pixels and any errors into #vt-result)  bench=N (time N frames, into #vt-result)
+(function () {
+  'use strict';
+  const $ = (id) => document.getElementById(id);
+  const errors = [];
+  const query = new URLSearchParams(window.location.search);
+  const testing = query.has('test') || query.has('bench');
+  window.addEventListener('error', (e) => errors.push(String(e.message || e)));
+  window.addEventListener('unhandledrejection', (e) => errors.push(String(e.reason && e.reason.message || e.reason)));
+  document.addEventListener('securitypolicyviolation', (e) => errors.push('blocked request: ' + e.blockedURI));
+
+  function say(text, isError) {
+    const m = $('vt-message');
+    m.textContent = text;
+    m.classList.toggle('vt-error', !!isError);
+  }
+  function report(result) {
+    result.errors = errors.slice();
+    const r = $('vt-result');
+    r.textContent = JSON.stringify(result);
+    r.dataset.done = '1';
+  }
+  // A failure the user must see: the page says what and why, instead of staying blank.
+  function fail(text) {
+    errors.push(text);
+    say(text, true);
+    if (testing) report({ ok: false, message: text });
+  }
+
+  let data;
+  try {
+    data = JSON.parse($('vt-data').textContent);
+  } catch (e) {
+    fail('This page is damaged: its map data cannot be read (' + e.message + ').');
+    return;
+  }
+  const W = data.width, H = data.height;
+  const win = { w: data.window_size_m[0], h: data.window_size_m[1] };
+
+  // ---- the frame, as lib/relight/frame.cpp makes it from the options ----------------------
+  const vec = (s, n) => {
+    const v = String(s).split(',').map(Number);
+    return v.length === n && v.every(Number.isFinite) ? v : null;
+  };
+  const norm = (v) => {
+    const l = Math.hypot(v[0], v[1], v[2]);
+    return [v[0] / l, v[1] / l, v[2] / l];
+  };
+  const state = {
+    light: norm(data.light.dir),
+    intensity: data.light.intensity,
+    exposure: data.output.exposure,
+    tonemap: data.output.tonemap,
+    eye: data.view.eye.slice(),
+    paint: data.map.has_paint,
+    time: null, // index into data.sun.frames, or null for a light under the user's hand
+  };
+  const tonemaps = ['none', 'soft', 'reinhard', 'aces'];
+  if (query.has('light') && vec(query.get('light'), 3)) state.light = norm(vec(query.get('light'), 3));
+  if (query.has('intensity') && Number.isFinite(+query.get('intensity'))) state.intensity = +query.get('intensity');
+  if (query.has('exposure') && Number.isFinite(+query.get('exposure'))) state.exposure = +query.get('exposure');
+  if (tonemaps.includes(query.get('tonemap'))) state.tonemap = query.get('tonemap');
+  if (query.has('eye') && vec(query.get('eye'), 3)) state.eye = vec(query.get('eye'), 3);
+  if (query.has('paint')) state.paint = query.get('paint') !== '0' && data.map.has_paint;
+  if (data.sun && query.has('time')) {
+    const k = Math.round(+query.get('time'));
+    if (k >= 0 && k < data.sun.frames.length) state.time = k;
+  }
+
+  function frameLight() {
+    const c = data.light.color, E = state.intensity;
+    if (state.time === null)
+      return { dir: state.light, radiance: [c[0] * E, c[1] * E, c[2] * E], sky: data.light.sky };
+    const f = data.sun.frames[state.time];
+    const day = f.daylight;
+    return {
+      dir: f.light_dir,
+      radiance: [c[0] * E * f.color[0], c[1] * E * f.color[1], c[2] * E * f.color[2]],
+      sky: [data.light.sky[0] * day, data.light.sky[1] * day, data.light.sky[2] * day],
+    };
+  }
+
+  // ---- WebGL2 ------------------------------------------------------------------------------
+  const canvas = $('vt-window');
+  const gl = canvas.getContext('webgl2', { antialias: false, alpha: false, depth: false,
+                                           preserveDrawingBuffer: true, premultipliedAlpha: false });
+  if (!gl) {
+    fail('This browser has no WebGL2, which the window needs (every current Chrome, Firefox and Safari has it; ' +
+         'it may be switched off).');
+    return;
+  }
+  const maxTexture = gl.getParameter(gl.MAX_TEXTURE_SIZE);
+  const maxView = gl.getParameter(gl.MAX_VIEWPORT_DIMS);
+  const maxRender = gl.getParameter(gl.MAX_RENDERBUFFER_SIZE);
+  const limit = Math.min(maxTexture, maxView[0], maxView[1], maxRender);
+  if (W > limit || H > limit) {
+    fail('This window is ' + W + ' x ' + H + ' pixels, but this browser\'s WebGL2 holds at most ' + limit +
+         ' pixels a side. Make the page from a smaller map.');
+    return;
+  }
+  canvas.width = W;
+  canvas.height = H;
+  if (gl.drawingBufferWidth !== W || gl.drawingBufferHeight !== H) {
+    fail('This window is ' + W + ' x ' + H + ' pixels, but this browser gave the page a drawing area of only ' +
+         gl.drawingBufferWidth + ' x ' + gl.drawingBufferHeight + '. Make the page from a smaller map.');
+    return;
+  }
+
+  function compile(type, id) {
+    const s = gl.createShader(type);
+    gl.shaderSource(s, $(id).textContent);
+    gl.compileShader(s);
+    if (!gl.getShaderParameter(s, gl.COMPILE_STATUS)) throw new Error(id + ': ' + gl.getShaderInfoLog(s));
+    return s;
+  }
+  function program(fragmentId) {
+    const p = gl.createProgram();
+    gl.attachShader(p, compile(gl.VERTEX_SHADER, 'vt-shader-vert'));
+    gl.attachShader(p, compile(gl.FRAGMENT_SHADER, fragmentId));
+    gl.linkProgram(p);
+    if (!gl.getProgramParameter(p, gl.LINK_STATUS)) throw new Error(fragmentId + ': ' + gl.getProgramInfoLog(p));
+    const loc = {};
+    const n = gl.getProgramParameter(p, gl.ACTIVE_UNIFORMS);
+    for (let i = 0; i < n; ++i) {
+      const name = gl.getActiveUniform(p, i).name;
+      loc[name] = gl.getUniformLocation(p, name);
+    }
+    return { p, loc };
+  }
+
+  function texture(id, unit) {
+    const img = $(id);
+    if (!img.complete || img.naturalWidth === 0) throw new Error(id + ' cannot be decoded');
+    if (img.naturalWidth !== W || img.naturalHeight !== H)
+      throw new Error(id + ' is ' + img.naturalWidth + ' x ' + img.naturalHeight + ', not ' + W + ' x ' + H);
+    const t = gl.createTexture();
+    gl.activeTexture(gl.TEXTURE0 + unit);
+    gl.bindTexture(gl.TEXTURE_2D, t);
+    // No colour management and no premultiplication: the codes are data, not a picture.
+    gl.pixelStorei(gl.UNPACK_COLORSPACE_CONVERSION_WEBGL, gl.NONE);
+    gl.pixelStorei(gl.UNPACK_PREMULTIPLY_ALPHA_WEBGL, false);
+    gl.pixelStorei(gl.UNPACK_FLIP_Y_WEBGL, false);
+    gl.texImage2D(gl.TEXTURE_2D, 0, gl.RGB8, gl.RGB, gl.UNSIGNED_BYTE, img);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.NEAREST);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.NEAREST);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_S, gl.CLAMP_TO_EDGE);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_T, gl.CLAMP_TO_EDGE);
+    if (gl.getError() === gl.OUT_OF_MEMORY) throw new Error('out of memory for ' + id);
+    img.remove(); // the texture keeps the data; the page need not keep it twice
+    return t;
+  }
+
+  let windowPass, floorPass, floorTarget;
+  const vao = gl.createVertexArray();
+
+  function setFrameUniforms(pass) {
+    const f = frameLight(), loc = pass.loc;
+    gl.uniform3fv(loc['u_frame.light'], f.dir);
+    gl.uniform1f(loc['u_frame.light_is_point'], 0);
+    gl.uniform3fv(loc['u_frame.eye'], state.eye);
+    gl.uniform1f(loc['u_frame.eye_is_point'], 1);
+    gl.uniform3fv(loc['u_frame.radiance'], f.radiance);
+    gl.uniform1f(loc['u_frame.eta'], data.model.ior);
+    gl.uniform1f(loc['u_frame.highlight_n'], data.model.highlight_exponent);
+    gl.uniform2f(loc['u_frame.window_size_m'], win.w, win.h);
+    gl.uniform2f(loc['u_frame.image_size_px'], W, H);
+    if (loc['u_frame.sky']) gl.uniform3fv(loc['u_frame.sky'], f.sky);
+    gl.uniform1i(loc['u_glass'], 0);
+    gl.uniform1i(loc['u_cover'], 1);
+    gl.uniform1i(loc['u_normal'], 2);
+    gl.uniform1f(loc['u_paint_on'], state.paint ? 1 : 0);
+    gl.uniform1f(loc['u_thickness_lo_mm'], data.map.thickness_mm[0]);
+    gl.uniform1f(loc['u_thickness_span_mm'], data.map.thickness_mm[1] - data.map.thickness_mm[0]);
+    gl.uniform1f(loc['u_ref_thickness_mm'], data.map.ref_thickness_mm);
+    gl.uniform1f(loc['u_gain'], Math.pow(2, state.exposure));
+    gl.uniform1i(loc['u_tonemap'], tonemaps.indexOf(state.tonemap));
+  }
+
+  function drawWindow() {
+    gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+    gl.viewport(0, 0, W, H);
+    gl.useProgram(windowPass.p);
+    setFrameUniforms(windowPass);
+    gl.bindVertexArray(vao);
+    gl.drawArrays(gl.TRIANGLES, 0, 3);
+  }
+
+  // The floor pool is drawn into its own framebuffer and copied into a 2D canvas.
+  function drawFloor() {
+    if (!floorPass) return;
+    const fl = data.floor;
+    gl.bindFramebuffer(gl.FRAMEBUFFER, floorTarget.fb);
+    gl.viewport(0, 0, fl.size_px[0], fl.size_px[1]);
+    gl.useProgram(floorPass.p);
+    setFrameUniforms(floorPass);
+    gl.uniform2f(floorPass.loc['u_floor_size_px'], fl.size_px[0], fl.size_px[1]);
+    gl.uniform2f(floorPass.loc['u_floor_px_m'], fl.px_m[0], fl.px_m[1]);
+    gl.uniform1f(floorPass.loc['u_floor_x0_m'], fl.x0_m);
+    gl.uniform1f(floorPass.loc['u_floor_y_m'], fl.floor_y_m);
+    gl.bindVertexArray(vao);
+    gl.drawArrays(gl.TRIANGLES, 0, 3);
+    const px = floorTarget.pixels;
+    gl.readPixels(0, 0, fl.size_px[0], fl.size_px[1], gl.RGBA, gl.UNSIGNED_BYTE, px);
+    const img = floorTarget.image, rowBytes = fl.size_px[0] * 4;
+    for (let y = 0; y < fl.size_px[1]; ++y) // framebuffer rows bottom-up, the image's top-down
+      img.data.set(px.subarray((fl.size_px[1] - 1 - y) * rowBytes, (fl.size_px[1] - y) * rowBytes), y * rowBytes);
+    floorTarget.ctx.putImageData(img, 0, 0);
+    gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+  }
+
+  // ---- the command line that renders the same frame ---------------------------------------
+  const fmt = (x) => String(Number(x.toPrecision(6)));
+  const v3 = (v) => v.map(fmt).join(',');
+  function commandLine() {
+    const f = frameLight();
+    const c = data.light.color;
+    const args = [data.command.program, data.command.verb, data.command.input, '-o', 'frame.png'];
+    args.push('--light-dir', v3(f.dir));
+    const col = state.time === null ? c : data.sun.frames[state.time].color.map((s, i) => s * c[i]);
+    args.push('--light-color', v3(col));
+    args.push('--light-intensity', fmt(state.intensity));
+    if (f.sky.some((s) => s !== 0)) args.push('--sky', v3(f.sky));
+    args.push('--eye', v3(state.eye));
+    args.push('--exposure', fmt(state.exposure), '--tonemap', state.tonemap);
+    if (data.map.has_paint && !state.paint) args.push('--grisaille', 'off');
+    return args.concat(data.command.fixed).map(quote).join(' ');
+  }
+  function quote(a) {
+    return /^[A-Za-z0-9_@%+=:,./-]+$/.test(a) ? a : "'" + a.replace(/'/g, "'\\''") + "'";
+  }
+
+  // ---- controls ---------------------------------------------------------------------------
+  function bindRange(id, get, set, show) {
+    const input = $(id), out = $(id + '-out');
+    input.value = get();
+    out.textContent = show(get());
+    input.addEventListener('input', () => {
+      set(+input.value);
+      out.textContent = show(get());
+      schedule();
+    });
+  }
+  function timeText(k) {
+    const f = data.sun.frames[k];
+    return f.local_time + ' (sun ' + f.elevation_deg.toFixed(1) + '\u00b0 up, azimuth ' + f.azimuth_deg.toFixed(0) + '\u00b0)';
+  }
+  function setupControls() {
+    bindRange('vt-intensity', () => state.intensity, (v) => (state.intensity = v), fmt);
+    bindRange('vt-exposure', () => state.exposure, (v) => (state.exposure = v), (v) => (v > 0 ? '+' : '') + v.toFixed(1));
+    const eyeRange = Math.max(win.w, win.h);
+    const ex = $('vt-eye-x'), ey = $('vt-eye-y'), ez = $('vt-eye-z');
+    ex.min = -2 * eyeRange; ex.max = 2 * eyeRange;
+    ey.min = -2 * eyeRange; ey.max = 2 * eyeRange;
+    ez.min = 0.05 * eyeRange; ez.max = 6 * eyeRange;
+    bindRange('vt-eye-x', () => state.eye[0], (v) => (state.eye[0] = v), fmt);
+    bindRange('vt-eye-y', () => state.eye[1], (v) => (state.eye[1] = v), fmt);
+    bindRange('vt-eye-z', () => state.eye[2], (v) => (state.eye[2] = v), fmt);
+    const tm = $('vt-tonemap');
+    tm.value = state.tonemap;
+    tm.addEventListener('change', () => { state.tonemap = tm.value; schedule(); });
+    const model = $('vt-model');
+    for (const m of data.models) {
+      const o = document.createElement('option');
+      o.value = m.name;
+      o.textContent = m.label;
+      o.disabled = !m.available;
+      if (!m.available) o.title = m.why;
+      model.appendChild(o);
+    }
+    model.value = 'paper';
+    const paint = $('vt-paint');
+    paint.checked = state.paint;
+    paint.disabled = !data.map.has_paint;
+    $('vt-paint-note').textContent = data.map.has_paint ? '' : 'this map has no paint';
+    paint.addEventListener('change', () => { state.paint = paint.checked; schedule(); });
+    if (data.sun) {
+      const t = $('vt-time');
+      for (const id of ['vt-time-label', 'vt-time', 'vt-time-out']) $(id).hidden = false;
+      t.min = 0; t.max = data.sun.frames.length - 1; t.step = 1;
+      t.value = state.time === null ? 0 : state.time;
+      $('vt-time-out').textContent = state.time === null ? 'the light is under your hand' : timeText(state.time);
+      t.addEventListener('input', () => {
+        state.time = +t.value;
+        $('vt-time-out').textContent = timeText(state.time);
+        schedule();
+      });
+    }
+    // Dragging: the light sits where the pointer is, seen through the window, at up to
+    // about 63 degrees from the normal at the canvas' edges.
+    let dragging = false;
+    const move = (e) => {
+      const r = canvas.getBoundingClientRect();
+      const u = ((e.clientX - r.left) / r.width) * 2 - 1, v = 1 - ((e.clientY - r.top) / r.height) * 2;
+      state.light = norm([2 * u, 2 * v * (r.height / r.width), -1]);
+      if (state.time !== null) {
+        state.time = null;
+        $('vt-time-out').textContent = 'the light is under your hand';
+      }
+      schedule();
+    };
+    canvas.addEventListener('pointerdown', (e) => { dragging = true; canvas.setPointerCapture(e.pointerId); move(e); });
+    canvas.addEventListener('pointermove', (e) => { if (dragging) move(e); });
+    canvas.addEventListener('pointerup', () => { dragging = false; });
+    canvas.addEventListener('pointercancel', () => { dragging = false; });
+  }
+
+  // One frame per display refresh at most, and none while nothing changes.
+  let pending = false, lastMs = 0;
+  function schedule() {
+    if (pending) return;
+    pending = true;
+    requestAnimationFrame(() => {
+      pending = false;
+      const t0 = performance.now();
+      drawWindow();
+      drawFloor();
+      $('vt-command').textContent = commandLine();
+      lastMs = performance.now() - t0;
+      $('vt-frame-time').textContent = 'Submitted in ' + lastMs.toFixed(1) + ' ms.';
+    });
+  }
+
+  function readWindow() {
+    const px = new Uint8Array(W * H * 4);
+    gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+    gl.readPixels(0, 0, W, H, gl.RGBA, gl.UNSIGNED_BYTE, px);
+    const rgb = new Uint8Array(W * H * 3); // top row first, as an image file
+    for (let y = 0; y < H; ++y)
+      for (let x = 0; x < W; ++x)
+        for (let c = 0; c < 3; ++c) rgb[(y * W + x) * 3 + c] = px[((H - 1 - y) * W + x) * 4 + c];
+    return toBase64(rgb);
+  }
+  function toBase64(bytes) {
+    let s = '';
+    for (let i = 0; i < bytes.length; i += 0x8000) s += String.fromCharCode.apply(null, bytes.subarray(i, i + 0x8000));
+    return btoa(s);
+  }
+
+  // Runs at the load event, when the textures are decoded, and draws the first frame before it
+  // returns (so that a headless browser's --dump-dom sees it).
+  function start() {
+    try {
+      windowPass = program('vt-shader-window');
+      if (data.floor) floorPass = program('vt-shader-floor');
+      texture('vt-tex-glass', 0);
+      texture('vt-tex-cover', 1);
+      texture('vt-tex-normal', 2);
+    } catch (e) {
+      fail('The window cannot be drawn in this browser: ' + e.message);
+      return;
+    }
+    if (floorPass) {
+      const fl = data.floor;
+      const tex = gl.createTexture();
+      gl.activeTexture(gl.TEXTURE3); // units 0-2 hold the map, which the floor pass reads
+      gl.bindTexture(gl.TEXTURE_2D, tex);
+      gl.texStorage2D(gl.TEXTURE_2D, 1, gl.RGBA8, fl.size_px[0], fl.size_px[1]);
+      const fb = gl.createFramebuffer();
+      gl.bindFramebuffer(gl.FRAMEBUFFER, fb);
+      gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_2D, tex, 0);
+      gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+      const fc = $('vt-floor');
+      fc.width = fl.size_px[0];
+      fc.height = fl.size_px[1];
+      const ctx = fc.getContext('2d');
+      floorTarget = { fb, ctx, image: ctx.createImageData(fl.size_px[0], fl.size_px[1]),
+                      pixels: new Uint8Array(fl.size_px[0] * fl.size_px[1] * 4) };
+      $('vt-floor-figure').hidden = false;
+    }
+    setupControls();
+    say(W + ' x ' + H + ' pixels, ' + fmt(win.w) + ' x ' + fmt(win.h) + ' m. Drag on the window to move the light.');
+    if (query.has('bench')) {
+      const n = Math.max(1, Math.round(+query.get('bench')));
+      drawWindow();
+      gl.finish();
+      const t0 = performance.now();
+      for (let i = 0; i < n; ++i) {
+        drawWindow();
+        gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, new Uint8Array(4)); // waits for the frame
+      }
+      const ms = (performance.now() - t0) / n;
+      report({ ok: errors.length === 0, width: W, height: H, frame_ms: ms, frames: n,
+               renderer: gl.getParameter(gl.RENDERER), version: gl.getParameter(gl.VERSION),
+               user_agent: navigator.userAgent });
+      return;
+    }
+    drawWindow();
+    drawFloor();
+    $('vt-command').textContent = commandLine();
+    if (query.has('test')) {
+      const result = { ok: errors.length === 0, width: W, height: H, command: commandLine(), rgb: readWindow() };
+      if (floorPass) {
+        const fl = data.floor, img = floorTarget.image.data, rgb = new Uint8Array(fl.size_px[0] * fl.size_px[1] * 3);
+        for (let i = 0, j = 0; i < img.length; i += 4, j += 3) rgb.set(img.subarray(i, i + 3), j);
+        result.floor = { width: fl.size_px[0], height: fl.size_px[1], rgb: toBase64(rgb) };
+      }
+      report(result);
+    }
+  }
+  window.addEventListener('load', () => {
+    try {
+      start();
+    } catch (e) {
+      fail('The window cannot be drawn in this browser: ' + (e && e.message || e));
+    }
+  });
+})();
