@@ -8,5 +8,6 @@ namespace vitrail::web {
 const char* window_page_template();
 // The window pass's fragment shader as the page holds it (GLSL ES 3.00), for tests.
 const char* window_fragment_shader();
+const char* window_physical_fragment_shader();
 
 } // namespace vitrail::web

@@ -8,6 +8,7 @@ get_property(_vt_model_dir TARGET vitrail_lib PROPERTY VITRAIL_MODEL_DIR)
 set(_vt_web_generated ${CMAKE_CURRENT_BINARY_DIR}/generated/web/page_template.cpp)
 set(_vt_web_inputs
   ${_vt_model_dir}/paper_model.glsl
+  ${_vt_model_dir}/physical_model.glsl
   ${_vt_model_dir}/output_encoding.glsl
   ${_vt_web_dir}/page/page_inputs.glsl
   ${_vt_web_dir}/page/window_main.frag.glsl
@@ -19,6 +20,7 @@ add_custom_command(
   OUTPUT ${_vt_web_generated}
   COMMAND ${CMAKE_COMMAND}
     -DMODEL=${_vt_model_dir}/paper_model.glsl
+    -DPHYSICAL=${_vt_model_dir}/physical_model.glsl
     -DENCODING=${_vt_model_dir}/output_encoding.glsl
     -DINPUTS=${_vt_web_dir}/page/page_inputs.glsl
     -DWINDOW_MAIN=${_vt_web_dir}/page/window_main.frag.glsl
@@ -35,5 +37,6 @@ add_custom_command(
 target_sources(vitrail_lib PRIVATE
   ${_vt_web_generated}
   ${_vt_web_dir}/page_textures.cpp
+  ${_vt_web_dir}/page_spectra.cpp
   ${_vt_web_dir}/sun_table.cpp
   ${_vt_web_dir}/window_page.cpp)

@@ -1,7 +1,5 @@
 #include "web/sun_table.hpp"
 
-#include "sequence/frame_plan.hpp"
-
 #include <cstdio>
 
 namespace vitrail {
@@ -11,7 +9,7 @@ bool wants_sun_table(const Params& params) {
   return q.lat || q.lon || !q.date.empty() || !q.tz.empty() || !q.utc_offset.empty() || q.facing;
 }
 
-Result<Json> sun_table(const Params& params, int every_minutes) {
+Result<Json> sun_table(const Params& params, const SunRowDecorator& decorate, int every_minutes) {
   Params day = params;
   day.sequence.from = "00:00";
   day.sequence.to = "23:59";
@@ -35,6 +33,7 @@ Result<Json> sun_table(const Params& params, int every_minutes) {
     row.set("color", Json::vec3(f.light.color.x * k, f.light.color.y * k, f.light.color.z * k));
     row.set("daylight", daylight);
     row.set("lit", f.lit);
+    if (decorate) VT_TRY(decorate(f, row));
     rows.push(std::move(row));
     ++count;
   }

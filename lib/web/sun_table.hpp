@@ -6,6 +6,9 @@
 #include "core/json.hpp"
 #include "core/result.hpp"
 #include "params/params.hpp"
+#include "sequence/frame_plan.hpp"
+
+#include <functional>
 
 namespace vitrail {
 
@@ -16,7 +19,9 @@ bool wants_sun_table(const Params& params);
 // morning and the start of evening civil twilight (apparent elevation above -6 degrees): local
 // time, the sun's position, the light direction in the window's frame, the sun's colour and
 // strength (0 when it cannot reach the outside face) and the sky's daylight fraction.
+// `decorate` may add to each frame's row (the physical model's spectral weights).
 // Usage errors name the option (--lat, --lon, --date, --tz/--utc-offset).
-Result<Json> sun_table(const Params& params, int every_minutes = 5);
+using SunRowDecorator = std::function<Status(const PlannedFrame& frame, Json& row)>;
+Result<Json> sun_table(const Params& params, const SunRowDecorator& decorate = {}, int every_minutes = 5);
 
 } // namespace vitrail

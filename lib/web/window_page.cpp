@@ -2,8 +2,10 @@
 
 #include "core/version.hpp"
 #include "params/param_table.hpp"
+#include "relight/model_frame.hpp"
 #include "room/light_pool.hpp"
 #include "room/room_geometry.hpp"
+#include "web/page_spectra.hpp"
 #include "web/page_template.hpp"
 #include "web/page_textures.hpp"
 #include "web/sun_table.hpp"
@@ -33,6 +35,7 @@ std::string html_escape(const std::string& s) {
     case '<': o += "&lt;"; break;
     case '>': o += "&gt;"; break;
     case '"': o += "&quot;"; break;
+    case '@': o += "&#64;"; break; // never a placeholder of the template
     default: o += c;
     }
   }
@@ -78,7 +81,7 @@ bool page_controls(const std::string& name) {
                                       "view-dir", "exposure", "tonemap", "grisaille", "format", "bit-depth",
                                       "quality", "backend", "floor", "scene", "lat", "lon", "date", "tz",
                                       "utc-offset", "facing", "sun-color", "save-map", "preview", "pattern",
-                                      "cut-list", "json", "quiet", "config", "threads", "jobs", "shard"};
+                                      "cut-list", "light-spectrum", "model", "json", "quiet", "config", "threads", "jobs", "shard"};
   return std::find(std::begin(names), std::end(names), name) != std::end(names);
 }
 
@@ -100,6 +103,42 @@ Json fixed_arguments(const Params& params, unsigned command_bit) {
     args.push(v);
   }
   return args;
+}
+
+Json floats(const float* v, int n) {
+  Json a = Json::array();
+  for (int i = 0; i < n; ++i) a.push(v[i]);
+  return a;
+}
+
+// PhysicalConstants as the page uploads them: the band arrays flattened.
+Json physical_json(const PhysicalConstants& pc) {
+  Json j = Json::object();
+  j.set("light_weight", floats(&pc.light_weight[0].x, 3 * glsl::VT_BANDS));
+  j.set("sky_weight", floats(&pc.sky_weight[0].x, 3 * glsl::VT_BANDS));
+  j.set("lambda", floats(pc.lambda, glsl::VT_BANDS));
+  j.set("diffusion", pc.diffusion);
+  j.set("lobe_n", pc.lobe_n);
+  return j;
+}
+
+// Each lit frame of the sun table gets the band weights of the sun's spectrum at its
+// elevation (lib/sequence lights the physical model so); an unlit frame sends no direct
+// light, and keeps the dragged light's weights.
+SunRowDecorator sun_spectra(const Params& physical, const FrameGeometry& geometry) {
+  return [physical, geometry](const PlannedFrame& f, Json& row) -> Status {
+    if (!f.lit) return {};
+    Params p = physical;
+    p.light.dir = f.light_dir;
+    spectral::LightSpectrum s;
+    s.kind = spectral::LightSpectrum::sun;
+    s.elevation_deg = f.sun.apparent_elevation_deg;
+    s.turbidity = physical.sequence.turbidity;
+    auto mf = make_model_frame(p, geometry, s);
+    if (!mf) return mf.error();
+    row.set("light_weight", floats(&mf->physical.light_weight[0].x, 3 * glsl::VT_BANDS));
+    return {};
+  };
 }
 
 std::string stem_of(const std::string& path) {
@@ -136,10 +175,10 @@ Status check_window_page_options(const Params& params, bool page) {
                                        "--light-dir for its first frame instead");
   if (params.view.view_dir)
     return Error::usage("--view-dir", "an .html window has an eye in the room; give --eye instead");
-  if (params.model.model == "physical")
-    return Error::usage("--model", "an .html window runs the paper's model (--model paper): the physical "
-                                   "model's per-pixel spectra are float data that the page's 8-bit textures "
-                                   "do not carry");
+  if (params.light.spectrum == "sun")
+    return Error::usage("--light-spectrum", "sun cannot light an .html window's dragged light, which keeps one "
+                                            "spectrum; its time-of-day slider (--lat, --lon, --date) lights the "
+                                            "window with the sun's");
   if (!params.room.scene.empty())
     return Error::usage("--scene", "is not shown by an .html window (it shows --floor); write the scene with "
                                    "-o FILE.png");
@@ -148,14 +187,36 @@ Status check_window_page_options(const Params& params, bool page) {
 
 Result<WindowPage> make_window_page(const MapSource& map, const Params& params, const WindowPageInputs& in) {
   const int W = map.width(), H = map.height();
+  const PageTextures t = quantise_for_page(map, in.threads);
+
+  // The physical model: the glass colours' spectra, and the light's spectral weights for the
+  // dragged light and, below, for each of the sun's frames.  Without the CIE tables the page
+  // offers the paper's model alone, and says why.
+  Params physical_params = params;
+  physical_params.model.model = "physical";
+  std::optional<PageSpectra> spectra;
+  std::optional<ModelFrame> physical_frame;
+  std::string physical_why;
+  {
+    auto s = page_spectra(t, in.threads);
+    auto mf = s ? make_model_frame(physical_params, in.geometry) : Result<ModelFrame>(s.error());
+    if (s && mf) {
+      spectra = std::move(*s);
+      physical_frame = *mf;
+    } else {
+      const Error e = s ? mf.error() : s.error();
+      if (params.model.model == "physical") return e;
+      physical_why = e.message;
+    }
+  }
+
   Json sun;
   if (wants_sun_table(params)) {
-    auto table = sun_table(params);
+    auto table = sun_table(params, spectra ? sun_spectra(physical_params, in.geometry) : SunRowDecorator{});
     if (!table) return table.error();
     sun = std::move(*table);
   }
 
-  const PageTextures t = quantise_for_page(map, in.threads);
   const std::pair<const char*, const std::vector<std::uint8_t>*> textures[] = {
       {"@GLASS@", &t.glass}, {"@COVER@", &t.cover}, {"@NORMAL@", &t.normal}};
   std::string encoded[3];
@@ -182,6 +243,7 @@ Result<WindowPage> make_window_page(const MapSource& map, const Params& params, 
   light.set("color", Json::vec3(params.light.color.x, params.light.color.y, params.light.color.z));
   light.set("intensity", params.light.intensity);
   light.set("sky", Json::vec3(params.light.sky.x, params.light.sky.y, params.light.sky.z));
+  light.set("spectrum", params.light.spectrum.empty() ? std::string("d65") : params.light.spectrum);
   data.set("light", std::move(light));
   Json view = Json::object();
   view.set("eye", Json::vec3(f.eye.x, f.eye.y, f.eye.z));
@@ -189,7 +251,27 @@ Result<WindowPage> make_window_page(const MapSource& map, const Params& params, 
   Json model = Json::object();
   model.set("ior", params.model.ior);
   model.set("highlight_exponent", params.model.highlight_exponent);
+  model.set("initial", params.model.model.empty() ? std::string("paper") : params.model.model);
   data.set("model", std::move(model));
+
+  std::string spectra_html;
+  Json physical_data;
+  if (spectra) {
+    auto index_png = encode_png_rgb(spectra->index, W, H, in.input_name);
+    if (!index_png) return index_png.error();
+    texture_bytes += index_png->size();
+    const std::string palette(reinterpret_cast<const char*>(spectra->palette.data()),
+                              spectra->palette.size() * sizeof(float)); // little-endian float32, as JS reads it
+    spectra_html = "<img id=\"vt-tex-index\" hidden alt=\"\" src=\"data:image/png;base64," + base64(*index_png) +
+                   "\">\n<script type=\"text/plain\" id=\"vt-palette\">" + base64(palette) + "</script>";
+    physical_data = physical_json(physical_frame->physical);
+    physical_data.set("entries", spectra->entries);
+    Json palette_size = Json::array();
+    palette_size.push(spectra->palette_width);
+    palette_size.push(spectra->palette_height);
+    physical_data.set("palette_size", std::move(palette_size));
+  }
+  data.set("physical", physical_data);
   Json models = Json::array();
   Json paper = Json::object();
   paper.set("name", "paper");
@@ -199,9 +281,8 @@ Result<WindowPage> make_window_page(const MapSource& map, const Params& params, 
   Json physical = Json::object();
   physical.set("name", "physical");
   physical.set("label", "physical (spectral slab)");
-  physical.set("available", false);
-  physical.set("why", "its per-pixel spectra are float data that the page's 8-bit textures do not carry: "
-                      "render it with vitrail relight --model physical");
+  physical.set("available", physical_why.empty());
+  if (!physical_why.empty()) physical.set("why", physical_why);
   models.push(std::move(physical));
   data.set("models", std::move(models));
   Json output = Json::object();
@@ -209,7 +290,8 @@ Result<WindowPage> make_window_page(const MapSource& map, const Params& params, 
   output.set("tonemap", params.output.tonemap);
   data.set("output", std::move(output));
   Json m = Json::object();
-  m.set("has_paint", map.has_paint && params.map.grisaille != "off");
+  m.set("has_paint", map.has_paint);
+  m.set("paint_on", params.map.grisaille != "off");
   Json thickness = Json::array();
   thickness.push(t.thickness_lo_mm);
   thickness.push(t.thickness_hi_mm);
@@ -248,10 +330,11 @@ Result<WindowPage> make_window_page(const MapSource& map, const Params& params, 
   data.set("command", std::move(command));
   data.set("params", params_json(params, in.command_bit));
 
-  // In this order: nothing a value brings in (a file name in the data, say) can be taken
-  // for a placeholder still to come, which all lie before it in the template.
+  // From the template's end to its start: nothing a value brings in (a file name in the
+  // data, say) can be taken for a placeholder still to come, which all lie before it.
   std::string html = web::window_page_template();
-  for (int k = 0; k < 3; ++k) replace_once(html, textures[k].first, encoded[k]);
+  replace_once(html, "@SPECTRA@", spectra_html);
+  for (int k = 2; k >= 0; --k) replace_once(html, textures[k].first, encoded[k]);
   replace_once(html, "@DATA@", script_safe(data.dump()));
   const std::string title = html_escape(stem_of(in.input_name));
   replace_once(html, "@TITLE@", title); // the <title>

@@ -225,6 +225,11 @@ TEST(Browser, TheWindowInChromiumIsTheCpuBackEndsFrame) {
        "--light-dir 0.507093,-0.169031,-0.845154 --light-color 1,1,1 --light-intensity 1 --eye 0,0,0.9 "
        "--exposure -0.5 --tonemap aces"},
       {dir.file("random.exr"), "light=0.1,0.1,-1&intensity=2&tonemap=none&paint=0", "--tonemap none --grisaille off"},
+      // The physical model: the spectra of the page's palette, the slab, the lobe.
+      {test::rose, "model=physical&light=0.3,0.2,-1&exposure=0.3&eye=-0.3,0.1,1.4",
+       "relight " + test::rose + " -o frame.png --model physical --light-dir"},
+      {dir.file("random.exr"), "model=physical&light=-0.2,0.6,-1&tonemap=aces&paint=0",
+       "--exposure 0 --tonemap aces --grisaille off"},
   };
   for (const auto& c : cases) {
     SCOPED_TRACE(c.map + "?" + c.query);
@@ -316,14 +321,24 @@ TEST(Browser, TheTimeOfDaySliderShowsTheSunsFrame) {
   ASSERT_TRUE(frames->items[k].at("lit")->boolean);
   write_page_map(test::rose, dir.file("seen.exr"));
 
-  const PageRun run = open_page(dir, page, "test=1&time=" + std::to_string(k));
-  ASSERT_EQ(run.error, "") << run.error;
-  ASSERT_TRUE(run.result.at("ok") && run.result.at("ok")->boolean) << run.result.str("message");
-  expect_clean(run);
-  const CodeDiff d = against_cpu(dir, run, dir.file("seen.exr"), "cpu_seen.png");
-  std::printf("09:30 frame, page vs CPU: max %d codes, %.4f%% differ\n", d.max, 100 * d.off_by_one);
-  EXPECT_LE(d.max, 1);
-  EXPECT_LE(d.off_by_one, 0.03);
+  // Each model lights the frame as `vitrail sequence` does: the paper's with the sun's colour,
+  // the physical one with the sun's spectrum at that elevation (--light-spectrum sun).
+  for (const std::string model : {"paper", "physical"}) {
+    SCOPED_TRACE(model);
+    const PageRun run = open_page(dir, page, "test=1&model=" + model + "&time=" + std::to_string(k));
+    ASSERT_EQ(run.error, "") << run.error;
+    ASSERT_TRUE(run.result.at("ok") && run.result.at("ok")->boolean) << run.result.str("message");
+    expect_clean(run);
+    if (model == "physical") {
+      EXPECT_NE(run.result.str("command").find("--model physical --light-spectrum sun --light-dir"), std::string::npos)
+          << run.result.str("command");
+    }
+    const CodeDiff d = against_cpu(dir, run, dir.file("seen.exr"), "cpu_seen.png");
+    std::printf("09:30 frame (%s), page vs CPU: max %d codes, %.4f%% differ\n", model.c_str(), d.max,
+                100 * d.off_by_one);
+    EXPECT_LE(d.max, 1);
+    EXPECT_LE(d.off_by_one, 0.03);
+  }
 }
 
 // A map larger than any browser's WebGL2 can hold: the page says so, visibly, and reports it.

@@ -93,12 +93,19 @@ TEST(PageAssembly, TheFragmentShaderIsTheSharedModelSource) {
     ASSERT_FALSE(text.empty()) << file;
     EXPECT_NE(shader.find(text), std::string::npos) << file << " is not in the page's shader as it is";
   }
+  // The physical variant adds lib/model/physical_model.glsl, as the CPU compiles it.
+  const std::string physical = web::window_physical_fragment_shader();
+  ASSERT_EQ(physical.rfind("#version 300 es\n", 0), 0u);
+  EXPECT_NE(physical.find("#define VT_PHYSICAL"), std::string::npos);
+  for (const char* file : {"lib/model/paper_model.glsl", "lib/model/physical_model.glsl", "lib/model/output_encoding.glsl"})
+    EXPECT_NE(physical.find(source_file(file)), std::string::npos) << file;
   const std::string page = web::window_page_template();
   EXPECT_NE(page.find(shader), std::string::npos);
+  EXPECT_NE(page.find(physical), std::string::npos);
   // Only the map's placeholders are left for run time.
-  for (const char* p : {"@DATA@", "@GLASS@", "@COVER@", "@NORMAL@", "@TITLE@", "@GENERATOR@"})
+  for (const char* p : {"@DATA@", "@GLASS@", "@COVER@", "@NORMAL@", "@SPECTRA@", "@TITLE@", "@GENERATOR@"})
     EXPECT_NE(page.find(p), std::string::npos) << p;
-  for (const char* p : {"@VERT@", "@WINDOW_FRAG@", "@FLOOR_FRAG@", "@SCRIPT@"})
+  for (const char* p : {"@VERT@", "@WINDOW_FRAG@", "@FLOOR_FRAG@", "@WINDOW_PHYSICAL_FRAG@", "@FLOOR_PHYSICAL_FRAG@", "@SCRIPT@"})
     EXPECT_EQ(page.find(p), std::string::npos) << p;
 }
 

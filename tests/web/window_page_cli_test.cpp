@@ -31,13 +31,14 @@ TEST(WindowPageCli, RelightWritesOneSelfContainedPage) {
             std::string::npos);
   for (const char* s : {"http://", "https://", "<link", "@import", "url("})
     EXPECT_EQ(page.find(s), std::string::npos) << s;
-  // The three textures are the only sources, and they are in the page.
+  // The textures are the only sources, and they are in the page: glass, cover, normal, and
+  // the physical model's palette index.
   int sources = 0;
   for (auto p = page.find("src=\""); p != std::string::npos; p = page.find("src=\"", p + 1), ++sources)
     EXPECT_EQ(page.compare(p, 27, "src=\"data:image/png;base64,"), 0) << page.substr(p, 40);
-  EXPECT_EQ(sources, 3);
+  EXPECT_EQ(sources, 4);
   // Every placeholder was filled.
-  for (const char* p : {"@DATA@", "@GLASS@", "@COVER@", "@NORMAL@", "@TITLE@", "@GENERATOR@"})
+  for (const char* p : {"@DATA@", "@GLASS@", "@COVER@", "@NORMAL@", "@SPECTRA@", "@TITLE@", "@GENERATOR@"})
     EXPECT_EQ(page.find(p), std::string::npos) << p;
   EXPECT_NE(page.find("<title>rose_window (vitrail)</title>"), std::string::npos);
   EXPECT_EQ(dir.entries(), std::vector<std::string>{"rose.html"}); // no temporary left
@@ -95,7 +96,7 @@ TEST(WindowPageCli, WhatAPageCannotShowIsAUsageErrorThatWritesNothing) {
       {{"--lat", "48"}, "a.png", "--lat"},
       {{"--facing", "90"}, "a.exr", "--facing"},
       {{"--date", "2026-06-21"}, "a.png", "--date"},
-      {{"--model", "physical"}, "a.html", "--model"},
+      {{"--model", "physical", "--light-spectrum", "sun"}, "a.html", "--light-spectrum"},
       {{"--light-pos", "0,0,-2"}, "a.html", "--light-pos"},
       {{"--view-dir", "0,0,1"}, "a.html", "--view-dir"},
       {{"--format", "png"}, "a.html", "--format"},

@@ -1,5 +1,5 @@
 // main() of the page's floor pass: the light pool, the direct beam of the shared model
-// (paper_beam() of lib/model/paper_model.glsl) carried along the light's direction onto the
+// (paper_beam() of lib/model/paper_model.glsl, or physical_beam() under VT_PHYSICAL) carried along the light's direction onto the
 // floor, as lib/room/light_pool.cpp carries it: a floor point q receives the beam of the
 // window point where the ray from q towards the light crosses z = 0, bilinearly sampled
 // between pixel centres, times the cosine on the floor.  The page's pool is a preview: one
@@ -11,10 +11,19 @@ uniform float u_floor_y_m;    // the floor plane's y
 
 out vec4 o_colour;
 
+#ifdef VT_PHYSICAL
+uniform PhysicalConstants u_physical;
+
+vec3 beam_at(ivec2 px) {
+  PagePhysicalTexel t = page_physical_texel(px);
+  return physical_beam(vec2(px) + 0.5, t.coeffs, t.coverage, t.thickness_ratio, t.N, u_frame, u_physical);
+}
+#else
 vec3 beam_at(ivec2 px) {
   PageTexel t = page_texel(px);
   return paper_beam(vec2(px) + 0.5, t.coverage_colour, t.depth, t.N, u_frame);
 }
+#endif
 
 void main() {
   vec3 L = u_frame.light;

@@ -1,7 +1,10 @@
 // What both of the page's fragment mains (window_main.frag.glsl, floor_main.frag.glsl) read:
 // the map's three 8-bit textures (lib/web/page_textures.hpp), decoded exactly as
 // decode_page_map() decodes them on the CPU, and prepared with the shared model's
-// glass_coverage() and optical_depth(), as lib/relight/prepare.cpp prepares a map.
+// glass_coverage() and optical_depth(), as lib/relight/prepare.cpp prepares a map.  Under
+// VT_PHYSICAL (the physical model's passes) also the glass colour's spectrum: its palette
+// entry (lib/web/page_spectra.hpp) and the coverage and thickness ratio, as
+// prepare_physical_map() prepares them.
 //
 // Orientation: texture row k holds map row k (rows from the top, as the PNG stores them);
 // the mains turn gl_FragCoord (rows from the bottom) into map rows.
@@ -34,6 +37,32 @@ PageTexel page_texel(ivec2 px) {
   t.N = n * inversesqrt(dot(n, n));
   return t;
 }
+
+#ifdef VT_PHYSICAL
+uniform highp sampler2D u_palette_index; // RGB: the entry's low, middle and high byte
+uniform highp sampler2D u_palette;       // RGB32F: sigmoid coefficients (c0, c1, c2)
+
+struct PagePhysicalTexel {
+  vec3 coeffs;
+  float coverage;        // A (1 - P)
+  float thickness_ratio; // d / d_ref
+  vec3 N;
+};
+
+PagePhysicalTexel page_physical_texel(ivec2 px) {
+  ivec3 b = ivec3(texelFetch(u_palette_index, px, 0).rgb * 255.0 + 0.5);
+  int entry = b.r + 256 * b.g + 65536 * b.b;
+  int row = textureSize(u_palette, 0).x;
+  vec3 c = texelFetch(u_cover, px, 0).rgb;
+  vec3 n = texelFetch(u_normal, px, 0).rgb * 2.0 - 1.0;
+  PagePhysicalTexel t;
+  t.coeffs = texelFetch(u_palette, ivec2(entry % row, entry / row), 0).rgb;
+  t.coverage = glass_coverage(c.r, c.g * u_paint_on);
+  t.thickness_ratio = (u_thickness_lo_mm + u_thickness_span_mm * c.b) / u_ref_thickness_mm;
+  t.N = n * inversesqrt(dot(n, n));
+  return t;
+}
+#endif
 
 // Linear radiance times 2^exposure to the stored code's value in [0, 1], as lib/output/encode
 // does it for an 8-bit file: clamp below at 0, tone map, clamp at 1, sRGB.

@@ -58,7 +58,8 @@
     exposure: data.output.exposure,
     tonemap: data.output.tonemap,
     eye: data.view.eye.slice(),
-    paint: data.map.has_paint,
+    paint: data.map.has_paint && data.map.paint_on,
+    model: data.model.initial === 'physical' && data.physical ? 'physical' : 'paper',
     time: null, // index into data.sun.frames, or null for a light under the user's hand
   };
   const tonemaps = ['none', 'soft', 'reinhard', 'aces'];
@@ -68,21 +69,33 @@
   if (tonemaps.includes(query.get('tonemap'))) state.tonemap = query.get('tonemap');
   if (query.has('eye') && vec(query.get('eye'), 3)) state.eye = vec(query.get('eye'), 3);
   if (query.has('paint')) state.paint = query.get('paint') !== '0' && data.map.has_paint;
+  if (query.get('model') === 'paper' || (query.get('model') === 'physical' && data.physical)) state.model = query.get('model');
   if (data.sun && query.has('time')) {
     const k = Math.round(+query.get('time'));
     if (k >= 0 && k < data.sun.frames.length) state.time = k;
   }
 
+  // The frame's light, as lib/sequence lights a frame of the day: the paper's model takes the
+  // sun's colour and strength from the table, the physical model from the sun's spectrum at
+  // that elevation (its band weights), with the light colour alone as the colour.
   function frameLight() {
     const c = data.light.color, E = state.intensity;
+    const physical = state.model === 'physical';
+    const base = physical ? data.physical.light_weight : null;
     if (state.time === null)
-      return { dir: state.light, radiance: [c[0] * E, c[1] * E, c[2] * E], sky: data.light.sky };
+      return { dir: state.light, color: c, radiance: [c[0] * E, c[1] * E, c[2] * E], sky: data.light.sky,
+               weights: base, spectrum: data.light.spectrum };
     const f = data.sun.frames[state.time];
     const day = f.daylight;
+    const sun = physical ? (f.lit ? [1, 1, 1] : [0, 0, 0]) : f.color;
+    const color = [c[0] * sun[0], c[1] * sun[1], c[2] * sun[2]];
     return {
       dir: f.light_dir,
-      radiance: [c[0] * E * f.color[0], c[1] * E * f.color[1], c[2] * E * f.color[2]],
+      color,
+      radiance: [color[0] * E, color[1] * E, color[2] * E],
       sky: [data.light.sky[0] * day, data.light.sky[1] * day, data.light.sky[2] * day],
+      weights: physical && f.light_weight ? f.light_weight : base,
+      spectrum: physical && f.light_weight ? 'sun' : data.light.spectrum,
     };
   }
 
@@ -156,7 +169,30 @@
     return t;
   }
 
-  let windowPass, floorPass, floorTarget;
+  // The physical model's palette: sigmoid coefficients, little-endian float32, one RGB texel
+  // an entry (lib/web/page_spectra.hpp).
+  function palette(unit) {
+    const el = $('vt-palette');
+    const bin = atob(el.textContent);
+    el.remove();
+    const bytes = new Uint8Array(bin.length);
+    for (let i = 0; i < bin.length; ++i) bytes[i] = bin.charCodeAt(i);
+    const [w, h] = data.physical.palette_size;
+    if (bytes.length !== w * h * 12) throw new Error('the palette holds ' + bytes.length + ' bytes, not ' + w * h * 12);
+    const t = gl.createTexture();
+    gl.activeTexture(gl.TEXTURE0 + unit);
+    gl.bindTexture(gl.TEXTURE_2D, t);
+    gl.pixelStorei(gl.UNPACK_ALIGNMENT, 1);
+    gl.texImage2D(gl.TEXTURE_2D, 0, gl.RGB32F, w, h, 0, gl.RGB, gl.FLOAT, new Float32Array(bytes.buffer));
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.NEAREST);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.NEAREST);
+    if (gl.getError() !== gl.NO_ERROR) throw new Error('the palette cannot be uploaded');
+    return t;
+  }
+
+  let paperWindow, paperFloor, physicalWindow, physicalFloor, floorTarget;
+  const windowPass = () => (state.model === 'physical' ? physicalWindow : paperWindow);
+  const floorPass = () => (state.model === 'physical' ? physicalFloor : paperFloor);
   const vao = gl.createVertexArray();
 
   function setFrameUniforms(pass) {
@@ -180,29 +216,41 @@
     gl.uniform1f(loc['u_ref_thickness_mm'], data.map.ref_thickness_mm);
     gl.uniform1f(loc['u_gain'], Math.pow(2, state.exposure));
     gl.uniform1i(loc['u_tonemap'], tonemaps.indexOf(state.tonemap));
+    if (loc['u_palette']) {
+      const pc = data.physical;
+      gl.uniform1i(loc['u_palette_index'], 3);
+      gl.uniform1i(loc['u_palette'], 4);
+      gl.uniform3fv(loc['u_physical.light_weight[0]'], f.weights);
+      gl.uniform3fv(loc['u_physical.sky_weight[0]'], pc.sky_weight);
+      gl.uniform1fv(loc['u_physical.lambda[0]'], pc.lambda);
+      gl.uniform1f(loc['u_physical.diffusion'], pc.diffusion);
+      gl.uniform1f(loc['u_physical.lobe_n'], pc.lobe_n);
+    }
   }
 
   function drawWindow() {
     gl.bindFramebuffer(gl.FRAMEBUFFER, null);
     gl.viewport(0, 0, W, H);
-    gl.useProgram(windowPass.p);
-    setFrameUniforms(windowPass);
+    const pass = windowPass();
+    gl.useProgram(pass.p);
+    setFrameUniforms(pass);
     gl.bindVertexArray(vao);
     gl.drawArrays(gl.TRIANGLES, 0, 3);
   }
 
   // The floor pool is drawn into its own framebuffer and copied into a 2D canvas.
   function drawFloor() {
-    if (!floorPass) return;
+    const pass = floorPass();
+    if (!pass) return;
     const fl = data.floor;
     gl.bindFramebuffer(gl.FRAMEBUFFER, floorTarget.fb);
     gl.viewport(0, 0, fl.size_px[0], fl.size_px[1]);
-    gl.useProgram(floorPass.p);
-    setFrameUniforms(floorPass);
-    gl.uniform2f(floorPass.loc['u_floor_size_px'], fl.size_px[0], fl.size_px[1]);
-    gl.uniform2f(floorPass.loc['u_floor_px_m'], fl.px_m[0], fl.px_m[1]);
-    gl.uniform1f(floorPass.loc['u_floor_x0_m'], fl.x0_m);
-    gl.uniform1f(floorPass.loc['u_floor_y_m'], fl.floor_y_m);
+    gl.useProgram(pass.p);
+    setFrameUniforms(pass);
+    gl.uniform2f(pass.loc['u_floor_size_px'], fl.size_px[0], fl.size_px[1]);
+    gl.uniform2f(pass.loc['u_floor_px_m'], fl.px_m[0], fl.px_m[1]);
+    gl.uniform1f(pass.loc['u_floor_x0_m'], fl.x0_m);
+    gl.uniform1f(pass.loc['u_floor_y_m'], fl.floor_y_m);
     gl.bindVertexArray(vao);
     gl.drawArrays(gl.TRIANGLES, 0, 3);
     const px = floorTarget.pixels;
@@ -219,11 +267,13 @@
   const v3 = (v) => v.map(fmt).join(',');
   function commandLine() {
     const f = frameLight();
-    const c = data.light.color;
     const args = [data.command.program, data.command.verb, data.command.input, '-o', 'frame.png'];
+    if (state.model === 'physical') {
+      args.push('--model', 'physical');
+      if (f.spectrum !== 'd65') args.push('--light-spectrum', f.spectrum);
+    }
     args.push('--light-dir', v3(f.dir));
-    const col = state.time === null ? c : data.sun.frames[state.time].color.map((s, i) => s * c[i]);
-    args.push('--light-color', v3(col));
+    args.push('--light-color', v3(f.color));
     args.push('--light-intensity', fmt(state.intensity));
     if (f.sky.some((s) => s !== 0)) args.push('--sky', v3(f.sky));
     args.push('--eye', v3(state.eye));
@@ -273,7 +323,8 @@
       if (!m.available) o.title = m.why;
       model.appendChild(o);
     }
-    model.value = 'paper';
+    model.value = state.model;
+    model.addEventListener('change', () => { state.model = model.value; schedule(); });
     const paint = $('vt-paint');
     paint.checked = state.paint;
     paint.disabled = !data.map.has_paint;
@@ -346,19 +397,25 @@
   // returns (so that a headless browser's --dump-dom sees it).
   function start() {
     try {
-      windowPass = program('vt-shader-window');
-      if (data.floor) floorPass = program('vt-shader-floor');
+      paperWindow = program('vt-shader-window');
+      if (data.floor) paperFloor = program('vt-shader-floor');
       texture('vt-tex-glass', 0);
       texture('vt-tex-cover', 1);
       texture('vt-tex-normal', 2);
+      if (data.physical) {
+        physicalWindow = program('vt-shader-window-physical');
+        if (data.floor) physicalFloor = program('vt-shader-floor-physical');
+        texture('vt-tex-index', 3);
+        palette(4);
+      }
     } catch (e) {
       fail('The window cannot be drawn in this browser: ' + e.message);
       return;
     }
-    if (floorPass) {
+    if (data.floor) {
       const fl = data.floor;
       const tex = gl.createTexture();
-      gl.activeTexture(gl.TEXTURE3); // units 0-2 hold the map, which the floor pass reads
+      gl.activeTexture(gl.TEXTURE5); // units 0-4 hold the map, which the floor pass reads
       gl.bindTexture(gl.TEXTURE_2D, tex);
       gl.texStorage2D(gl.TEXTURE_2D, 1, gl.RGBA8, fl.size_px[0], fl.size_px[1]);
       const fb = gl.createFramebuffer();
@@ -395,7 +452,7 @@
     $('vt-command').textContent = commandLine();
     if (query.has('test')) {
       const result = { ok: errors.length === 0, width: W, height: H, command: commandLine(), rgb: readWindow() };
-      if (floorPass) {
+      if (data.floor) {
         const fl = data.floor, img = floorTarget.image.data, rgb = new Uint8Array(fl.size_px[0] * fl.size_px[1] * 3);
         for (let i = 0, j = 0; i < img.length; i += 4, j += 3) rgb.set(img.subarray(i, i + 3), j);
         result.floor = { width: fl.size_px[0], height: fl.size_px[1], rgb: toBase64(rgb) };
