@@ -4,7 +4,11 @@
 #include "support/json_reader.hpp"
 #include "support/test_support.hpp"
 
+#include "mapsource/map_source.hpp"
+
 #include <gtest/gtest.h>
+
+#include <algorithm>
 
 namespace vitrail {
 namespace {
@@ -116,6 +120,46 @@ TEST(WindowPageCli, WhatAPageCannotShowIsAUsageErrorThatWritesNothing) {
     ASSERT_EQ(lines.size(), 1u) << r.err;
     EXPECT_NE(lines[0].find(c.option), std::string::npos) << lines[0];
     EXPECT_TRUE(dir.entries().empty()) << c.option;
+  }
+}
+
+} // namespace
+} // namespace vitrail
+
+namespace vitrail {
+namespace {
+
+// --grisaille off, which the page's paint switch prints: the painted map relit as if its paint
+// were 0, in both models, and nothing else changed.
+TEST(Grisaille, OffRelightsTheMapAsIfUnpainted) {
+  test::TempDir dir;
+  MapSource painted = test::random_map(64, 48, 5);
+  ASSERT_TRUE(painted.has_paint);
+  MapSource bare = painted;
+  std::fill(bare.planes.plane(ch_paint), bare.planes.plane(ch_paint) + bare.planes.pixels(), 0.0f);
+  ASSERT_TRUE(write_map_source(painted, dir.file("painted.exr"), 3.0, 1.0, {}).ok());
+  ASSERT_TRUE(write_map_source(bare, dir.file("bare.exr"), 3.0, 1.0, {}).ok());
+  for (const char* model : {"paper", "physical"}) {
+    SCOPED_TRACE(model);
+    const auto off = run_vitrail({"relight", dir.file("painted.exr"), "-o", dir.file("off.exr"), "--grisaille", "off",
+                                  "--model", model, "--backend", "cpu"});
+    const auto on = run_vitrail({"relight", dir.file("painted.exr"), "-o", dir.file("on.exr"), "--model", model,
+                                 "--backend", "cpu"});
+    const auto none = run_vitrail({"relight", dir.file("bare.exr"), "-o", dir.file("bare_lit.exr"), "--model", model,
+                                   "--backend", "cpu"});
+    ASSERT_EQ(off.exit_code, 0) << off.err;
+    ASSERT_EQ(on.exit_code, 0) << on.err;
+    ASSERT_EQ(none.exit_code, 0) << none.err;
+    const test::Image a = test::read_image(dir.file("off.exr")), b = test::read_image(dir.file("bare_lit.exr")),
+                      c = test::read_image(dir.file("on.exr"));
+    EXPECT_EQ(a.px, b.px);
+    // The paint stops light: with it on, the window is darker (never brighter) somewhere.
+    double lost = 0;
+    for (std::size_t i = 0; i < a.px.size(); ++i) {
+      EXPECT_LE(c.px[i], a.px[i] + 1e-6f);
+      lost += a.px[i] - c.px[i];
+    }
+    EXPECT_GT(lost, 1.0);
   }
 }
 

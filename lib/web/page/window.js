@@ -442,8 +442,10 @@
         gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, new Uint8Array(4)); // waits for the frame
       }
       const ms = (performance.now() - t0) / n;
-      report({ ok: errors.length === 0, width: W, height: H, frame_ms: ms, frames: n,
-               renderer: gl.getParameter(gl.RENDERER), version: gl.getParameter(gl.VERSION),
+      const info = gl.getExtension('WEBGL_debug_renderer_info');
+      report({ ok: errors.length === 0, width: W, height: H, frame_ms: ms, frames: n, model: state.model,
+               renderer: info ? gl.getParameter(info.UNMASKED_RENDERER_WEBGL) : gl.getParameter(gl.RENDERER),
+               version: gl.getParameter(gl.VERSION),
                user_agent: navigator.userAgent });
       return;
     }
