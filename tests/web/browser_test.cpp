@@ -257,6 +257,29 @@ TEST(Browser, TheWindowInChromiumIsTheCpuBackEndsFrame) {
   }
 }
 
+// Dragging on the window moves the light to where the pointer is: a drag to a quarter of the
+// way across and down puts the light up and to the left, behind the glass, and the frame is
+// the CPU's at that light.
+TEST(Browser, DraggingTheWindowMovesTheLight) {
+  test::TempDir dir;
+  const std::string page = dir.file("rose.html");
+  auto made = run_vitrail({"relight", test::rose, "-o", page});
+  ASSERT_EQ(made.exit_code, 0) << made.err;
+  write_page_map(test::rose, dir.file("seen.exr"));
+  const PageRun run = open_page(dir, page, "test=1&drag=0.25,0.25");
+  ASSERT_EQ(run.error, "") << run.error;
+  ASSERT_TRUE(run.result.at("ok") && run.result.at("ok")->boolean) << run.result.str("message");
+  expect_clean(run);
+  // u = -0.5, v = +0.5 on a square canvas: the light towards normalize(2u, 2v, -1).
+  const double k = 1 / std::sqrt(3.0);
+  char expected[96];
+  std::snprintf(expected, sizeof expected, "--light-dir %.6g,%.6g,%.6g ", -k, k, -k);
+  EXPECT_NE(run.result.str("command").find(expected), std::string::npos) << run.result.str("command");
+  const CodeDiff d = against_cpu(dir, run, dir.file("seen.exr"), "cpu_seen.png");
+  EXPECT_LE(d.max, 1);
+  EXPECT_LE(d.off_by_one, 0.03);
+}
+
 // The page's pool on the floor against the --floor file of the same frame: the page's is a
 // preview (one direction, no penumbra from the sun's disc), so it must put the same light in
 // the same place, not the same pixels.

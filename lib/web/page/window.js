@@ -3,8 +3,9 @@
 //
 // URL parameters set the first frame, for links and for tests:
 //   light=x,y,z  intensity=E  exposure=EV  tonemap=none|soft|reinhard|aces  eye=x,y,z
-//   paint=0|1  time=K (the K-th entry of the sun table)  test=1 (write the first frame's
-//   pixels and any errors into #vt-result)  bench=N (time N frames, into #vt-result)
+//   paint=0|1  model=paper|physical  time=K (the K-th entry of the sun table)  test=1 (write
+//   the first frame's pixels and any errors into #vt-result; with drag=u,v, after a drag to
+//   that point of the canvas)  bench=N (time N frames, into #vt-result)
 (function () {
   'use strict';
   const $ = (id) => document.getElementById(id);
@@ -355,7 +356,15 @@
       }
       schedule();
     };
-    canvas.addEventListener('pointerdown', (e) => { dragging = true; canvas.setPointerCapture(e.pointerId); move(e); });
+    canvas.addEventListener('pointerdown', (e) => {
+      dragging = true;
+      try {
+        canvas.setPointerCapture(e.pointerId); // keeps the drag when the pointer leaves the canvas
+      } catch (err) {
+        // a pointer the browser does not track (a synthetic event): the drag works without capture
+      }
+      move(e);
+    });
     canvas.addEventListener('pointermove', (e) => { if (dragging) move(e); });
     canvas.addEventListener('pointerup', () => { dragging = false; });
     canvas.addEventListener('pointercancel', () => { dragging = false; });
@@ -448,6 +457,16 @@
                version: gl.getParameter(gl.VERSION),
                user_agent: navigator.userAgent });
       return;
+    }
+    // drag=u,v (test mode): a drag to that point of the canvas (fractions of its width and
+    // height from the top left), through the same pointer handlers as a user's.
+    if (query.has('test') && vec(query.get('drag'), 2)) {
+      const [u, v] = vec(query.get('drag'), 2);
+      const r = canvas.getBoundingClientRect();
+      const at = { clientX: r.left + u * r.width, clientY: r.top + v * r.height, pointerId: 1, bubbles: true };
+      canvas.dispatchEvent(new PointerEvent('pointerdown', at));
+      canvas.dispatchEvent(new PointerEvent('pointermove', at));
+      canvas.dispatchEvent(new PointerEvent('pointerup', at));
     }
     drawWindow();
     drawFloor();
