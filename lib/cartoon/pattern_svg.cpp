@@ -1,4 +1,5 @@
 // --pattern FILE.svg: the cartoon at full size, in millimetres (design.md §9).
+#include "core/xml_escape.hpp"
 #include "cartoon/pattern.hpp"
 #include "cartoon/pattern_layout.hpp"
 
@@ -16,21 +17,6 @@ std::string svg_number(double v) {
   while (!s.empty() && s.back() == '0') s.pop_back();
   if (!s.empty() && s.back() == '.') s.pop_back();
   return s == "-0" ? "0" : s;
-}
-
-std::string xml_escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-    case '&': out += "&amp;"; break;
-    case '<': out += "&lt;"; break;
-    case '>': out += "&gt;"; break;
-    case '"': out += "&quot;"; break;
-    case '\'': out += "&apos;"; break;
-    default: out += c;
-    }
-  }
-  return out;
 }
 
 void svg_path_data(std::string& d, const std::vector<Pt>& pts, bool closed) {

@@ -182,7 +182,9 @@ Result<Json> relight(const MapSource& map, MapSource* owned, const std::string& 
   frame_info.set("ref_thickness_mm", settings.ref_thickness_mm);
   const Json model_info = model_json(*model_frame, params);
   for (const auto& [k, v] : model_info.members()) frame_info.set(k, v);
-  const auto page_result = [&](const std::string& backend_name) {
+  // --json's result: what ran and where it went, then the frame and the parameters.
+  const auto result = [&](const std::string& backend_name, const std::string& note, const std::string& format,
+                          const std::string& bit_depth) {
     Json j = Json::object();
     j.set("command", command);
     j.set("input", input_name);
@@ -190,9 +192,15 @@ Result<Json> relight(const MapSource& map, MapSource* owned, const std::string& 
     j.set("width", W);
     j.set("height", H);
     j.set("backend", backend_name);
-    j.set("format", "html");
+    if (!note.empty()) j.set("backend_note", note);
+    j.set("format", format);
+    if (!bit_depth.empty()) j.set("bit_depth", bit_depth);
     j.set("frame", frame_info);
     j.set("params", params_json(params, command_bit));
+    return j;
+  };
+  const auto page_result = [&] {
+    Json j = result("webgl2", "", "html", "");
     j.set("page", window_page.info);
     return j;
   };
@@ -201,7 +209,7 @@ Result<Json> relight(const MapSource& map, MapSource* owned, const std::string& 
     t0 = Clock::now();
     VT_TRY(write_file_atomically(out_path, window_page.html, nullptr));
     timings.set("write_ms", ms_since(t0));
-    Json j = page_result("webgl2");
+    Json j = page_result();
     j.set("timings", timings);
     return j;
   }
@@ -254,7 +262,7 @@ Result<Json> relight(const MapSource& map, MapSource* owned, const std::string& 
     VT_TRY(write_file_atomically(out_path, window_page.html, &pending));
     VT_TRY(commit_all(pending));
     timings.set("write_ms", ms_since(t0));
-    Json j = page_result("webgl2");
+    Json j = page_result();
     j.set("timings", timings);
     j.set("floor", params.room.floor);
     j.set("room", room_info);
@@ -269,18 +277,7 @@ Result<Json> relight(const MapSource& map, MapSource* owned, const std::string& 
   VT_TRY(commit_all(pending));
   timings.set("write_ms", ms_since(t0));
 
-  Json j = Json::object();
-  j.set("command", command);
-  j.set("input", input_name);
-  j.set("output", out_path);
-  j.set("width", W);
-  j.set("height", H);
-  j.set("backend", backend.name());
-  if (!note.empty()) j.set("backend_note", note);
-  j.set("format", w.format.name);
-  j.set("bit_depth", sample_type_name(w.format.sample));
-  j.set("frame", frame_info);
-  j.set("params", params_json(params, command_bit));
+  Json j = result(backend.name(), note, w.format.name, sample_type_name(w.format.sample));
   j.set("timings", timings);
   j.set("stats", radiance_stats(image));
   if (spectral_stats.type() != Json::Type::null) j.set("spectral", spectral_stats);

@@ -185,19 +185,14 @@ void merge_close_junctions(PlanarTiling& t, int w, int h, double min_length) {
 
 // The angle (radians, 0 to pi) by which curve `p` turns at point i, between its chords to the
 // points `arm` before and after it along the curve; -1 where the curve ends within `arm`.
-double turn_at(const std::vector<Pt>& p, std::size_t i, double arm) {
-  auto reach = [&](int step) -> std::ptrdiff_t {
-    double s = 0;
-    for (std::ptrdiff_t k = static_cast<std::ptrdiff_t>(i); k + step >= 0 && k + step < static_cast<std::ptrdiff_t>(p.size()); k += step) {
-      const Pt &u = p[static_cast<std::size_t>(k)], &v = p[static_cast<std::size_t>(k + step)];
-      s += std::hypot(v.x - u.x, v.y - u.y);
-      if (s >= arm) return k + step;
-    }
-    return -1;
-  };
-  const std::ptrdiff_t a = reach(-1), b = reach(1);
-  if (a < 0 || b < 0) return -1;
-  const Pt &pa = p[static_cast<std::size_t>(a)], &o = p[i], &pb = p[static_cast<std::size_t>(b)];
+// `s` is the curve's arc length at each point.
+double turn_at(const std::vector<Pt>& p, const std::vector<double>& s, std::size_t i, double arm) {
+  const auto first = s.begin(), at = first + static_cast<std::ptrdiff_t>(i);
+  const auto before = std::upper_bound(first, at + 1, s[i] - arm); // just past the last point arm back
+  const auto after = std::lower_bound(at, s.end(), s[i] + arm);    // the first point arm on
+  if (before == first || after == s.end()) return -1;
+  const Pt &pa = p[static_cast<std::size_t>(before - first - 1)], &o = p[i],
+           &pb = p[static_cast<std::size_t>(after - first)];
   const double ux = o.x - pa.x, uy = o.y - pa.y, vx = pb.x - o.x, vy = pb.y - o.y;
   return std::abs(std::atan2(ux * vy - uy * vx, ux * vx + uy * vy));
 }
@@ -217,7 +212,7 @@ void relieve_sharp_turns(std::vector<Pt>& p, double arm, double max_turn) {
     std::vector<char> in(n, 0);
     bool any = false;
     for (std::size_t i = 1; i + 1 < n; ++i) {
-      if (turn_at(p, i, arm) <= max_turn) continue;
+      if (turn_at(p, s, i, arm) <= max_turn) continue;
       any = true;
       for (std::size_t k = i; k > 0 && s[i] - s[k] <= 3 * arm; --k) in[k] = 1;
       for (std::size_t k = i; k + 1 < n && s[k] - s[i] <= 3 * arm; ++k) in[k] = 1;

@@ -162,9 +162,7 @@ cv::Rect padded(const cv::Rect& box, int pad, const cv::Mat1i& labels) {
 
 // Whether pixel (x, y)'s centre lies within `inset` of the image's edge: outside the frame's
 // came, which runs that far in, so not glass.
-bool outside_frame(int x, int y, int w, int h, double inset) {
-  return std::min(std::min(x + 0.5, w - x - 0.5), std::min(y + 0.5, h - y - 0.5)) < inset;
-}
+bool outside_frame(int x, int y, int w, int h, double inset) { return frame_distance(x, y, w, h) < inset; }
 
 // The labels of the pixels outside the frame's came (which piece masks leave out) follow the
 // glass just inside them, so that no piece keeps a crumb out there.

@@ -306,8 +306,7 @@ Result<PlannedWindow> plan_window(const Photo& photo, const Params& params, cons
     const int w = l.cols, h = l.rows;
     for (int y = 0; y < h; ++y)
       for (int x = 0; x < w; ++x) {
-        const double frame = std::min(std::min(x + 0.5, w - x - 0.5), std::min(y + 0.5, h - y - 0.5));
-        glass(y, x) = bd(y, x) >= 0.5 * lead && frame >= lead ? 1.0f : 0.0f;
+        glass(y, x) = bd(y, x) >= 0.5 * lead && seg::frame_distance(x, y, w, h) >= lead ? 1.0f : 0.0f;
       }
     return glass;
   };
@@ -373,17 +372,20 @@ Result<PlannedWindow> plan_window(const Photo& photo, const Params& params, cons
     // After its first pass, each step looks again only at the pieces changed since it was last
     // given them (its own changes among them: a tail given away can make its new piece narrow).
     cv::Mat1i trim_seen, relief_seen;
-    auto trim = [&] {
+    // A step run on the pieces that changed since it last ran (all of them the first time).
+    auto on_changed = [&](cv::Mat1i& seen, auto&& step) {
       std::vector<char> look;
-      if (!trim_seen.empty()) look = seg::changed_pieces(trim_seen, plan.labels);
-      trim_seen = plan.labels.clone();
-      return seg::trim_narrow_parts(plan.labels, narrowest, min_area, relief.frame_inset, look.empty() ? nullptr : &look);
+      if (!seen.empty()) look = seg::changed_pieces(seen, plan.labels);
+      seen = plan.labels.clone();
+      return step(look.empty() ? nullptr : &look);
+    };
+    auto trim = [&] {
+      return on_changed(trim_seen, [&](const std::vector<char>* only) {
+        return seg::trim_narrow_parts(plan.labels, narrowest, min_area, relief.frame_inset, only);
+      });
     };
     auto cut = [&] {
-      std::vector<char> look;
-      if (!relief_seen.empty()) look = seg::changed_pieces(relief_seen, plan.labels);
-      relief_seen = plan.labels.clone();
-      return seg::relief_cuts(plan.labels, relief, look.empty() ? nullptr : &look);
+      return on_changed(relief_seen, [&](const std::vector<char>* only) { return seg::relief_cuts(plan.labels, relief, only); });
     };
     int changed = trim();
     for (int round = 0; round < 4; ++round) {

@@ -3,6 +3,8 @@
 // piece; every kernel is deterministic and independent of the thread count.
 #pragma once
 
+#include <algorithm>
+
 #include "segment/photo.hpp"
 
 #include <opencv2/core.hpp>
@@ -118,6 +120,12 @@ int trim_narrow_parts(cv::Mat1i& labels, double radius, double min_area, double 
 // Distance in working pixels from each pixel centre to the nearest boundary between labels
 // (the midline between two pixels of different labels), CV_32F; exact Euclidean.
 cv::Mat1f boundary_distance(const cv::Mat1i& labels);
+
+// Distance in pixels from the centre of pixel (x, y) to the nearest edge of a w x h image
+// (0.5 on its outermost pixels): the frame's came runs along that edge.
+inline double frame_distance(int x, int y, int w, int h) {
+  return std::min(std::min(x + 0.5, w - x - 0.5), std::min(y + 0.5, h - y - 0.5));
+}
 
 // Renumbers labels 1..n in raster order of each region's first pixel; returns n.
 int relabel(cv::Mat1i& labels);

@@ -19,12 +19,10 @@ foreach(f MODEL PHYSICAL ENCODING INPUTS WINDOW_MAIN FLOOR_MAIN VERT HTML SCRIPT
   file(READ ${${f}} text_${f})
 endforeach()
 
+include(${CMAKE_CURRENT_LIST_DIR}/../model/embed_text.cmake)
 set(delim "vt_page")
 foreach(f MODEL PHYSICAL ENCODING INPUTS WINDOW_MAIN FLOOR_MAIN VERT HTML SCRIPT)
-  string(FIND "${text_${f}}" ")${delim}\"" found)
-  if(NOT found EQUAL -1)
-    message(FATAL_ERROR "embed_page.cmake: ${${f}} contains the raw-string delimiter ')${delim}\"'")
-  endif()
+  vt_check_raw_string(embed_page.cmake ${delim} ${${f}} "${text_${f}}")
   # Everything but the page itself goes inside a <script> element, which the first "</script"
   # would end.
   if(NOT f MATCHES "^HTML$")
@@ -74,10 +72,4 @@ const char* window_physical_fragment_shader() {
 } // namespace vitrail::web
 ")
 
-if(EXISTS ${OUT})
-  file(READ ${OUT} old)
-  if(old STREQUAL content)
-    return()
-  endif()
-endif()
-file(WRITE ${OUT} "${content}")
+vt_write_if_changed(${OUT} "${content}")

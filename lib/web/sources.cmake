@@ -30,7 +30,7 @@ add_custom_command(
     -DSCRIPT=${_vt_web_dir}/page/window.js
     -DOUT=${_vt_web_generated}
     -P ${_vt_web_dir}/embed_page.cmake
-  DEPENDS ${_vt_web_inputs} ${_vt_web_dir}/embed_page.cmake
+  DEPENDS ${_vt_web_inputs} ${_vt_web_dir}/embed_page.cmake ${_vt_model_dir}/embed_text.cmake
   COMMENT "Assembling the browser window's page from lib/web/page and lib/model/*.glsl"
   VERBATIM)
 

@@ -1,6 +1,7 @@
 #include "web/window_page.hpp"
 
 #include "core/version.hpp"
+#include "core/xml_escape.hpp"
 #include "params/param_table.hpp"
 #include "relight/model_frame.hpp"
 #include "room/light_pool.hpp"
@@ -27,18 +28,10 @@ std::string lower(std::string s) {
   return s;
 }
 
+// A title in the page: '@' too, which would otherwise read as a placeholder of the template.
 std::string html_escape(const std::string& s) {
   std::string o;
-  for (char c : s) {
-    switch (c) {
-    case '&': o += "&amp;"; break;
-    case '<': o += "&lt;"; break;
-    case '>': o += "&gt;"; break;
-    case '"': o += "&quot;"; break;
-    case '@': o += "&#64;"; break; // never a placeholder of the template
-    default: o += c;
-    }
-  }
+  for (char c : xml_escape(s)) o += c == '@' ? std::string("&#64;") : std::string(1, c);
   return o;
 }
 

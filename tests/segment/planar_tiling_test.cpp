@@ -3,6 +3,7 @@
 // centreline exactly once (their areas add up to it), and fairing turns a raster T junction
 // towards 120 degrees and smooths the staircase of a slanted boundary away.
 #include "segment/planar_tiling.hpp"
+#include "support/window_measures.hpp"
 
 #include <gtest/gtest.h>
 
@@ -127,34 +128,6 @@ TEST(PlanarTiling, FairingTurnsATJunctionTowards120DegreesAndSmoothsTheStaircase
   }
 }
 
-namespace {
-
-// The largest angle (degrees) by which polyline `p` turns at one of its points, between the
-// chords to the points `arm` before and after it along it (points where the polyline ends
-// within `arm` are not measured).  Resampled at arm / 8 first.
-double sharpest_turn(const std::vector<Pt>& pts, double arm) {
-  std::vector<Pt> p{pts.front()};
-  const double step = arm / 8;
-  for (std::size_t k = 1; k < pts.size(); ++k) {
-    const Pt &a = pts[k - 1], &b = pts[k];
-    const int n = std::max(1, static_cast<int>(std::ceil(std::hypot(b.x - a.x, b.y - a.y) / step)));
-    for (int i = 1; i <= n; ++i) p.push_back({a.x + (b.x - a.x) * i / n, a.y + (b.y - a.y) * i / n});
-  }
-  std::vector<double> s(p.size(), 0);
-  for (std::size_t k = 1; k < p.size(); ++k) s[k] = s[k - 1] + std::hypot(p[k].x - p[k - 1].x, p[k].y - p[k - 1].y);
-  double worst = 0;
-  std::size_t a = 0, b = 0;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    while (a < i && s[i] - s[a + 1] >= arm) ++a;
-    while (b < p.size() && s[b] - s[i] < arm) ++b;
-    if (s[i] - s[a] < arm || b >= p.size()) continue;
-    const double ux = p[i].x - p[a].x, uy = p[i].y - p[a].y, vx = p[b].x - p[i].x, vy = p[b].y - p[i].y;
-    worst = std::max(worst, std::abs(std::atan2(ux * vy - uy * vx, ux * vx + uy * vy)) * 180 / M_PI);
-  }
-  return worst;
-}
-
-} // namespace
 
 TEST(PlanarTiling, JunctionsCloserThanTheCamesFaceAreOneJoint) {
   // Four pieces whose vertical boundary steps one pixel sideways where they meet: a raster
@@ -199,7 +172,7 @@ TEST(PlanarTiling, NoCurveTurnsSharperThanACutterCanFollow) {
   for (const Curve& c : t.curves) {
     if (c.frame()) continue;
     found |= (c.left == 1 && c.right == 2) || (c.left == 2 && c.right == 1);
-    EXPECT_LE(sharpest_turn(c.pts, 2.5), 60) << c.left << "|" << c.right;
+    EXPECT_LE(vitrail::test::sharpest_turn(vitrail::test::path_points(c.pts), 2.5), 60) << c.left << "|" << c.right;
   }
   EXPECT_TRUE(found);
 }

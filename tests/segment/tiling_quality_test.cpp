@@ -86,35 +86,6 @@ void expect_pixel_contract(const MapSource& m, double min_area, const std::strin
   for (int x = 0; x < W; ++x) EXPECT_EQ(a[x], 0.0f) << what << ": no lead on the top frame";
 }
 
-// The sharpest inside turn (degrees) of a closed cut line: the largest angle by which it turns
-// against its own sense at one point, between the chords to the points `arm` mm before and
-// after it along it (resampled at a tenth of that).  A notch a cutter cannot follow turns
-// sharply inward; the corners at the junctions turn outward and are not counted.
-double sharpest_inside_turn(const std::vector<seg::Pt>& poly, double arm) {
-  if (poly.size() < 3) return 0;
-  std::vector<seg::Pt> p;
-  const double step = arm / 10;
-  double area = 0;
-  for (std::size_t k = 0; k < poly.size(); ++k) {
-    const seg::Pt &a = poly[k], &b = poly[(k + 1) % poly.size()];
-    area += a.x * b.y - b.x * a.y;
-    const int n = std::max(1, static_cast<int>(std::ceil(std::hypot(b.x - a.x, b.y - a.y) / step)));
-    for (int i = 0; i < n; ++i) p.push_back({a.x + (b.x - a.x) * i / n, a.y + (b.y - a.y) * i / n});
-  }
-  const double sense = area > 0 ? 1 : -1;
-  const auto n = static_cast<std::ptrdiff_t>(p.size()), h = static_cast<std::ptrdiff_t>(std::lround(arm / step));
-  if (n < 2 * h + 1) return 0;
-  double worst = 0;
-  for (std::ptrdiff_t i = 0; i < n; ++i) {
-    const seg::Pt &a = p[static_cast<std::size_t>((i - h + n) % n)], &o = p[static_cast<std::size_t>(i)],
-                  &b = p[static_cast<std::size_t>((i + h) % n)];
-    const double ux = o.x - a.x, uy = o.y - a.y, vx = b.x - o.x, vy = b.y - o.y;
-    const double turn = std::atan2(ux * vy - uy * vx, ux * vx + uy * vy) * sense;
-    worst = std::max(worst, -turn * 180 / M_PI);
-  }
-  return worst;
-}
-
 // The contract, measured against the photo by the tests' own code (support/window_measures),
 // and the figures that `segment --json` reports held to the same measurements.
 void expect_quality(const SegmentResult& r, const test::RgbImage& photo_any_size, const std::string& what) {
@@ -156,7 +127,7 @@ void expect_quality(const SegmentResult& r, const test::RgbImage& photo_any_size
     // turns inward by 60 degrees at most (a curve of about 6 mm radius).
     double notch = 0;
     for (const cartoon::CutPiece& piece : r.pattern->pieces)
-      for (const auto& path : piece.cut) notch = std::max(notch, sharpest_inside_turn(path, 3.0));
+      for (const auto& path : piece.cut) notch = std::max(notch, test::sharpest_inside_turn(test::path_points(path), 3.0));
     std::printf("%s: sharpest inside turn of a cut line %.0f degrees over 3 mm\n", what.c_str(), notch);
     EXPECT_LE(notch, 60) << what << ": a notch in a cut line";
   }

@@ -414,4 +414,69 @@ int glass_specks(const MapSource& map) {
   return specks;
 }
 
+namespace {
+
+// `path` with points inserted so that none is more than `step` from the next; a closed
+// outline is followed back to its first point.
+std::vector<PathPoint> resampled(const std::vector<PathPoint>& path, double step, bool closed) {
+  std::vector<PathPoint> p;
+  if (path.empty()) return p;
+  if (!closed) p.push_back(path.front());
+  const std::size_t segments = closed ? path.size() : path.size() - 1;
+  for (std::size_t k = 0; k < segments; ++k) {
+    const PathPoint &a = path[k], &b = path[(k + 1) % path.size()];
+    const int n = std::max(1, static_cast<int>(std::ceil(std::hypot(b.x - a.x, b.y - a.y) / step)));
+    for (int i = closed ? 0 : 1; closed ? i < n : i <= n; ++i)
+      p.push_back({a.x + (b.x - a.x) * i / n, a.y + (b.y - a.y) * i / n});
+  }
+  return p;
+}
+
+// The chord-turn angle (radians, signed: positive counter-clockwise) at every point with
+// `arm` of the path on both sides, the chords' ends exactly `arm` along it; a closed path is laid out three times so that every point
+// of the middle lap has.  `f` is called with each angle.
+template <class F> void each_turn(const std::vector<PathPoint>& path, double arm, bool closed, F&& f) {
+  const std::vector<PathPoint> lap = resampled(path, arm / 10, closed);
+  std::vector<PathPoint> p = lap;
+  if (closed)
+    for (int k = 0; k < 2; ++k) p.insert(p.end(), lap.begin(), lap.end());
+  std::vector<double> s(p.size(), 0); // arc length
+  for (std::size_t k = 1; k < p.size(); ++k) s[k] = s[k - 1] + std::hypot(p[k].x - p[k - 1].x, p[k].y - p[k - 1].y);
+  const std::size_t first = closed ? lap.size() : 0, last = closed ? 2 * lap.size() : p.size();
+  // The point at arc length t, between the samples around it.
+  auto at_length = [&](double t) {
+    const auto k = static_cast<std::size_t>(std::upper_bound(s.begin(), s.end(), t) - s.begin()); // s[k-1] <= t < s[k]
+    const PathPoint &u = p[k - 1], &v = p[std::min(k, p.size() - 1)];
+    const double span = k < p.size() ? s[k] - s[k - 1] : 0, w = span > 0 ? (t - s[k - 1]) / span : 0;
+    return PathPoint{u.x + (v.x - u.x) * w, u.y + (v.y - u.y) * w};
+  };
+  for (std::size_t i = first; i < last; ++i) {
+    if (s[i] - arm < 0 || s[i] + arm > s.back()) continue;
+    const PathPoint a = at_length(s[i] - arm), &o = p[i], b = at_length(s[i] + arm);
+    const double ux = o.x - a.x, uy = o.y - a.y, vx = b.x - o.x, vy = b.y - o.y;
+    f(std::atan2(ux * vy - uy * vx, ux * vx + uy * vy));
+  }
+}
+
+} // namespace
+
+double sharpest_turn(const std::vector<PathPoint>& curve, double arm) {
+  double worst = 0;
+  each_turn(curve, arm, false, [&](double t) { worst = std::max(worst, std::abs(t)); });
+  return worst * 180 / M_PI;
+}
+
+double sharpest_inside_turn(const std::vector<PathPoint>& outline, double arm) {
+  if (outline.size() < 3) return 0;
+  double area = 0; // twice the signed area: its sign is the outline's sense
+  for (std::size_t k = 0; k < outline.size(); ++k) {
+    const PathPoint &a = outline[k], &b = outline[(k + 1) % outline.size()];
+    area += a.x * b.y - b.x * a.y;
+  }
+  const double sense = area > 0 ? 1 : -1;
+  double worst = 0;
+  each_turn(outline, arm, true, [&](double t) { worst = std::max(worst, -t * sense); });
+  return worst * 180 / M_PI;
+}
+
 } // namespace vitrail::test

@@ -20,7 +20,10 @@
 //                   rank correlation (ties ranked by their mean) between the number of pieces
 //                   whose centroid lies in a block and the block's mean gradient magnitude
 //                   of the photo's CIELAB lightness, smoothed by a Gaussian of sigma 1% of
-//                   the photo's longer side.
+//                   the photo's longer side;
+//   turns           issue 11's notches: the largest angle by which a lead curve or a cut
+//                   line turns between its chords to the points `arm` before and after a
+//                   point along it.
 #pragma once
 
 #include "mapsource/map_source.hpp"
@@ -97,5 +100,25 @@ struct BlockDeltaE {
 };
 // Both images the same size; `glass`: per pixel, whether it counts (empty: all).
 BlockDeltaE block_delta_e(const RgbImage& a, const RgbImage& b, const std::vector<bool>& glass, int blocks = 24);
+
+// A point of a curve or an outline, in any unit; path_points() takes any type with .x, .y.
+struct PathPoint {
+  double x = 0, y = 0;
+};
+template <class P> std::vector<PathPoint> path_points(const std::vector<P>& points) {
+  std::vector<PathPoint> out;
+  out.reserve(points.size());
+  for (const P& p : points) out.push_back({static_cast<double>(p.x), static_cast<double>(p.y)});
+  return out;
+}
+
+// The largest angle (degrees) by which open curve `curve` turns, either way, at a point that
+// has `arm` of it on both sides, between the chords to the points `arm` before and after it
+// along it (resampled at arm / 10 first).  0 for a curve shorter than two arms.
+double sharpest_turn(const std::vector<PathPoint>& curve, double arm);
+
+// The same all round closed outline `outline`, counting only turns against its own sense:
+// inward, a notch in the piece it bounds (the corners at junctions turn outward).
+double sharpest_inside_turn(const std::vector<PathPoint>& outline, double arm);
 
 } // namespace vitrail::test

@@ -20,13 +20,10 @@ file(READ ${PAPER_MAIN} paper_main)
 file(READ ${PHYSICAL_MAIN} physical_main)
 file(READ ${VERT} vert)
 
+include(${CMAKE_CURRENT_LIST_DIR}/../../model/embed_text.cmake)
 set(delim "vt_glsl")
 foreach(text model physical inputs paper_main physical_main vert)
-  string(FIND "${${text}}" ")${delim}\"" found)
-  if(NOT found EQUAL -1)
-    message(FATAL_ERROR "embed_shaders.cmake: a shader source contains the raw-string "
-                        "delimiter ')${delim}\"'; choose another delimiter")
-  endif()
+  vt_check_raw_string(embed_shaders.cmake ${delim} "a shader source (${text})" "${${text}}")
 endforeach()
 
 set(head "#version 450 core\n#define VT_FN\n#line 1 1\n${model}\n")
@@ -54,11 +51,4 @@ const char* vertex_shader_source() {
 } // namespace vitrail::gl
 ")
 
-# Rewrite only when the text changes, so an unrelated rebuild recompiles nothing.
-if(EXISTS ${OUT})
-  file(READ ${OUT} old)
-  if(old STREQUAL content)
-    return()
-  endif()
-endif()
-file(WRITE ${OUT} "${content}")
+vt_write_if_changed(${OUT} "${content}")

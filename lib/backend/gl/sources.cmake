@@ -26,7 +26,7 @@ add_custom_command(
     -DVERT=${_vt_gl_dir}/shaders/fullscreen.vert.glsl
     -DOUT=${_vt_gl_generated}
     -P ${_vt_gl_dir}/embed_shaders.cmake
-  DEPENDS ${_vt_gl_shader_inputs} ${_vt_gl_dir}/embed_shaders.cmake
+  DEPENDS ${_vt_gl_shader_inputs} ${_vt_gl_dir}/embed_shaders.cmake ${_vt_model_dir}/embed_text.cmake
   COMMENT "Embedding lib/model/*.glsl into the GL fragment shaders"
   VERBATIM)
 
