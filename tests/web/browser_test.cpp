@@ -278,6 +278,14 @@ TEST(Browser, DraggingTheWindowMovesTheLight) {
   const CodeDiff d = against_cpu(dir, run, dir.file("seen.exr"), "cpu_seen.png");
   EXPECT_LE(d.max, 1);
   EXPECT_LE(d.off_by_one, 0.03);
+
+  // The arrow keys move it on from there: right by a tangent of 0.05, up by another.
+  const PageRun keys = open_page(dir, page, "test=1&drag=0.25,0.25&keys=ArrowRight,ArrowUp");
+  ASSERT_EQ(keys.error, "") << keys.error;
+  expect_clean(keys);
+  const double n = std::sqrt(0.95 * 0.95 + 1.05 * 1.05 + 1);
+  std::snprintf(expected, sizeof expected, "--light-dir %.6g,%.6g,%.6g ", -0.95 / n, 1.05 / n, -1 / n);
+  EXPECT_NE(keys.result.str("command").find(expected), std::string::npos) << keys.result.str("command");
 }
 
 // The page's pool on the floor against the --floor file of the same frame: the page's is a

@@ -5,7 +5,7 @@
 //   light=x,y,z  intensity=E  exposure=EV  tonemap=none|soft|reinhard|aces  eye=x,y,z
 //   paint=0|1  model=paper|physical  time=K (the K-th entry of the sun table)  test=1 (write
 //   the first frame's pixels and any errors into #vt-result; with drag=u,v, after a drag to
-//   that point of the canvas)  bench=N (time N frames, into #vt-result)
+//   that point of the canvas; with keys=ArrowLeft,..., after those keys)  bench=N (time N frames, into #vt-result)
 (function () {
   'use strict';
   const $ = (id) => document.getElementById(id);
@@ -302,13 +302,20 @@
     return f.local_time + ' (sun ' + f.elevation_deg.toFixed(1) + '\u00b0 up, azimuth ' + f.azimuth_deg.toFixed(0) + '\u00b0)';
   }
   function setupControls() {
+    // Every range holds the first frame's value, however far the command line took it.
+    const fit = (id, lo, hi, v) => {
+      const el = $(id);
+      el.min = Math.min(lo, v);
+      el.max = Math.max(hi, v);
+    };
+    fit('vt-intensity', 0, 4, state.intensity);
+    fit('vt-exposure', -4, 4, state.exposure);
     bindRange('vt-intensity', () => state.intensity, (v) => (state.intensity = v), fmt);
     bindRange('vt-exposure', () => state.exposure, (v) => (state.exposure = v), (v) => (v > 0 ? '+' : '') + v.toFixed(1));
     const eyeRange = Math.max(win.w, win.h);
-    const ex = $('vt-eye-x'), ey = $('vt-eye-y'), ez = $('vt-eye-z');
-    ex.min = -2 * eyeRange; ex.max = 2 * eyeRange;
-    ey.min = -2 * eyeRange; ey.max = 2 * eyeRange;
-    ez.min = 0.05 * eyeRange; ez.max = 6 * eyeRange;
+    fit('vt-eye-x', -2 * eyeRange, 2 * eyeRange, state.eye[0]);
+    fit('vt-eye-y', -2 * eyeRange, 2 * eyeRange, state.eye[1]);
+    fit('vt-eye-z', 0.05 * eyeRange, 6 * eyeRange, state.eye[2]);
     bindRange('vt-eye-x', () => state.eye[0], (v) => (state.eye[0] = v), fmt);
     bindRange('vt-eye-y', () => state.eye[1], (v) => (state.eye[1] = v), fmt);
     bindRange('vt-eye-z', () => state.eye[2], (v) => (state.eye[2] = v), fmt);
@@ -367,6 +374,21 @@
     });
     canvas.addEventListener('pointermove', (e) => { if (dragging) move(e); });
     canvas.addEventListener('pointerup', () => { dragging = false; });
+    // The keyboard moves the light too: the arrows by about 3 degrees, with Shift by 0.6.
+    canvas.tabIndex = 0;
+    canvas.addEventListener('keydown', (e) => {
+      const step = e.shiftKey ? 0.01 : 0.05;
+      const d = { ArrowLeft: [-step, 0], ArrowRight: [step, 0], ArrowUp: [0, step], ArrowDown: [0, -step] }[e.key];
+      if (!d) return;
+      e.preventDefault();
+      const L = frameLight().dir, z = Math.min(L[2], -1e-3); // tangents of the light behind the glass
+      state.light = norm([L[0] / -z + d[0], L[1] / -z + d[1], -1]);
+      if (state.time !== null) {
+        state.time = null;
+        $('vt-time-out').textContent = 'the light is under your hand';
+      }
+      schedule();
+    });
     canvas.addEventListener('pointercancel', () => { dragging = false; });
   }
 
@@ -468,6 +490,10 @@
       canvas.dispatchEvent(new PointerEvent('pointermove', at));
       canvas.dispatchEvent(new PointerEvent('pointerup', at));
     }
+    // keys=ArrowLeft,... (test mode): those keys pressed on the window, after any drag.
+    if (query.has('test'))
+      for (const key of (query.get('keys') || '').split(',').filter(Boolean))
+        canvas.dispatchEvent(new KeyboardEvent('keydown', { key, bubbles: true }));
     drawWindow();
     drawFloor();
     $('vt-command').textContent = commandLine();
