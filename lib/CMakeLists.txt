@@ -37,6 +37,14 @@ target_include_directories(vitrail_lib PUBLIC
 target_link_libraries(vitrail_lib
   PUBLIC OpenImageIO::OpenImageIO Threads::Threads
   PRIVATE vitrail_warnings vitrail_simd)
+# A unity build (8 sources a unit) parses OpenCV's and OIIO's headers once a batch instead of
+# once a source: the library compiled in 37 s against 74 s from scratch (2 cores, 2026-12-18).
+# The kernels and the output encoder stay objects of their own, compiled alone as they ship:
+# tests/bench/check_kernels_inline.sh reads their objects by name.  (Sources with compile
+# definitions of their own, egl_context.cpp, CMake keeps out of the batches by itself.)
+set_target_properties(vitrail_lib PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+set_source_files_properties(backend/cpu/paper_kernel.cpp backend/cpu/physical_kernel.cpp output/encode.cpp
+  PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 # The model's .glsl files are part of the interface (the GL pass embeds them).
 set_property(TARGET vitrail_lib PROPERTY VITRAIL_MODEL_DIR ${CMAKE_CURRENT_SOURCE_DIR}/model)
 
