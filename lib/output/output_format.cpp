@@ -96,6 +96,9 @@ Result<OutputFormat> resolve_output_format(const std::string& path, const std::s
     if (path == "-") return Error::usage("--format", "is required when writing to standard output (-o -)");
     const std::string ext = lower_extension(path);
     row = row_for_extension(path);
+    if (!row && (ext == ".html" || ext == ".htm"))
+      return Error::usage(path, "an .html file is an interactive window, which only relight's and render's -o "
+                                "write; write an image here (.png, .jpg, .tif, .exr, .webp, .hdr)");
     if (!row)
       return Error::usage(path, ext.empty() ? "has no extension to tell the output format "
                                               "(use .png, .jpg, .tif, .exr, .webp, .hdr or --format)"

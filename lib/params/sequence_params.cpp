@@ -52,11 +52,11 @@ void add_sequence_params(std::vector<ParamDef>& t) {
   constexpr unsigned page = cmd_relight | cmd_render;
   constexpr unsigned batch = cmd_segment | cmd_relight | cmd_render; // commands with many inputs
 
-  add({"lat", ParamType::real, both | page, "Sun", nullptr, "latitude in degrees, north positive (required; relight and render: only for an .html window's time of day)", -90, 90,
+  add({"lat", ParamType::real, both | page, "Sun", nullptr, "latitude in degrees, north positive (required by sequence and sun; relight and render take it only for an .html window's time of day)", -90, 90,
        nullptr, nullptr, +[](Params& p) -> std::optional<double>& { return p.sequence.lat; }});
-  add({"lon", ParamType::real, both | page, "Sun", nullptr, "longitude in degrees, east positive (required; relight and render: only for an .html window's time of day)", -180, 180,
+  add({"lon", ParamType::real, both | page, "Sun", nullptr, "longitude in degrees, east positive (required by sequence and sun; relight and render take it only for an .html window's time of day)", -180, 180,
        nullptr, nullptr, +[](Params& p) -> std::optional<double>& { return p.sequence.lon; }});
-  add_text({"date", ParamType::text, seq | page, "Sun", nullptr, "local date of the day, YYYY-MM-DD (required)",
+  add_text({"date", ParamType::text, seq | page, "Sun", nullptr, "local date of the day, YYYY-MM-DD (required by sequence; relight and render take it only for an .html window's time of day)",
             unbounded_lo, unbounded_hi, nullptr, nullptr, +[](Params& p) -> std::string& { return p.sequence.date; }},
            check_date);
   add_text({"from", ParamType::text, seq, "Sun", "06:00", "local time of the first frame, HH:MM", unbounded_lo,

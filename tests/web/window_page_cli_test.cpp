@@ -89,6 +89,27 @@ TEST(WindowPageCli, APlaceAndDayGiveTheSunsTable) {
   EXPECT_NEAR(noon->num("elevation_deg"), sun->num("apparent_elevation_deg"), 1e-6);
 }
 
+// Only relight's and render's -o write a page: elsewhere an .html output is a usage error
+// that says so.
+TEST(WindowPageCli, OnlyRelightAndRenderWriteAPage) {
+  test::TempDir dir;
+  const std::vector<std::vector<std::string>> runs = {
+      {"sequence", rose, "-o", dir.file("f_%04d.html"), "--lat", "48", "--lon", "2", "--date", "2026-06-21", "--tz",
+       "Europe/Paris"},
+      {"segment", test::data_path("photos/coffee.png"), "-o", dir.file("m.exr"), "--preview", dir.file("p.html")},
+  };
+  for (const auto& args : runs) {
+    const auto r = run_vitrail(args);
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    const auto lines = r.err_lines();
+    ASSERT_EQ(lines.size(), 1u) << r.err;
+    EXPECT_NE(lines[0].find("an .html file is an interactive window, which only relight's and render's -o write"),
+              std::string::npos)
+        << lines[0];
+    EXPECT_TRUE(dir.entries().empty());
+  }
+}
+
 struct BadPage {
   std::vector<std::string> args; // after relight ROSE -o OUT
   std::string out;               // the output's name
@@ -107,6 +128,8 @@ TEST(WindowPageCli, WhatAPageCannotShowIsAUsageErrorThatWritesNothing) {
       {{"--bit-depth", "16"}, "a.html", "--bit-depth"},
       {{"--lon", "2", "--date", "2026-06-21", "--tz", "Europe/Paris"}, "a.html", "--lat"},
       {{"--lat", "48", "--lon", "2", "--date", "2026-06-21"}, "a.html", "--tz"},
+      {{"--scene", "scene.png"}, "a.html", "--scene"},
+      {{"--floor", "floor.html"}, "a.html", "--floor"},
       // Polar night: no daylight at all to put on the slider.
       {{"--lat", "80", "--lon", "15", "--date", "2026-12-21", "--utc-offset", "+01:00"}, "a.html", "--date"},
   };
