@@ -14,6 +14,9 @@
 // and slope continuous at the knee: y = k + (1 - k)(1 - e^(-(x - k)/(1 - k))).  A window's
 // highlights roll off instead of clipping (only radiance above about 1.7 reaches the top code).
 VT_FN float tonemap_soft(float x) {
+  // Above 32 the shoulder is 1 in float, and mix(x, 1, 1) = x + (1 - x) would lose the 1 once
+  // x passes 2^24 (an exposure of +25 EV): clamp first, which changes no result.
+  x = min(x, 32.0f);
   float shoulder = 0.9f + 0.1f * (1.0f - exp2(-14.4269504f * (x - 0.9f)));
   return mix(x, shoulder, step(0.9f, x));
 }

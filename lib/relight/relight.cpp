@@ -139,45 +139,9 @@ Result<Json> relight(const MapSource& map, MapSource* owned, const std::string& 
              (sky ? "only the sky lights the glass" : "no light comes through, and the window is black"));
   }
 
-  auto t0 = Clock::now();
-  Json spectral_stats;
-  auto prepared_or = prepare_for_model(params, map, settings.ref_thickness_mm, settings.window_width_m, threads,
-                                       &spectral_stats);
-  if (!prepared_or) return prepared_or.error();
-  const PreparedMap& prepared = *prepared_or;
-  timings.set("prepare_ms", ms_since(t0));
-  const int W = prepared.width(), H = prepared.height();
-  // The page takes what it needs of the map now, before the map is released.
+  const int W = map.width(), H = map.height();
   const bool page = wopt->format.name == "html";
   WindowPage window_page;
-  if (page) {
-    t0 = Clock::now();
-    WindowPageInputs in;
-    in.input_name = input_name;
-    in.command = command;
-    in.command_bit = command_bit;
-    // A render that saved its map: the page's command line relights that map, which gives
-    // the frame without segmenting again.
-    if (command == "render" && !params.segment.save_map.empty()) {
-      in.input_name = params.segment.save_map;
-      in.command = "relight";
-      in.command_bit = cmd_relight;
-    }
-    in.ref_thickness_mm = settings.ref_thickness_mm;
-    in.geometry = geom;
-    in.frame = *frame;
-    in.threads = threads;
-    auto made = make_window_page(map, params, in);
-    if (!made) return made.error();
-    window_page = std::move(*made);
-    timings.set("page_ms", ms_since(t0));
-  }
-  // What was done to the photo on the way in stays with the picture made from it.
-  Attributes carried;
-  for (const auto& [k, v] : map.attributes)
-    if (k == "vitrail:orientation") carried.emplace_back(k, v);
-  if (owned) *owned = MapSource{};
-
   Json frame_info = frame_json(*frame);
   frame_info.set("ref_thickness_mm", settings.ref_thickness_mm);
   const Json model_info = model_json(*model_frame, params);
@@ -204,7 +168,30 @@ Result<Json> relight(const MapSource& map, MapSource* owned, const std::string& 
     j.set("page", window_page.info);
     return j;
   };
-  // A page without a floor file renders nothing here: the browser does.
+  // The page takes what it needs of the map from the map itself, before the map is released.
+  auto t0 = Clock::now();
+  if (page) {
+    WindowPageInputs in;
+    in.input_name = input_name;
+    in.command = command;
+    in.command_bit = command_bit;
+    // A render that saved its map: the page's command line relights that map, which gives
+    // the frame without segmenting again.
+    if (command == "render" && !params.segment.save_map.empty()) {
+      in.input_name = params.segment.save_map;
+      in.command = "relight";
+      in.command_bit = cmd_relight;
+    }
+    in.ref_thickness_mm = settings.ref_thickness_mm;
+    in.geometry = geom;
+    in.frame = *frame;
+    in.threads = threads;
+    auto made = make_window_page(map, params, in);
+    if (!made) return made.error();
+    window_page = std::move(*made);
+    timings.set("page_ms", ms_since(t0));
+  }
+  // A page without a floor file prepares and renders nothing here: the browser does.
   if (page && !wants_room(params)) {
     t0 = Clock::now();
     VT_TRY(write_file_atomically(out_path, window_page.html, nullptr));
@@ -213,6 +200,19 @@ Result<Json> relight(const MapSource& map, MapSource* owned, const std::string& 
     j.set("timings", timings);
     return j;
   }
+
+  t0 = Clock::now();
+  Json spectral_stats;
+  auto prepared_or = prepare_for_model(params, map, settings.ref_thickness_mm, settings.window_width_m, threads,
+                                       &spectral_stats);
+  if (!prepared_or) return prepared_or.error();
+  const PreparedMap& prepared = *prepared_or;
+  timings.set("prepare_ms", ms_since(t0));
+  // What was done to the photo on the way in stays with the picture made from it.
+  Attributes carried;
+  for (const auto& [k, v] : map.attributes)
+    if (k == "vitrail:orientation") carried.emplace_back(k, v);
+  if (owned) *owned = MapSource{};
 
   auto choice = select_backend(params.run.backend, threads, log);
   if (!choice) return choice.error();
@@ -223,10 +223,12 @@ Result<Json> relight(const MapSource& map, MapSource* owned, const std::string& 
   t0 = Clock::now();
   VT_TRY(backend.load(prepared));
   timings.set("load_ms", ms_since(t0));
-  t0 = Clock::now();
-  LinearRGB image;
-  VT_TRY(render_model(backend, *model_frame, image));
-  timings.set("render_ms", ms_since(t0));
+  LinearRGB image; // not for a page, which the browser renders: its floor file is all that is drawn here
+  if (!page) {
+    t0 = Clock::now();
+    VT_TRY(render_model(backend, *model_frame, image));
+    timings.set("render_ms", ms_since(t0));
+  }
   // Under auto a failed GL pass is finished on the CPU: the note says what really happened.
   std::string note = choice->note;
   if (backend.name() != chosen)

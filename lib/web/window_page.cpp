@@ -35,10 +35,16 @@ std::string html_escape(const std::string& s) {
   return o;
 }
 
-// JSON inside a <script> element: "</" would end the element early ("<\/" is the same JSON).
-std::string script_safe(std::string json) {
-  for (auto pos = json.find("</"); pos != std::string::npos; pos = json.find("</", pos + 3)) json.replace(pos, 2, "<\\/");
-  return json;
+// JSON inside a <script> element: no '<' at all ("</script" would end the element early, and
+// "<!--<script" would keep it from ending), as \u003c, the same JSON (it can only be in a string).
+std::string script_safe(const std::string& json) {
+  std::string out;
+  out.reserve(json.size());
+  for (char c : json) {
+    if (c == '<') out += "\\u003c";
+    else out += c;
+  }
+  return out;
 }
 
 void replace_once(std::string& text, const std::string& key, const std::string& value) {
@@ -161,6 +167,9 @@ Status check_window_page_options(const Params& params, bool page) {
       if (given)
         return Error::usage(name, "sets the time of day of an interactive window (-o FILE.html); for images of "
                                   "the sun over a day, use `vitrail sequence`");
+    if (q.sun_color == "off")
+      return Error::usage("--sun-color", "sets the sun of an interactive window's time of day (-o FILE.html); for "
+                                         "images of the sun over a day, use `vitrail sequence`");
     return {};
   }
   if (params.light.pos)
@@ -205,7 +214,9 @@ Result<WindowPage> make_window_page(const MapSource& map, const Params& params, 
 
   Json sun;
   if (wants_sun_table(params)) {
-    auto table = sun_table(params, spectra ? sun_spectra(physical_params, in.geometry) : SunRowDecorator{});
+    // --sun-color off keeps the light's own colour and spectrum all day, as in `sequence`.
+    const bool sun_spectrum = spectra && params.sequence.sun_color != "off";
+    auto table = sun_table(params, sun_spectrum ? sun_spectra(physical_params, in.geometry) : SunRowDecorator{});
     if (!table) return table.error();
     sun = std::move(*table);
   }

@@ -44,6 +44,25 @@ TEST(Encode, SixteenBitIsWithinHalfAStep) {
   }
 }
 
+// Every tone map keeps the top of the range white, up to the largest radiance that the
+// largest exposure (+30 EV) can make: the soft shoulder once lost its 1 past 2^24 and gave 0.
+TEST(Encode, ToneMapsStayWhiteAtAnyBrightness) {
+  for (Tonemap t : {Tonemap::none, Tonemap::soft, Tonemap::reinhard, Tonemap::aces})
+    for (float x : {8.0f, 1e3f, 16777216.0f, 33554432.0f, 1e9f, 3e38f}) {
+      const float y = apply_tonemap(t, x);
+      EXPECT_GE(y, t == Tonemap::reinhard && x < 1e3f ? 0.8f : 0.99f) << static_cast<int>(t) << " at " << x;
+      EXPECT_LE(y, 1.0f);
+    }
+  // And the soft shoulder is continuous and rising through its clamp at 32.
+  float last = 0;
+  for (float x = 0.85f; x < 40.0f; x *= 1.01f) {
+    const float y = apply_tonemap(Tonemap::soft, x);
+    EXPECT_GE(y, last) << x;
+    last = y;
+  }
+  EXPECT_EQ(apply_tonemap(Tonemap::soft, 0.5f), 0.5f);
+}
+
 TEST(Encode, NoneClampsAndExposureScales) {
   LinearRGB img(3, 1, 3);
   const float v[3] = {-1.0f, 0.25f, 7.0f};

@@ -8,8 +8,8 @@
 // (decode_page_map).  The quantisation of the textures is then the same on both sides, and
 // what remains is float arithmetic: SwiftShader's exp2/log2/pow against the CPU's polynomials
 // (their differences, around 1e-5 relative, move a value across a rounding boundary of the
-// 8-bit code now and then), so no code may differ by more than 1, and at most 3% by 1
-// (about 0.7% do).  Against the unquantised map, the textures' own error is measured too,
+// 8-bit code now and then), so at most 3% of the samples may differ by 1 (0.6-1.8% do), at
+// most 0.01% by 2 (one sample in 115,200 does, under a sharp physical lobe), none by more.  Against the unquantised map, the textures' own error is measured too,
 // and bounded loosely (docs in README, "The window in a browser").
 #include "mapsource/map_source.hpp"
 #include "support/json_reader.hpp"
@@ -148,13 +148,14 @@ std::vector<std::string> page_requests(const std::string& netlog) {
 struct CodeDiff {
   int max = 0;
   double off_by_one = 0; // fraction of samples that differ at all
+  double off_by_two = 0; // fraction of samples that differ by 2 or more
   double mean = 0;
 };
 
 CodeDiff compare_codes(const std::string& rgb, const test::Image& ref) {
   CodeDiff d;
   const std::size_t n = rgb.size();
-  std::size_t differ = 0;
+  std::size_t differ = 0, differ2 = 0;
   double sum = 0;
   for (std::size_t i = 0; i < n; ++i) {
     const int a = static_cast<unsigned char>(rgb[i]);
@@ -162,9 +163,11 @@ CodeDiff compare_codes(const std::string& rgb, const test::Image& ref) {
     const int k = std::abs(a - b);
     d.max = std::max(d.max, k);
     differ += k > 0;
+    differ2 += k > 1;
     sum += k;
   }
   d.off_by_one = n ? static_cast<double>(differ) / static_cast<double>(n) : 0;
+  d.off_by_two = n ? static_cast<double>(differ2) / static_cast<double>(n) : 0;
   d.mean = n ? sum / static_cast<double>(n) : 0;
   return d;
 }
@@ -186,6 +189,13 @@ void expect_clean(const PageRun& run) {
   for (std::string line; std::getline(lines, line);)
     if (line.find(":CONSOLE") != std::string::npos) ADD_FAILURE() << "console: " << line;
   for (const auto& url : page_requests(run.netlog)) ADD_FAILURE() << "the page requested " << url;
+}
+
+// The tolerance between the canvas and the CPU on the same 8-bit map (see the top of the file).
+void expect_float_close(const CodeDiff& d) {
+  EXPECT_LE(d.max, 2);
+  EXPECT_LE(d.off_by_two, 1e-4);
+  EXPECT_LE(d.off_by_one, 0.03);
 }
 
 // Runs the page's own command line with --backend cpu on `input` and compares.
@@ -211,6 +221,7 @@ struct ParityCase {
   std::string map;   // the map source
   std::string query; // the page's settings
   std::string shown; // what its command line must say of them
+  std::vector<std::string> options = {}; // given when the page is made, which its command line repeats
 };
 
 TEST(Browser, TheWindowInChromiumIsTheCpuBackEndsFrame) {
@@ -230,11 +241,18 @@ TEST(Browser, TheWindowInChromiumIsTheCpuBackEndsFrame) {
        "relight " + test::rose + " -o frame.png --model physical --light-dir"},
       {dir.file("random.exr"), "model=physical&light=-0.2,0.6,-1&tonemap=aces&paint=0",
        "--exposure 0 --tonemap aces --grisaille off"},
+      // Options the page has no control for travel in its command line.
+      {test::rose, "light=0.1,0.3,-1", "--ior 1.6 --highlight-exponent 40 --ref-thickness 4 --window-width 0.8",
+       {"--ior", "1.6", "--highlight-exponent", "40", "--ref-thickness", "4", "--window-width", "0.8"}},
+      {dir.file("random.exr"), "model=physical&light=0.1,0.3,-1", "--diffusion 0.2",
+       {"--diffusion", "0.2", "--light-spectrum", "blackbody", "--light-cct", "3200"}},
   };
   for (const auto& c : cases) {
     SCOPED_TRACE(c.map + "?" + c.query);
     const std::string page = dir.file("page.html");
-    auto made = run_vitrail({"relight", c.map, "-o", page});
+    std::vector<std::string> args = {"relight", c.map, "-o", page};
+    args.insert(args.end(), c.options.begin(), c.options.end());
+    auto made = run_vitrail(args);
     ASSERT_EQ(made.exit_code, 0) << made.err;
     write_page_map(c.map, dir.file("seen.exr"));
     const PageRun run = open_page(dir, page, "test=1&" + c.query);
@@ -244,10 +262,9 @@ TEST(Browser, TheWindowInChromiumIsTheCpuBackEndsFrame) {
     EXPECT_NE(run.result.str("command").find(c.shown), std::string::npos) << run.result.str("command");
 
     const CodeDiff same_map = against_cpu(dir, run, dir.file("seen.exr"), "cpu_seen.png");
-    std::printf("page vs CPU on the page's map: max %d codes, %.3f%% of samples differ, mean %.5f\n", same_map.max,
-                100 * same_map.off_by_one, same_map.mean);
-    EXPECT_LE(same_map.max, 1);
-    EXPECT_LE(same_map.off_by_one, 0.03);
+    std::printf("page vs CPU on the page's map: max %d codes, %.3f%% of samples differ, %.4f%% by 2 or more, mean %.5f\n",
+                same_map.max, 100 * same_map.off_by_one, 100 * same_map.off_by_two, same_map.mean);
+    expect_float_close(same_map);
 
     // The textures' own error, for the README: what the page shows of the original map.
     const CodeDiff original = against_cpu(dir, run, c.map, "cpu_original.png");
@@ -276,12 +293,12 @@ TEST(Browser, DraggingTheWindowMovesTheLight) {
   std::snprintf(expected, sizeof expected, "--light-dir %.6g,%.6g,%.6g ", -k, k, -k);
   EXPECT_NE(run.result.str("command").find(expected), std::string::npos) << run.result.str("command");
   const CodeDiff d = against_cpu(dir, run, dir.file("seen.exr"), "cpu_seen.png");
-  EXPECT_LE(d.max, 1);
-  EXPECT_LE(d.off_by_one, 0.03);
+  expect_float_close(d);
 
   // The arrow keys move it on from there: right by a tangent of 0.05, up by another.
   const PageRun keys = open_page(dir, page, "test=1&drag=0.25,0.25&keys=ArrowRight,ArrowUp");
   ASSERT_EQ(keys.error, "") << keys.error;
+  ASSERT_TRUE(keys.result.at("ok") && keys.result.at("ok")->boolean) << keys.result.str("message");
   expect_clean(keys);
   const double n = std::sqrt(0.95 * 0.95 + 1.05 * 1.05 + 1);
   std::snprintf(expected, sizeof expected, "--light-dir %.6g,%.6g,%.6g ", -0.95 / n, 1.05 / n, -1 / n);
@@ -364,11 +381,31 @@ TEST(Browser, TheTimeOfDaySliderShowsTheSunsFrame) {
       EXPECT_NE(run.result.str("command").find("--model physical --light-spectrum sun --light-dir"), std::string::npos)
           << run.result.str("command");
     }
+    // The frame is the table's: its light direction, and (paper) the sun's colour.
+    const auto printed = split_command(run.result.str("command"));
+    auto value_of = [&](const std::string& option) {
+      std::vector<double> v;
+      for (std::size_t i = 0; i + 1 < printed.size(); ++i)
+        if (printed[i] == option) {
+          std::stringstream in(printed[i + 1]);
+          for (std::string x; std::getline(in, x, ',');) v.push_back(std::stod(x));
+        }
+      return v;
+    };
+    const test::JsonValue& f = frames->items[k];
+    const auto dir_printed = value_of("--light-dir"), colour = value_of("--light-color");
+    const auto dir_table = f.nums("light_dir"), colour_table = f.nums("color");
+    ASSERT_EQ(dir_printed.size(), 3u);
+    ASSERT_EQ(colour.size(), 3u);
+    for (int c = 0; c < 3; ++c) {
+      EXPECT_NEAR(dir_printed[static_cast<std::size_t>(c)], dir_table[static_cast<std::size_t>(c)], 1e-5);
+      EXPECT_NEAR(colour[static_cast<std::size_t>(c)], model == "paper" ? colour_table[static_cast<std::size_t>(c)] : 1.0,
+                  1e-5);
+    }
     const CodeDiff d = against_cpu(dir, run, dir.file("seen.exr"), "cpu_seen.png");
     std::printf("09:30 frame (%s), page vs CPU: max %d codes, %.4f%% differ\n", model.c_str(), d.max,
                 100 * d.off_by_one);
-    EXPECT_LE(d.max, 1);
-    EXPECT_LE(d.off_by_one, 0.03);
+    expect_float_close(d);
   }
 }
 

@@ -121,6 +121,7 @@ TEST(WindowPageCli, WhatAPageCannotShowIsAUsageErrorThatWritesNothing) {
       {{"--lat", "48"}, "a.png", "--lat"},
       {{"--facing", "90"}, "a.exr", "--facing"},
       {{"--date", "2026-06-21"}, "a.png", "--date"},
+      {{"--sun-color", "off"}, "a.png", "--sun-color"},
       {{"--model", "physical", "--light-spectrum", "sun"}, "a.html", "--light-spectrum"},
       {{"--light-pos", "0,0,-2"}, "a.html", "--light-pos"},
       {{"--view-dir", "0,0,1"}, "a.html", "--view-dir"},

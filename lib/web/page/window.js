@@ -191,7 +191,7 @@
     return t;
   }
 
-  let paperWindow, paperFloor, physicalWindow, physicalFloor, floorTarget;
+  let paperWindow, paperFloor, physicalWindow, physicalFloor, floorTarget, physicalUnavailable = '';
   const windowPass = () => (state.model === 'physical' ? physicalWindow : paperWindow);
   const floorPass = () => (state.model === 'physical' ? physicalFloor : paperFloor);
   const vao = gl.createVertexArray();
@@ -327,8 +327,9 @@
       const o = document.createElement('option');
       o.value = m.name;
       o.textContent = m.label;
-      o.disabled = !m.available;
-      if (!m.available) o.title = m.why;
+      const why = !m.available ? m.why : m.name === 'physical' ? physicalUnavailable : '';
+      o.disabled = !!why;
+      if (why) o.title = why;
       model.appendChild(o);
     }
     model.value = state.model;
@@ -344,11 +345,15 @@
       t.min = 0; t.max = data.sun.frames.length - 1; t.step = 1;
       t.value = state.time === null ? 0 : state.time;
       $('vt-time-out').textContent = state.time === null ? 'the light is under your hand' : timeText(state.time);
-      t.addEventListener('input', () => {
+      const pick = () => {
         state.time = +t.value;
         $('vt-time-out').textContent = timeText(state.time);
         schedule();
-      });
+      };
+      t.addEventListener('input', pick);
+      // After a drag has taken the light, touching the slider where it stands gives the sun back.
+      t.addEventListener('pointerdown', pick);
+      t.addEventListener('keydown', pick);
     }
     // Dragging: the light sits where the pointer is, seen through the window, at up to
     // about 63 degrees from the normal at the canvas' edges.
@@ -381,8 +386,11 @@
       const d = { ArrowLeft: [-step, 0], ArrowRight: [step, 0], ArrowUp: [0, step], ArrowDown: [0, -step] }[e.key];
       if (!d) return;
       e.preventDefault();
-      const L = frameLight().dir, z = Math.min(L[2], -1e-3); // tangents of the light behind the glass
-      state.light = norm([L[0] / -z + d[0], L[1] / -z + d[1], -1]);
+      // From the tangents of the light behind the glass; a light that is not (a sun on the
+      // room side) starts from the normal.
+      const L = frameLight().dir, behind = L[2] < -0.05;
+      const tx = behind ? L[0] / -L[2] : 0, ty = behind ? L[1] / -L[2] : 0;
+      state.light = norm([tx + d[0], ty + d[1], -1]);
       if (state.time !== null) {
         state.time = null;
         $('vt-time-out').textContent = 'the light is under your hand';
@@ -433,15 +441,25 @@
       texture('vt-tex-glass', 0);
       texture('vt-tex-cover', 1);
       texture('vt-tex-normal', 2);
-      if (data.physical) {
-        physicalWindow = program('vt-shader-window-physical');
-        if (data.floor) physicalFloor = program('vt-shader-floor-physical');
-        texture('vt-tex-index', 3);
-        palette(4);
-      }
     } catch (e) {
       fail('The window cannot be drawn in this browser: ' + e.message);
       return;
+    }
+    // The physical model apart: if this browser cannot run it, the paper's still can, and the
+    // model list says why the physical one is missing.
+    if (data.physical) {
+      try {
+        physicalWindow = program('vt-shader-window-physical');
+        if (data.floor) physicalFloor = program('vt-shader-floor-physical');
+        const [pw, ph] = data.physical.palette_size;
+        if (pw > maxTexture || ph > maxTexture) throw new Error('its palette is ' + pw + ' x ' + ph + ' texels');
+        texture('vt-tex-index', 3);
+        palette(4);
+      } catch (e) {
+        physicalUnavailable = 'this browser cannot run it: ' + (e && e.message || e);
+        physicalWindow = physicalFloor = undefined;
+        if (state.model === 'physical') state.model = 'paper';
+      }
     }
     if (data.floor) {
       const fl = data.floor;
