@@ -75,11 +75,8 @@ Result<WriteOptions> lit_output_options(const Params& params, const std::string&
   if (params.output.bit_depth != "auto" && !params.output.bit_depth.empty())
     return Error::usage("--bit-depth", "cannot be combined with -o " + out_path + ", an .html window (8-bit)");
   VT_TRY(check_destination(out_path));
-  WriteOptions w;
+  WriteOptions w; // the page encodes in the browser, from the parameters it carries
   w.format.name = "html";
-  w.encode.exposure_ev = params.output.exposure;
-  w.encode.tonemap = tonemap_from_name(params.output.tonemap);
-  w.encode.threads = static_cast<int>(params.run.threads);
   return w;
 }
 
@@ -163,9 +160,15 @@ Result<Json> relight(const MapSource& map, MapSource* owned, const std::string& 
     j.set("params", params_json(params, command_bit));
     return j;
   };
-  const auto page_result = [&] {
+  // Writes the page, committed with `pending` (the floor file, when there is one).
+  const auto write_page = [&](PendingFiles& pending, Json timings_so_far) -> Result<Json> {
+    const auto start = Clock::now();
+    VT_TRY(write_file_atomically(out_path, window_page.html, &pending));
+    VT_TRY(commit_all(pending));
+    timings_so_far.set("write_ms", ms_since(start));
     Json j = result("webgl2", "", "html", "");
     j.set("page", window_page.info);
+    j.set("timings", std::move(timings_so_far));
     return j;
   };
   // The page takes what it needs of the map from the map itself, before the map is released.
@@ -193,12 +196,8 @@ Result<Json> relight(const MapSource& map, MapSource* owned, const std::string& 
   }
   // A page without a floor file prepares and renders nothing here: the browser does.
   if (page && !wants_room(params)) {
-    t0 = Clock::now();
-    VT_TRY(write_file_atomically(out_path, window_page.html, nullptr));
-    timings.set("write_ms", ms_since(t0));
-    Json j = page_result();
-    j.set("timings", timings);
-    return j;
+    PendingFiles none;
+    return write_page(none, std::move(timings));
   }
 
   t0 = Clock::now();
@@ -259,15 +258,11 @@ Result<Json> relight(const MapSource& map, MapSource* owned, const std::string& 
     }
   }
 
-  if (page) { // with the floor file, committed together
-    t0 = Clock::now();
-    VT_TRY(write_file_atomically(out_path, window_page.html, &pending));
-    VT_TRY(commit_all(pending));
-    timings.set("write_ms", ms_since(t0));
-    Json j = page_result();
-    j.set("timings", timings);
-    j.set("floor", params.room.floor);
-    j.set("room", room_info);
+  if (page) {
+    auto j = write_page(pending, std::move(timings));
+    if (!j) return j.error();
+    j->set("floor", params.room.floor);
+    j->set("room", room_info);
     return j;
   }
   WriteOptions w = *wopt;
