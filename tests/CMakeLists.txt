@@ -12,7 +12,6 @@ add_library(vitrail_test_support STATIC
   support/physical_reference.cpp
   support/json_reader.cpp
   support/window_measures.cpp
-  support/param_text.cpp
   support/synthetic_photos.cpp
 )
 target_include_directories(vitrail_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -38,8 +38,7 @@ target_link_libraries(vitrail_fuzz_lib PUBLIC OpenImageIO::OpenImageIO Threads::
 
 add_custom_target(vitrail_fuzzers)
 foreach(target map_source params)
-  add_executable(${target}_fuzzer ${CMAKE_CURRENT_LIST_DIR}/fuzz/${target}_fuzzer.cpp
-                                 ${CMAKE_CURRENT_LIST_DIR}/support/param_text.cpp)
+  add_executable(${target}_fuzzer ${CMAKE_CURRENT_LIST_DIR}/fuzz/${target}_fuzzer.cpp)
   target_include_directories(${target}_fuzzer PRIVATE ${CMAKE_CURRENT_LIST_DIR})
   target_compile_options(${target}_fuzzer PRIVATE -fsanitize=fuzzer ${_vt_fuzz_sanitize})
   target_link_options(${target}_fuzzer PRIVATE -fsanitize=fuzzer ${_vt_fuzz_sanitize})

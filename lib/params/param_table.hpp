@@ -82,6 +82,11 @@ Status set_param(Params& params, const ParamDef& def, std::string_view text);
 // The current value as JSON (null for an unset optional).
 Json param_json(const Params& params, const ParamDef& def);
 
+// The current value as text in the syntax set_param() accepts, its inverse: what a config or a
+// command line would give for it (nullopt for an unset optional or an empty text).  The
+// browser window prints its command line with it; the tests write configs with it.
+std::optional<std::string> param_text(const Params& params, const ParamDef& def);
+
 // Help text for --help: the entry's help with its default, range or choices appended.
 // (This and the JSON below: lib/params/param_report.cpp.)
 std::string help_text(const ParamDef& def);

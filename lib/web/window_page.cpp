@@ -13,8 +13,6 @@
 
 #include <algorithm>
 #include <cctype>
-#include <type_traits>
-#include <variant>
 
 namespace vitrail {
 namespace {
@@ -52,27 +50,6 @@ void replace_once(std::string& text, const std::string& key, const std::string& 
   if (pos != std::string::npos) text.replace(pos, key.size(), value);
 }
 
-// A parameter's value as the command line writes it.
-std::string value_text(Params& p, const ParamDef& d) {
-  return std::visit(
-      [&](auto at) -> std::string {
-        if (!at) return "";
-        const auto& v = at(p);
-        using V = std::decay_t<decltype(v)>;
-        const auto vec = [](const Vec3& x) {
-          return format_number(x.x) + "," + format_number(x.y) + "," + format_number(x.z);
-        };
-        if constexpr (std::is_same_v<V, double>) return format_number(v);
-        else if constexpr (std::is_same_v<V, std::optional<double>>) return v ? format_number(*v) : "";
-        else if constexpr (std::is_same_v<V, std::int64_t>) return std::to_string(v);
-        else if constexpr (std::is_same_v<V, Vec3>) return vec(v);
-        else if constexpr (std::is_same_v<V, std::optional<Vec3>>) return v ? vec(*v) : "";
-        else if constexpr (std::is_same_v<V, std::string>) return v;
-        else return v ? "true" : "false";
-      },
-      d.at);
-}
-
 // What the page sets itself, or what does not change the frame: left out of the options that
 // its command line repeats.
 bool page_controls(const std::string& name) {
@@ -87,19 +64,18 @@ bool page_controls(const std::string& name) {
 // The options given that the page cannot change, as arguments: with them, the page's command
 // line renders its frame from the same input.
 Json fixed_arguments(const Params& params, unsigned command_bit) {
-  Params given = params;
-  Params defaults = default_params();
+  const Params defaults = default_params();
   Json args = Json::array();
   for (const ParamDef& d : param_table()) {
     if (!(d.commands & command_bit) || !d.recorded || page_controls(d.name)) continue;
-    const std::string v = value_text(given, d), dv = value_text(defaults, d);
-    if (v == dv || v.empty()) continue;
+    const auto v = param_text(params, d);
+    if (!v || v == param_text(defaults, d)) continue;
     if (d.type == ParamType::flag) {
-      if (v == "true") args.push(std::string("--") + d.name);
+      if (*v == "true") args.push(std::string("--") + d.name);
       continue;
     }
     args.push(std::string("--") + d.name);
-    args.push(v);
+    args.push(*v);
   }
   return args;
 }
