@@ -14,6 +14,7 @@ vitrail_add_test_binary(vitrail_segment_tests SOURCES
   segment/cartoon_test.cpp
   segment/planar_tiling_test.cpp
   segment/relief_cuts_test.cpp
+  segment/came_widths_test.cpp
 )
 
 add_executable(vitrail-measure-window segment/measure_window.cpp)

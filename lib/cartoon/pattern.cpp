@@ -78,8 +78,16 @@ Pattern make_pattern(const seg::PlanarTiling& t, const std::vector<PieceGlass>& 
   };
   for (const seg::Curve& c : t.curves) {
     p.lead.push_back(to_mm(c.pts));
-    p.lead_length_m += seg::polyline_length(c.pts) * p.mm_per_px / 1000.0;
+    p.lead_face_mm.push_back(c.width * p.mm_per_px);
+    const double length_m = seg::polyline_length(c.pts) * p.mm_per_px / 1000.0;
+    p.lead_length_m += length_m;
+    const char* use = c.frame() ? "border" : c.width > t.lead_width ? "outline" : "inside";
+    auto it = std::find_if(p.cames.begin(), p.cames.end(), [&](const Came& k) { return k.use == use; });
+    if (it == p.cames.end()) it = p.cames.insert(p.cames.end(), Came{use, c.width * p.mm_per_px, 0.0});
+    it->length_m += length_m;
   }
+  // Inside, outline, border: narrowest first.
+  std::stable_sort(p.cames.begin(), p.cames.end(), [](const Came& a, const Came& b) { return a.face_mm < b.face_mm; });
   for (const seg::Junction& j : t.junctions) p.solder_joints += j.degree >= 3;
 
   // Each piece's cut line and measures, in parallel (each is its own); the warnings and the
@@ -97,7 +105,6 @@ Pattern make_pattern(const seg::PlanarTiling& t, const std::vector<PieceGlass>& 
       for (const auto& outline : t.outlines[static_cast<std::size_t>(id)]) piece.centreline.push_back(to_mm(t.polygon(outline)));
       for (const auto& o : piece.centreline) piece.centreline_mm2 += seg::polygon_area(o);
       const ClipperLib::Paths cut = inset_paths(piece.centreline, s.heart_mm / 2);
-      piece.visible_mm2 = area_mm2(inset_paths(piece.centreline, p.face_mm / 2));
       piece.area_mm2 = area_mm2(cut);
       double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
       for (const auto& path : cut) {
@@ -163,6 +170,15 @@ Json pattern_json(const Pattern& p) {
   j.set("face_mm", p.face_mm);
   j.set("heart_mm", p.heart_mm);
   j.set("lead_length_m", p.lead_length_m);
+  Json cames = Json::array();
+  for (const Came& c : p.cames) {
+    Json o = Json::object();
+    o.set("use", c.use);
+    o.set("face_mm", c.face_mm);
+    o.set("length_m", c.length_m);
+    cames.push(std::move(o));
+  }
+  j.set("cames", std::move(cames));
   j.set("solder_joints", p.solder_joints);
   Json glasses = Json::array();
   for (const GlassTotal& g : p.glasses) {

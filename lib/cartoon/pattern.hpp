@@ -4,7 +4,8 @@
 //
 // A piece's cut line is its lead centreline moved inward by half the came's heart: the heart
 // is the web between the came's two flanges, and the glass goes up to it.  Its visible glass
-// ends where the came's face (--lead-mm, the face width) covers it.
+// ends where the came's face covers it: --lead-mm between pieces, wider on the outlines
+// (--outline-lead) and round the border (--frame-lead); the heart is the same in all three.
 #pragma once
 
 #include "core/atomic_file.hpp"
@@ -43,7 +44,6 @@ struct CutPiece {
   std::vector<std::vector<Pt>> centreline; // the outlines on the lead's centreline (mm)
   double area_mm2 = 0, perimeter_mm = 0, width_mm = 0, height_mm = 0;
   double min_width_mm = 0;    // the widest disc that reaches all of the piece but its corners
-  double visible_mm2 = 0;     // the glass the came's face leaves showing
   double centreline_mm2 = 0;  // inside the lead's centreline (the piece's share of the lead)
   Pt label;                   // the centre of the largest disc inside it: where its number goes
 };
@@ -60,13 +60,21 @@ struct GlassTotal {
   double area_mm2 = 0;
 };
 
+struct Came {
+  std::string use;    // "inside" (between the pieces of a form), "outline" or "border"
+  double face_mm = 0;
+  double length_m = 0;
+};
+
 struct Pattern {
   double width_mm = 0, height_mm = 0; // the window
   double mm_per_px = 1;               // of the full-size map
-  double face_mm = 0, heart_mm = 0, min_width_mm = 0;
+  double face_mm = 0, heart_mm = 0, min_width_mm = 0; // face_mm: the came between pieces
   std::vector<CutPiece> pieces;       // by id, 1..n (pieces[0] is id 1)
   std::vector<std::vector<Pt>> lead;  // every curve's centreline (mm), the frame's included
+  std::vector<double> lead_face_mm;   // each one's came face width
   double lead_length_m = 0;
+  std::vector<Came> cames;            // the lengths of each width of came: the glazier's order
   int solder_joints = 0;              // junctions where three or more cames meet
   std::vector<GlassTotal> glasses;    // the key: each glass, most pieces first
   std::vector<Warning> warnings;

@@ -40,8 +40,8 @@ Status write_pattern_svg(const Pattern& p, const std::string& path, PendingFiles
   s += "<title>vitrail cartoon: " + std::to_string(p.pieces.size()) + " pieces, " + svg_number(p.width_mm) + " x " +
        svg_number(p.height_mm) + " mm</title>\n";
   s += "<desc>Full size, in millimetres: print at 100%. Each piece's path is its cut line, the lead's centreline "
-       "moved in by half the came's heart (" + svg_number(p.heart_mm) + " mm); the lead is drawn at its face width (" +
-       svg_number(p.face_mm) + " mm). The window is the top " + svg_number(p.height_mm) + " mm; the key is below it.</desc>\n";
+       "moved in by half the came's heart (" + svg_number(p.heart_mm) + " mm); the lead is drawn at each came's face width (" +
+       svg_number(p.face_mm) + " mm between pieces, wider where a path says so: outlines and the border). The window is the top " + svg_number(p.height_mm) + " mm; the key is below it.</desc>\n";
   s += "<g id=\"pieces\" stroke=\"#000\" stroke-width=\"0.25\" fill-rule=\"evenodd\">\n";
   for (const CutPiece& c : p.pieces) {
     std::string d;
@@ -55,11 +55,15 @@ Status write_pattern_svg(const Pattern& p, const std::string& path, PendingFiles
   s += "</g>\n";
   s += "<g id=\"lead\" fill=\"none\" stroke=\"#303030\" stroke-opacity=\"0.55\" stroke-width=\"" + svg_number(p.face_mm) +
        "\" stroke-linecap=\"round\" stroke-linejoin=\"round\">\n";
-  for (const auto& curve : p.lead) {
+  for (std::size_t k = 0; k < p.lead.size(); ++k) {
+    const auto& curve = p.lead[k];
     std::string d;
     const bool closed = curve.size() > 2 && curve.front().x == curve.back().x && curve.front().y == curve.back().y;
     svg_path_data(d, curve, closed);
-    s += "<path d=\"" + d + "\"/>\n";
+    // A wider came (an outline, the border) says its own width; the group's is the inside came's.
+    const double face = k < p.lead_face_mm.size() ? p.lead_face_mm[k] : p.face_mm;
+    const std::string width = face != p.face_mm ? "\" stroke-width=\"" + svg_number(face) : "";
+    s += "<path d=\"" + d + width + "\"/>\n";
   }
   s += "</g>\n";
   s += "<g id=\"numbers\" font-family=\"sans-serif\" text-anchor=\"middle\" dominant-baseline=\"central\" fill=\"#000\" "

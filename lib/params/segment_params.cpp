@@ -15,7 +15,7 @@ void add_segment_params(std::vector<ParamDef>& t) {
        "mean side of a piece in pixels of the photo; instead of --tiles", 4, 100000, nullptr,
        nullptr, +[](Params& p) -> std::optional<double>& { return p.segment.tile_size_px; }});
   add({"lead-width", ParamType::real, cmd_from_photo, "Segmentation", nullptr,
-       "width of the lead came in pixels of the photo; default 0.45% of sqrt(width*height), at "
+       "width of the lead came between pieces in pixels of the photo; default 0.4% of sqrt(width*height), at "
        "least 1.5",
        1, 1000, nullptr, nullptr,
        +[](Params& p) -> std::optional<double>& { return p.segment.lead_width_px; }});
@@ -23,6 +23,15 @@ void add_segment_params(std::vector<ParamDef>& t) {
        "width of the lead came's face in millimetres of the window (--window-width, default 1 m), "
        "instead of --lead-width in pixels; common cames are 4 to 12 mm",
        0.5, 100, nullptr, nullptr, +[](Params& p) -> std::optional<double>& { return p.segment.lead_mm; }});
+  add({"outline-lead", ParamType::real, cmd_from_photo, "Segmentation", "1.5",
+       "face width of the came on the window's strongest outlines (the subject against its "
+       "ground: where the colours on either side differ most along a contour of the photo), as a "
+       "multiple of the came's (--lead-width); 1: one came throughout",
+       1, 3, nullptr, nullptr, +[](Params& p) -> double& { return p.segment.outline_lead; }});
+  add({"frame-lead", ParamType::real, cmd_from_photo, "Segmentation", "1.6",
+       "face width of the border came round the window's edge, as a multiple of the came's "
+       "(--lead-width)",
+       1, 4, nullptr, nullptr, +[](Params& p) -> double& { return p.segment.frame_lead; }});
   add({"palette", ParamType::path, cmd_from_photo, "Segmentation", "cathedral",
        "glass colours: cathedral (real cathedral glass), heraldic (Mould's tinctures), photo "
        "(each piece's mean colour), or a palette file (lines 'R G B [name]' in 0-255 sRGB or "

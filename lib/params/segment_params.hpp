@@ -13,6 +13,8 @@ struct SegmentParams {
   std::optional<double> tile_size_px;   // --tile-size: mean piece side (px), instead of --tiles
   std::optional<double> lead_width_px;  // --lead-width (px); default from the image size
   std::optional<double> lead_mm;        // --lead-mm: the came's face width, in mm of the window
+  double outline_lead = 1.5;            // --outline-lead: outline came, in came widths
+  double frame_lead = 1.6;              // --frame-lead: border came, in came widths
   std::string palette;                  // --palette: cathedral|heraldic|photo|FILE
   std::string glass_for;                // --glass-for: paper|physical (render, sequence: --model)
   double smooth = 1;                    // --smooth: Mould's disc radius, in lead widths

@@ -1,8 +1,8 @@
 // The pieces and the lead at full size, drawn from the planar tiling's curves (issue 12): each
 // pixel belongs to the piece whose outline holds its centre, and its coverage is a one-pixel
-// ramp on its exact distance to the nearest curve, where the came of face width w, centred on
-// every curve, ends.  So the lead is as smooth as the curves at any size, and the map's lead
-// is the cartoon's.
+// ramp on its exact distance to the nearest came's edge, each came centred on its curve at
+// the curve's own face width.  So the lead is as smooth as the curves at any size, and the
+// map's lead is the cartoon's.
 #include "segment/planar_tiling.hpp"
 
 #include "core/parallel.hpp"
@@ -18,6 +18,7 @@ constexpr int tiling_band_rows = 64;
 
 struct LeadSegment {
   Pt a, b; // a before b in (y, x): both pieces it bounds find the same crossings
+  double half = 0; // half its came's face width (lead segments only)
   double ylo() const { return std::min(a.y, b.y); }
   double yhi() const { return std::max(a.y, b.y); }
 };
@@ -45,7 +46,7 @@ void draw_tiling(const PlanarTiling& t, std::vector<std::int32_t>& tile, std::ve
   const int W = t.width, H = t.height;
   const std::size_t N = static_cast<std::size_t>(W) * static_cast<std::size_t>(H);
   tile.assign(N, 0);
-  cov.assign(N, std::numeric_limits<float>::max()); // the distance to the nearest curve, first
+  cov.assign(N, std::numeric_limits<float>::max()); // the distance to the nearest came's edge, first
   const int bands = (H + tiling_band_rows - 1) / tiling_band_rows;
 
   // Each piece's outline segments, and the pieces and curve segments each band of rows meets.
@@ -66,12 +67,13 @@ void draw_tiling(const PlanarTiling& t, std::vector<std::int32_t>& tile, std::ve
     const int b1 = std::clamp(first_centre_at(hi) / tiling_band_rows, 0, bands - 1);
     for (int b = b0; b <= b1; ++b) band_pieces[static_cast<std::size_t>(b)].push_back(p);
   }
-  const double half = t.lead_width / 2, reach = half + 1.0; // past it, coverage is 1 anyway
   std::vector<LeadSegment> lead;
   std::vector<std::vector<int>> band_lead(static_cast<std::size_t>(bands));
   for (const Curve& c : t.curves)
     for (std::size_t i = 1; i < c.pts.size(); ++i) {
-      const LeadSegment s = canonical_segment(c.pts[i - 1], c.pts[i]);
+      LeadSegment s = canonical_segment(c.pts[i - 1], c.pts[i]);
+      s.half = c.width / 2;
+      const double reach = s.half + 1.0; // past it, coverage is 1 anyway
       const int b0 = std::clamp(first_centre_at(s.ylo() - reach) / tiling_band_rows, 0, bands - 1);
       const int b1 = std::clamp(first_centre_at(s.yhi() + reach) / tiling_band_rows, 0, bands - 1);
       for (int b = b0; b <= b1; ++b) band_lead[static_cast<std::size_t>(b)].push_back(static_cast<int>(lead.size()));
@@ -103,21 +105,23 @@ void draw_tiling(const PlanarTiling& t, std::vector<std::int32_t>& tile, std::ve
         }
       }
     }
-    // The distance to the nearest curve, near the lead.
+    // The distance to the nearest came's edge (negative inside a came), near the lead.
     for (const int k : band_lead[static_cast<std::size_t>(band)]) {
       const LeadSegment& s = lead[static_cast<std::size_t>(k)];
+      const double reach = s.half + 1.0;
       const int r0 = std::max(y0, first_centre_at(s.ylo() - reach)), r1 = std::min(y1, first_centre_at(s.yhi() + reach));
       const int c0 = std::max(0, first_centre_at(std::min(s.a.x, s.b.x) - reach));
       const int c1 = std::min(W, first_centre_at(std::max(s.a.x, s.b.x) + reach));
       for (int y = r0; y < r1; ++y) {
         float* row = cov.data() + static_cast<std::size_t>(y) * W;
-        for (int x = c0; x < c1; ++x) row[x] = std::min(row[x], static_cast<float>(distance_to_segment(s, x + 0.5, y + 0.5)));
+        for (int x = c0; x < c1; ++x)
+          row[x] = std::min(row[x], static_cast<float>(distance_to_segment(s, x + 0.5, y + 0.5) - s.half));
       }
     }
     for (int y = y0; y < y1; ++y) {
       const std::size_t row = static_cast<std::size_t>(y) * W;
       for (int x = 0; x < W; ++x) {
-        const double c = tile[row + x] == 0 ? 0.0 : std::clamp(cov[row + x] - half + 0.5, 0.0, 1.0);
+        const double c = tile[row + x] == 0 ? 0.0 : std::clamp(static_cast<double>(cov[row + x]) + 0.5, 0.0, 1.0);
         cov[row + x] = static_cast<float>(c);
         if (c <= 0.0) tile[row + x] = 0;
       }
@@ -132,13 +136,15 @@ void draw_tiling(const PlanarTiling& t, std::vector<std::int32_t>& tile, std::ve
 NearestCurve::NearestCurve(const PlanarTiling& t, double reach) : cell_(std::max(8.0, reach)), reach_(reach) {
   cols_ = static_cast<int>(std::ceil(t.width / cell_)) + 1, rows_ = static_cast<int>(std::ceil(t.height / cell_)) + 1;
   for (const Curve& c : t.curves)
-    for (std::size_t i = 1; i < c.pts.size(); ++i) segs_.push_back({c.pts[i - 1], c.pts[i]});
-  // Each segment goes in every cell its box, grown by the reach, meets (counted, then placed).
+    for (std::size_t i = 1; i < c.pts.size(); ++i) segs_.push_back({c.pts[i - 1], c.pts[i], std::max(0.0, (c.width - t.lead_width) / 2)});
+  // Each segment goes in every cell its box, grown by the reach (and by how much wider its came
+  // is), meets (counted, then placed).
   auto cells = [&](const Seg& s, auto&& f) {
-    const int c0 = std::clamp(static_cast<int>((std::min(s.a.x, s.b.x) - reach_) / cell_), 0, cols_ - 1);
-    const int c1 = std::clamp(static_cast<int>((std::max(s.a.x, s.b.x) + reach_) / cell_), 0, cols_ - 1);
-    const int r0 = std::clamp(static_cast<int>((std::min(s.a.y, s.b.y) - reach_) / cell_), 0, rows_ - 1);
-    const int r1 = std::clamp(static_cast<int>((std::max(s.a.y, s.b.y) + reach_) / cell_), 0, rows_ - 1);
+    const double grown = reach_ + s.wider;
+    const int c0 = std::clamp(static_cast<int>((std::min(s.a.x, s.b.x) - grown) / cell_), 0, cols_ - 1);
+    const int c1 = std::clamp(static_cast<int>((std::max(s.a.x, s.b.x) + grown) / cell_), 0, cols_ - 1);
+    const int r0 = std::clamp(static_cast<int>((std::min(s.a.y, s.b.y) - grown) / cell_), 0, rows_ - 1);
+    const int r1 = std::clamp(static_cast<int>((std::max(s.a.y, s.b.y) + grown) / cell_), 0, rows_ - 1);
     for (int r = r0; r <= r1; ++r)
       for (int c = c0; c <= c1; ++c) f(r * cols_ + c);
   };
@@ -157,7 +163,7 @@ double NearestCurve::distance(double x, double y) const {
   double best = reach_;
   for (int i = start_[k]; i < start_[k + 1]; ++i) {
     const Seg& s = segs_[static_cast<std::size_t>(items_[static_cast<std::size_t>(i)])];
-    best = std::min(best, distance_to_segment(LeadSegment{s.a, s.b}, x, y));
+    best = std::min(best, distance_to_segment(LeadSegment{s.a, s.b}, x, y) - s.wider);
   }
   return best;
 }

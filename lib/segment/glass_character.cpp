@@ -401,12 +401,19 @@ CharacterDrawing::CharacterDrawing(const WindowPlan& plan, const GlassCharacter&
   // ~40 deg at the rim: a bright and a dark crescent once lit) and a rim that scatters light
   // out of the beam (darker, greyer).  All of each seed lies in its piece, clear of the lead.
   const double mean_area = std::max(1.0, static_cast<double>(W) * H / static_cast<double>(n - 1));
-  const double s = plan.scale, half = lead / 2;
+  const double s = plan.scale;
   const int w = plan.labels.cols, h = plan.labels.rows;
+  // The border came's width when the plan has its geometry (a plan made in a test may not).
+  const double frame_came = plan.geometry.frame_width > 0 ? plan.geometry.frame_width : lead;
   std::vector<Bubble> placed;
   for (std::size_t l = 1; l < n; ++l) {
     const PieceFrame& f = frames[l];
     if (f.area <= 0) continue;
+    // Clear of the widest came round the piece (an outline's is wider than the others).
+    double half = lead / 2;
+    if (l < plan.geometry.outlines.size())
+      for (const auto& outline : plan.geometry.outlines[l])
+        for (const CurveUse& u : outline) half = std::max(half, plan.geometry.curves[static_cast<std::size_t>(u.curve)].width / 2);
     Draws d{seed, stream(st_bubbles, l)};
     // Some sheets are seedier than others; the count is rounded at random (not Poisson), so
     // that the window holds close to the mean asked for.
@@ -429,7 +436,7 @@ CharacterDrawing::CharacterDrawing(const WindowPlan& plan, const GlassCharacter&
         if (plan.labels(wy, wx) != static_cast<int>(l)) continue;
         const double margin = bu.ra + 1.5;
         const double inside = plan.boundary(wy, wx) * s - half - 0.75 * s;
-        const double frame = std::min({bu.x, W - bu.x, bu.y, H - bu.y}) - lead;
+        const double frame = std::min({bu.x, W - bu.x, bu.y, H - bu.y}) - frame_came;
         if (inside < margin || frame < margin) continue;
         bool clear = true;
         for (const Bubble& o : placed) clear = clear && std::hypot(o.x - bu.x, o.y - bu.y) >= o.ra + bu.ra + 3;

@@ -326,9 +326,9 @@ std::vector<Pt> PlanarTiling::polygon(const std::vector<CurveUse>& outline) cons
   return poly;
 }
 
-PlanarTiling planar_tiling(const cv::Mat1i& labels, int width, int height, double lead_width) {
+PlanarTiling planar_tiling(const cv::Mat1i& labels, int width, int height, double lead_width, double frame_width) {
   PlanarTiling t;
-  t.width = width, t.height = height, t.lead_width = lead_width;
+  t.width = width, t.height = height, t.lead_width = lead_width, t.frame_width = frame_width;
   Cracks g(labels);
   const int w = g.w, h = g.h;
   double max_label = 0;
@@ -442,9 +442,9 @@ PlanarTiling planar_tiling(const cv::Mat1i& labels, int width, int height, doubl
     for (Pt& p : c.pts) p.x = std::clamp(p.x, 0.0, static_cast<double>(w)), p.y = std::clamp(p.y, 0.0, static_cast<double>(h));
   }
 
-  // To full size, and the frame half a came in from the image's edge.
+  // To full size, and the frame half a border came in from the image's edge.
   const double sx = static_cast<double>(width) / w, sy = static_cast<double>(height) / h;
-  const double e = lead_width / 2, x0 = e, y0 = e, x1 = width - e, y1 = height - e;
+  const double e = frame_width / 2, x0 = e, y0 = e, x1 = width - e, y1 = height - e;
   for (Curve& c : t.curves)
     for (Pt& p : c.pts) p.x *= sx, p.y *= sy;
   for (Junction& jn : t.junctions) jn.p.x *= sx, jn.p.y *= sy;
@@ -482,6 +482,8 @@ PlanarTiling planar_tiling(const cv::Mat1i& labels, int width, int height, doubl
       simplify_curve(c.pts, 0.2);
     }
   }
+
+  for (Curve& c : t.curves) c.width = c.frame() ? frame_width : lead_width;
 
   // Each piece's outlines: its curves, the piece on their right, chained end to start.
   t.outlines.assign(static_cast<std::size_t>(t.pieces) + 1, {});

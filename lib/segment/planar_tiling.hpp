@@ -29,6 +29,8 @@ struct Curve {
   std::vector<Pt> pts;
   int left = 0, right = 0;
   int from = -1, to = -1;
+  double width = 0; // the face width of its came (full pixels): lead_width, frame_width, or
+                    // wider on an outline (came_widths.hpp)
   bool frame() const { return left == 0 || right == 0; }
 };
 
@@ -46,8 +48,9 @@ struct CurveUse {
 
 struct PlanarTiling {
   int width = 0, height = 0; // full size
-  double lead_width = 0;     // the came's face width (full pixels); the frame's centreline is
-                             // half of it in from the image's edge
+  double lead_width = 0;     // the face width of the came between pieces (full pixels)
+  double frame_width = 0;    // the border came's; the frame's centreline is half of it in from
+                             // the image's edge
   int pieces = 0;            // pieces 1..pieces
   std::vector<Junction> junctions;
   std::vector<Curve> curves;
@@ -60,18 +63,21 @@ struct PlanarTiling {
 };
 
 // Traces the labels' (1..n, working size) boundaries and faires them, then scales them to the
-// full size (width x height).  The frame's curves are the straight sides of the window's rectangle half a
-// came in from the image's edge; a curve that meets the frame ends on it.
-PlanarTiling planar_tiling(const cv::Mat1i& labels, int width, int height, double lead_width);
+// full size (width x height).  The frame's curves are the straight sides of the window's
+// rectangle half a border came (`frame_width`) in from the image's edge; a curve that meets the
+// frame ends on it.  Every curve's came starts as `lead_width`, the frame's as `frame_width`.
+PlanarTiling planar_tiling(const cv::Mat1i& labels, int width, int height, double lead_width, double frame_width);
 
 // Draws the tiling at full size: `tile` is the piece whose outlines hold each pixel's centre,
-// and `cov` a one-pixel ramp on the pixel's distance to the nearest curve, where the came of
-// face width lead_width centred on it ends (0 on lead, where `tile` is 0 too).  Row bands run
+// and `cov` a one-pixel ramp on the pixel's distance to the nearest came's edge, each curve's
+// came centred on it at its own face width (0 on lead, where `tile` is 0 too).  Row bands run
 // in parallel; the result does not depend on the thread count.
 void draw_tiling(const PlanarTiling& t, std::vector<std::int32_t>& tile, std::vector<float>& cov, int threads);
 
-// The distance from a point to the nearest curve, found in a grid of buckets of the curves'
-// segments: for the paint, whose trace lines fade out near the lead.
+// How far a point lies from the lead, found in a grid of buckets of the curves' segments: for
+// the paint, whose trace lines fade out near the lead.  The distance is to the nearest came's
+// edge plus half of lead_width: the distance to the centreline where the came is lead_width
+// wide, and as far from a wider came's edge.
 class NearestCurve {
 public:
   // Distances up to `reach` are exact; farther ones are reported as `reach`.
@@ -81,6 +87,7 @@ public:
 private:
   struct Seg {
     Pt a, b;
+    double wider = 0; // how much farther out than lead_width's this came's edge lies
   };
   double cell_, reach_;
   int cols_ = 0, rows_ = 0;

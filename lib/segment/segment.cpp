@@ -12,6 +12,7 @@
 #include "params/param_table.hpp"
 #include "relight/relight.hpp"
 #include "relight/room_outputs.hpp"
+#include "segment/came_widths.hpp"
 #include "segment/faces.hpp"
 #include "segment/glass_character.hpp"
 #include "segment/lit_glass.hpp"
@@ -49,6 +50,8 @@ Attributes map_attributes(const Params& params, unsigned command, const std::str
   if (r.map.width() > 0)
     a.emplace_back("vitrail:lead_width_mm",
                    format_number(t.lead_width / r.map.width() * 1000.0 * window_width_m(params)));
+  a.emplace_back("vitrail:outline_lead_width_px", format_number(t.outline_width));
+  a.emplace_back("vitrail:frame_lead_width_px", format_number(t.frame_width));
   a.emplace_back("vitrail:min_tile_area_px", format_number(t.min_area));
   a.emplace_back("vitrail:orientation", orientation_applied(r.orientation));
   return a;
@@ -140,8 +143,10 @@ TilingTargets tiling_targets(const SegmentParams& p, int width, int height, doub
   TilingTargets t;
   t.lead_width = p.lead_width_px.value_or(default_lead_width(width, height));
   if (p.lead_mm) t.lead_width = *p.lead_mm / (1000.0 * window_width_m) * width;
-  const double inner_w = std::max(1.0, width - 2 * t.lead_width);
-  const double inner_h = std::max(1.0, height - 2 * t.lead_width);
+  t.outline_width = p.outline_lead * t.lead_width;
+  t.frame_width = p.frame_lead * t.lead_width;
+  const double inner_w = std::max(1.0, width - 2 * t.frame_width);
+  const double inner_h = std::max(1.0, height - 2 * t.frame_width);
   const double interior = inner_w * inner_h;
   // Automatic count: 150 pieces, fewer when a piece would be under ~300 lead widths squared
   // (then the came alone would cover more than about an eighth of the window).
@@ -153,7 +158,7 @@ TilingTargets tiling_targets(const SegmentParams& p, int width, int height, doub
   // A twelfth of the mean piece: the subject's pieces are smaller than the mean (--focus).
   t.min_area = p.min_tile_area.value_or(std::max(mean / 12.0, 9.0 * t.lead_width * t.lead_width));
   // One piece of the minimum area, and three lead widths across, inside the frame.
-  const double side = std::max({16.0, 5.0 * t.lead_width, std::sqrt(t.min_area) + 2 * t.lead_width});
+  const double side = std::max({16.0, 3.0 * t.lead_width + 2 * t.frame_width, std::sqrt(t.min_area) + 2 * t.frame_width});
   t.min_side = static_cast<int>(std::ceil(side));
   return t;
 }
@@ -263,7 +268,8 @@ Result<PlannedWindow> plan_window(const Photo& photo, const Params& params, cons
   out.timings.set("simplify_ms", ms_since(t0));
   const double s = wc.scale, s2 = s * s;
   const double lead = t.lead_width / s; // working pixels from here on
-  const double interior = (wc.rgb8.cols - 2 * lead) * (wc.rgb8.rows - 2 * lead);
+  const double frame = t.frame_width / s;
+  const double interior = (wc.rgb8.cols - 2 * frame) * (wc.rgb8.rows - 2 * frame);
   const double mean_area = std::max(1.0, interior / t.tiles);
   const double min_area = t.min_area / s2;
   log.note("segmenting " + std::to_string(photo.width) + "x" + std::to_string(photo.height) +
@@ -299,14 +305,15 @@ Result<PlannedWindow> plan_window(const Photo& photo, const Params& params, cons
   seg::mould_smooth(labels, wc.grad, radius, 0.3 * min_area);
   // Regrowth along contours can hollow a piece out again: cut what is still concave.
   seg::split_pieces(labels, 1e300, 0.68, min_area);
-  // Where a piece's glass shows: half a came from its boundary and a came from the frame.
+  // Where a piece's glass shows: half a came from its boundary and a border came from the
+  // image's edge.
   auto glass_weight = [&](const cv::Mat1i& l) {
     const cv::Mat1f bd = seg::boundary_distance(l);
     cv::Mat1f glass(l.size());
     const int w = l.cols, h = l.rows;
     for (int y = 0; y < h; ++y)
       for (int x = 0; x < w; ++x) {
-        glass(y, x) = bd(y, x) >= 0.5 * lead && seg::frame_distance(x, y, w, h) >= lead ? 1.0f : 0.0f;
+        glass(y, x) = bd(y, x) >= 0.5 * lead && seg::frame_distance(x, y, w, h) >= frame ? 1.0f : 0.0f;
       }
     return glass;
   };
@@ -368,7 +375,7 @@ Result<PlannedWindow> plan_window(const Photo& photo, const Params& params, cons
     relief.min_area = min_area;
     relief.narrow_radius = narrowest;
     relief.lead = lead;
-    relief.frame_inset = lead / 2; // where the frame's came runs (planar_tiling)
+    relief.frame_inset = frame / 2; // where the frame's came runs (planar_tiling)
     // After its first pass, each step looks again only at the pieces changed since it was last
     // given them (its own changes among them: a tail given away can make its new piece narrow).
     cv::Mat1i trim_seen, relief_seen;
@@ -408,7 +415,14 @@ Result<PlannedWindow> plan_window(const Photo& photo, const Params& params, cons
   // The labels are final: their boundaries become the window's one geometry, from which the
   // lead is drawn (and the cartoon).
   const auto t_geometry = Clock::now();
-  plan.geometry = seg::planar_tiling(plan.labels, plan.width, plan.height, plan.lead_width);
+  plan.geometry = seg::planar_tiling(plan.labels, plan.width, plan.height, plan.lead_width, t.frame_width);
+  {
+    seg::OutlineRule outline;
+    outline.width = t.outline_width;
+    outline.min_glass = 1.5 * t.min_area;
+    const seg::OutlineReport widened = seg::widen_outlines(plan.geometry, plan.pieces, join.contour, s, outline);
+    out.outline_curves = widened.curves, out.outline_length_fraction = widened.length_fraction;
+  }
   out.timings.set("geometry_ms", ms_since(t_geometry));
   const auto t_paint = Clock::now();
   plan.paint = seg::design_grisaille(plan, wc, faces.faces, sp.paint);
@@ -482,6 +496,13 @@ Result<SegmentResult> segment_photo_unguarded(const Photo& photo, const Params& 
     out.stats = tiling_metrics(wc, view, t.lead_width);
     out.stats.set("target_tiles", t.tiles);
     out.stats.set("min_tile_area_px", t.min_area);
+    Json came = Json::object();
+    came.set("face_px", t.lead_width);
+    came.set("outline_px", t.outline_width);
+    came.set("frame_px", t.frame_width);
+    came.set("outline_curves", out.outline_curves);
+    came.set("outline_length_fraction", out.outline_length_fraction);
+    out.stats.set("came", came);
     if (character.bubbles > 0) out.stats.set("bubbles", drawn.bubbles);
     out.paint = paint_metrics(photo, out.map, t.lead_width);
     out.paint.set("strength", sp.paint);

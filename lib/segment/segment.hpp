@@ -27,7 +27,9 @@ struct Pattern; // cartoon/pattern.hpp
 // The sizes that follow from the options and the photo's size (full-size pixels).
 struct TilingTargets {
   int tiles = 0;           // target number of pieces
-  double lead_width = 2;   // px
+  double lead_width = 2;   // px: the came between pieces
+  double outline_width = 2; // px: the came on the strongest outlines (--outline-lead)
+  double frame_width = 2;  // px: the border came (--frame-lead)
   double min_area = 0;     // px, glass only
   int min_side = 16;       // smallest photo side that holds one piece inside the frame
 };
@@ -50,6 +52,8 @@ struct SegmentResult {
   Json timings; // per stage, ms
   int work_width = 0, work_height = 0;
   int faces = 0; // faces found for the painter
+  int outline_curves = 0;            // curves given the outline came
+  double outline_length_fraction = 0; // their share of the lead between pieces, by length
   int orientation = 1; // the photo's EXIF orientation, applied (segment_photo_file)
   // The cartoon, made when --pattern, --cut-list or --json asks for it.
   std::shared_ptr<const cartoon::Pattern> pattern;

@@ -15,6 +15,7 @@ target_sources(vitrail_lib PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/relief_cuts.cpp
   ${CMAKE_CURRENT_LIST_DIR}/planar_tiling.cpp
   ${CMAKE_CURRENT_LIST_DIR}/draw_lead.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/came_widths.cpp
   ${CMAKE_CURRENT_LIST_DIR}/draw_map.cpp
   ${CMAKE_CURRENT_LIST_DIR}/glass_character.cpp
   ${CMAKE_CURRENT_LIST_DIR}/tiling_metrics.cpp

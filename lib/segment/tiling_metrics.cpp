@@ -12,7 +12,7 @@
 namespace vitrail {
 
 double default_lead_width(int width, int height) {
-  return std::max(1.5, 0.0045 * std::sqrt(static_cast<double>(width) * height));
+  return std::max(1.5, 0.004 * std::sqrt(static_cast<double>(width) * height));
 }
 
 namespace {

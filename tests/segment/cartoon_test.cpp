@@ -139,6 +139,47 @@ TEST_F(Cartoon, SvgPiecesAndCutListRowsAreTheMapsTiles) {
   EXPECT_GT(j->num("pattern.narrowest_piece.min_width_mm"), 0);
 }
 
+// Issue 11, item 4: the glazier orders came by width: the JSON lists each width's length
+// (they add up to the lead), the border came and the outlines are wider than the inside's,
+// and the SVG strokes each of those paths at its own width.
+TEST_F(Cartoon, EachWidthOfCameIsListedAndDrawnAtItsWidth) {
+  ASSERT_EQ(result->exit_code, 0) << result->err;
+  const auto j = parse_json(result->out);
+  ASSERT_TRUE(j) << result->out;
+  const JsonValue* cames = j->at("pattern.cames");
+  ASSERT_TRUE(cames && cames->kind == JsonValue::Kind::array);
+  std::map<std::string, double> face, length;
+  double total = 0;
+  for (const JsonValue& c : cames->items) {
+    face[c.str("use")] = c.num("face_mm"), length[c.str("use")] = c.num("length_m");
+    total += c.num("length_m");
+  }
+  EXPECT_NEAR(total, j->num("pattern.lead_length_m"), 1e-6 * total);
+  ASSERT_TRUE(face.count("inside") && face.count("border") && face.count("outline")) << result->out;
+  EXPECT_NEAR(face["inside"], j->num("pattern.face_mm"), 1e-9);
+  EXPECT_NEAR(face["outline"], 1.5 * face["inside"], 1e-6) << "--outline-lead's default";
+  EXPECT_NEAR(face["border"], 1.6 * face["inside"], 1e-6) << "--frame-lead's default";
+  // The border is the frame's four sides, half a border came in (0.6 m wide).
+  const double w = 0.6, h = j->num("pattern.height_mm") / 1000;
+  const double in = face["border"] / 1000;
+  EXPECT_NEAR(length["border"], 2 * (w - in) + 2 * (h - in), 1e-6);
+  EXPECT_GT(length["outline"], 0.02 * length["inside"]);
+  EXPECT_LT(length["outline"], 0.5 * length["inside"]);
+  EXPECT_NEAR(j->num("tiling.came.outline_length_fraction"), length["outline"] / (length["outline"] + length["inside"]), 1e-6);
+
+  const std::string svg = read_file(dir->file("c.svg"));
+  const auto lead = svg.find("<g id=\"lead\""), end = svg.find("</g>", lead);
+  ASSERT_NE(lead, std::string::npos);
+  std::map<double, int> strokes;
+  const std::regex width("stroke-width=\"([0-9.]+)\"");
+  const std::string group = svg.substr(lead, end - lead);
+  for (auto it = std::sregex_iterator(group.begin(), group.end(), width); it != std::sregex_iterator(); ++it)
+    ++strokes[std::round(std::stod((*it)[1]) * 100) / 100];
+  for (const auto& [use, mm] : face)
+    EXPECT_TRUE(strokes.count(std::round(mm * 100) / 100)) << use << " came of " << mm << " mm is not drawn";
+  EXPECT_GE(strokes[std::round(face["border"] * 100) / 100], 4) << "the frame's sides, a curve between each two joints on them";
+}
+
 TEST_F(Cartoon, EachCutPieceLiesBetweenItsVisibleGlassAndThatPlusItsShareOfTheLead) {
   ASSERT_EQ(result->exit_code, 0) << result->err;
   const MapSource m = read_map(dir->file("m.exr"));

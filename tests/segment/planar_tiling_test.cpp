@@ -66,7 +66,7 @@ double leaving_angle(const PlanarTiling& t, const Curve& c, int j, double reach)
 TEST(PlanarTiling, CurvesAreSharedAndOutlinesCoverTheWindowOnce) {
   const int w = 120, h = 90;
   const double lead = 6; // four full pixels to a working pixel
-  const PlanarTiling t = planar_tiling(t_labels(w, h), w * 4, h * 4, lead);
+  const PlanarTiling t = planar_tiling(t_labels(w, h), w * 4, h * 4, lead, lead);
   ASSERT_EQ(t.pieces, 4);
   for (const Curve& c : t.curves) {
     EXPECT_NE(c.left, c.right) << "a curve between a piece and itself";
@@ -98,7 +98,7 @@ TEST(PlanarTiling, CurvesAreSharedAndOutlinesCoverTheWindowOnce) {
 
 TEST(PlanarTiling, FairingTurnsATJunctionTowards120DegreesAndSmoothsTheStaircase) {
   const int w = 120, h = 90;
-  const PlanarTiling t = planar_tiling(t_labels(w, h), w, h, 2);
+  const PlanarTiling t = planar_tiling(t_labels(w, h), w, h, 2, 2);
   int interior = -1;
   for (std::size_t j = 0; j < t.junctions.size(); ++j)
     if (!t.junctions[j].on_frame) interior = static_cast<int>(j);
@@ -138,7 +138,7 @@ TEST(PlanarTiling, JunctionsCloserThanTheCamesFaceAreOneJoint) {
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) l(y, x) = y < h / 2 ? (x < 30 ? 1 : 2) : (x < 31 ? 3 : 4);
   const double lead = 3;
-  const PlanarTiling t = planar_tiling(l, w, h, lead);
+  const PlanarTiling t = planar_tiling(l, w, h, lead, lead);
   int joints = 0;
   for (const Junction& j : t.junctions)
     if (!j.on_frame && j.degree >= 3) {
@@ -167,7 +167,7 @@ TEST(PlanarTiling, NoCurveTurnsSharperThanACutterCanFollow) {
       const bool spike = y >= 20 && std::abs(x + 0.5 - 30) < 6 * (y - 20) / 16.0 + 0.5;
       l(y, x) = y >= 36 || spike ? 2 : 1;
     }
-  const PlanarTiling t = planar_tiling(l, w, h, 2);
+  const PlanarTiling t = planar_tiling(l, w, h, 2, 2);
   bool found = false;
   for (const Curve& c : t.curves) {
     if (c.frame()) continue;
@@ -175,4 +175,53 @@ TEST(PlanarTiling, NoCurveTurnsSharperThanACutterCanFollow) {
     EXPECT_LE(vitrail::test::sharpest_turn(vitrail::test::path_points(c.pts), 2.5), 60) << c.left << "|" << c.right;
   }
   EXPECT_TRUE(found);
+}
+
+// Issue 11, item 4: cames of several widths.  Each curve's came is drawn at its own face
+// width: the border came covers the image from its edge to frame_width in, a widened curve's
+// lead is that wide, the others keep the came's width; and the paint's distance to the lead
+// counts from each came's edge.
+TEST(PlanarTiling, EachCameIsDrawnAtItsOwnWidth) {
+  const int w = 60, h = 40, W = 240, H = 160;
+  cv::Mat1i labels(h, w);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) labels(y, x) = x < w / 2 ? 1 : (y < h / 2 ? 2 : 3);
+  const double lead = 4, frame = 8, wide = 10;
+  PlanarTiling t = planar_tiling(labels, W, H, lead, frame);
+  ASSERT_EQ(t.frame_width, frame);
+  int widened = 0;
+  for (Curve& c : t.curves) {
+    EXPECT_EQ(c.width, c.frame() ? frame : lead);
+    // The vertical curve between piece 1 and the others is widened; the one between 2 and 3
+    // keeps the came's width.
+    if (!c.frame() && (c.left == 1 || c.right == 1)) c.width = wide, ++widened;
+  }
+  ASSERT_GT(widened, 0);
+  std::vector<std::int32_t> tile;
+  std::vector<float> cov;
+  draw_tiling(t, tile, cov, 2);
+  auto at = [&](int x, int y) { return cov[static_cast<std::size_t>(y) * W + x]; };
+  // Along a row through piece 1 and piece 3 (away from the junction and the 2|3 curve; the
+  // junction's fairing leaves the vertical curve there a few hundredths of a pixel off x = 120).
+  const double off = 0.05;
+  const int row = 120;
+  for (int x = 0; x < W; ++x) {
+    const double xc = x + 0.5;
+    const double from_frame = std::min(xc - frame / 2, W - frame / 2 - xc); // to its centreline
+    const double from_curve = std::abs(xc - W / 2.0);
+    const double expected = std::clamp(std::min(from_frame - frame / 2, from_curve - wide / 2) + 0.5, 0.0, 1.0);
+    EXPECT_NEAR(at(x, row), expected, off) << "x " << x;
+    EXPECT_EQ(tile[static_cast<std::size_t>(row) * W + x] == 0, at(x, row) == 0.0f) << "lead has no piece; x " << x;
+  }
+  // Down a column through pieces 2 and 3: the curve between them is the came's width.
+  const int col = 180;
+  for (int y = 20; y < 140; ++y) {
+    const double from_curve = std::abs(y + 0.5 - H / 2.0);
+    EXPECT_NEAR(at(col, y), std::clamp(from_curve - lead / 2 + 0.5, 0.0, 1.0), off) << "y " << y;
+  }
+  // The paint's distance: to the centreline for a came of the came's width, and as far from
+  // a wider came's edge as from the edge of one of the came's width.
+  const NearestCurve near(t, 3 * wide);
+  EXPECT_NEAR(near.distance(180.5, 80 + 6), 6, off);
+  EXPECT_NEAR(near.distance(120 + 9, 120), 9 - (wide - lead) / 2, off);
 }
