@@ -138,11 +138,7 @@ Params frame_params(const Params& params, const PlannedFrame& f, bool sun_spectr
 Result<ModelFrame> frame_model(const Params& p, const SequenceSetup& s, const PlannedFrame& f,
                                const Params& params) {
   if (!s.sun_spectrum) return make_model_frame(p, s.geom);
-  spectral::LightSpectrum sun;
-  sun.kind = spectral::LightSpectrum::sun;
-  sun.elevation_deg = f.sun.apparent_elevation_deg;
-  sun.turbidity = params.sequence.turbidity;
-  return make_model_frame(p, s.geom, sun);
+  return make_model_frame(p, s.geom, spectral::sun_spectrum_at(f.sun.apparent_elevation_deg, params.sequence.turbidity));
 }
 
 // One frame, rendered (with its floor and scene) and ready for a writer.

@@ -20,6 +20,16 @@ struct LightSpectrum {
   double turbidity = 3;         // sun
 };
 
+// The sun's spectrum at an apparent elevation through air of a turbidity (--turbidity): what
+// `sequence` and the browser window's time of day light the physical model with.
+inline LightSpectrum sun_spectrum_at(double elevation_deg, double turbidity) {
+  LightSpectrum s;
+  s.kind = LightSpectrum::sun;
+  s.elevation_deg = elevation_deg;
+  s.turbidity = turbidity;
+  return s;
+}
+
 // From --light-spectrum's value: d65, d50, d55, d93 (CIE daylight tables), a (CIE A,
 // tungsten), blackbody (at --light-cct) or sun (at an elevation).
 LightSpectrum light_spectrum_named(const std::string& name);

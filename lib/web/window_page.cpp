@@ -105,11 +105,7 @@ SunRowDecorator sun_spectra(const Params& physical, const FrameGeometry& geometr
     if (!f.lit) return {};
     Params p = physical;
     p.light.dir = f.light_dir;
-    spectral::LightSpectrum s;
-    s.kind = spectral::LightSpectrum::sun;
-    s.elevation_deg = f.sun.apparent_elevation_deg;
-    s.turbidity = physical.sequence.turbidity;
-    auto mf = make_model_frame(p, geometry, s);
+    auto mf = make_model_frame(p, geometry, spectral::sun_spectrum_at(f.sun.apparent_elevation_deg, physical.sequence.turbidity));
     if (!mf) return mf.error();
     row.set("light_weight", floats(&mf->physical.light_weight[0].x, 3 * glsl::VT_BANDS));
     return {};

@@ -8,18 +8,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <fstream>
-#include <sstream>
 
 namespace vitrail {
 namespace {
 
-std::string source_file(const std::string& relative) {
-  std::ifstream in(std::string(VITRAIL_SOURCE_DIR) + "/" + relative);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+std::string source_file(const std::string& relative) { return test::read_file(std::string(VITRAIL_SOURCE_DIR) + "/" + relative); }
 
 TEST(PageTextures, Base64MatchesTheStandardsVectors) {
   // RFC 4648, section 10.
