@@ -45,8 +45,8 @@ OutlineReport widen_outlines(PlanarTiling& t, const std::vector<PieceGlass>& pie
   double inner_length = 0;
   for (std::size_t k = 0; k < n; ++k) {
     const Curve& c = t.curves[k];
-    if (c.frame()) continue;
     length[k] = polyline_length(c.pts);
+    if (c.frame()) continue;
     inner_length += length[k];
     const auto a = static_cast<std::size_t>(c.left), b = static_cast<std::size_t>(c.right);
     if (a >= lab.size() || b >= lab.size()) continue;
@@ -81,41 +81,41 @@ OutlineReport widen_outlines(PlanarTiling& t, const std::vector<PieceGlass>& pie
     if (c.from >= 0) at[static_cast<std::size_t>(c.from)].push_back(static_cast<int>(k));
     if (c.to >= 0 && c.to != c.from) at[static_cast<std::size_t>(c.to)].push_back(static_cast<int>(k));
   }
-  std::vector<char> outline(n, 0);
-  std::vector<std::size_t> reached; // strong ones in order, then weak ones as reached
-  std::deque<int> queue;
-  for (std::size_t k = 0; k < n; ++k)
-    if (cls[k] == strong) outline[k] = 1, queue.push_back(static_cast<int>(k)), reached.push_back(k);
-  while (!queue.empty()) {
-    const Curve& c = t.curves[static_cast<std::size_t>(queue.front())];
-    queue.pop_front();
-    for (const int j : {c.from, c.to}) {
-      if (j < 0) continue;
-      for (const int k : at[static_cast<std::size_t>(j)])
-        if (!outline[static_cast<std::size_t>(k)] && cls[static_cast<std::size_t>(k)] == weak)
-          outline[static_cast<std::size_t>(k)] = 1, queue.push_back(k), reached.push_back(static_cast<std::size_t>(k));
-    }
-  }
   // Each piece's glass: its area inside the centreline less half of each came's face along
-  // its outline (exact for straight sides).  An outline is widened only while both its pieces
-  // keep min_glass, strong ones first, then in the order reached: a wide came never swallows a
-  // small piece.
+  // its outline (exact for straight sides).  A curve becomes an outline only while both its
+  // pieces keep min_glass (a wide came never swallows a small piece), and only an outline
+  // leads on to its weak neighbours.
   std::vector<double> glass = area;
   for (std::size_t k = 0; k < n; ++k) {
     const Curve& c = t.curves[k];
     for (const int l : {c.left, c.right})
       if (l > 0 && static_cast<std::size_t>(l) < glass.size()) glass[static_cast<std::size_t>(l)] -= length[k] * c.width / 2;
   }
+  std::vector<char> seen(n, 0);
   double widened = 0;
-  for (const std::size_t k : reached) {
+  std::deque<int> queue;
+  auto widen = [&](std::size_t k) {
+    seen[k] = 1;
     Curve& c = t.curves[k];
     const double loss = length[k] * (rule.width - c.width) / 2;
     const auto a = static_cast<std::size_t>(c.left), b = static_cast<std::size_t>(c.right);
-    if (glass[a] - loss < rule.min_glass || glass[b] - loss < rule.min_glass) continue;
+    if (glass[a] - loss < rule.min_glass || glass[b] - loss < rule.min_glass) return;
     glass[a] -= loss, glass[b] -= loss;
     c.width = rule.width;
     ++report.curves;
     widened += length[k];
+    queue.push_back(static_cast<int>(k));
+  };
+  for (std::size_t k = 0; k < n; ++k)
+    if (cls[k] == strong) widen(k);
+  while (!queue.empty()) {
+    const Curve& c = t.curves[static_cast<std::size_t>(queue.front())];
+    queue.pop_front();
+    for (const int j : {c.from, c.to}) {
+      if (j < 0) continue;
+      for (const int k : at[static_cast<std::size_t>(j)])
+        if (!seen[static_cast<std::size_t>(k)] && cls[static_cast<std::size_t>(k)] == weak) widen(static_cast<std::size_t>(k));
+    }
   }
   report.length_fraction = inner_length > 0 ? widened / inner_length : 0.0;
   return report;
