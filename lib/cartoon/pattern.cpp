@@ -77,8 +77,7 @@ Pattern make_pattern(const seg::PlanarTiling& t, const std::vector<PieceGlass>& 
     return out;
   };
   for (const seg::Curve& c : t.curves) {
-    p.lead.push_back(to_mm(c.pts));
-    p.lead_face_mm.push_back(c.width * p.mm_per_px);
+    p.lead.push_back({to_mm(c.pts), c.width * p.mm_per_px});
     const double length_m = seg::polyline_length(c.pts) * p.mm_per_px / 1000.0;
     p.lead_length_m += length_m;
     const char* use = c.frame() ? "border" : c.width > t.lead_width ? "outline" : "inside";

@@ -60,6 +60,11 @@ struct GlassTotal {
   double area_mm2 = 0;
 };
 
+struct LeadLine {
+  std::vector<Pt> pts; // a curve's centreline (mm)
+  double face_mm = 0;  // its came's face width
+};
+
 struct Came {
   std::string use;    // "inside" (between the pieces of a form), "outline" or "border"
   double face_mm = 0;
@@ -71,8 +76,7 @@ struct Pattern {
   double mm_per_px = 1;               // of the full-size map
   double face_mm = 0, heart_mm = 0, min_width_mm = 0; // face_mm: the came between pieces
   std::vector<CutPiece> pieces;       // by id, 1..n (pieces[0] is id 1)
-  std::vector<std::vector<Pt>> lead;  // every curve's centreline (mm), the frame's included
-  std::vector<double> lead_face_mm;   // each one's came face width
+  std::vector<LeadLine> lead;         // every curve's came, the frame's included
   double lead_length_m = 0;
   std::vector<Came> cames;            // the lengths of each width of came: the glazier's order
   int solder_joints = 0;              // junctions where three or more cames meet

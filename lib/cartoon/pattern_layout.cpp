@@ -10,15 +10,11 @@ KeyLayout key_layout(const Pattern& p, double width_mm) {
   KeyLayout k;
   k.width_mm = width_mm > 0 ? width_mm : p.width_mm;
   char buf[256];
-  // The cames to order: each width's length (inside, outline, border).
+  // The cames to order: each width's length (inside, outline, border; the border is always there).
   std::string cames;
   for (const Came& c : p.cames) {
     std::snprintf(buf, sizeof buf, "%s%.2f m %s %.1f mm", cames.empty() ? "" : ", ", c.length_m, c.use.c_str(), c.face_mm);
     cames += buf;
-  }
-  if (cames.empty()) {
-    std::snprintf(buf, sizeof buf, "face %.1f mm", p.face_mm);
-    cames = buf;
   }
   std::snprintf(buf, sizeof buf, "%zu pieces, %.0f x %.0f mm; lead %.2f m (%s; heart %.1f mm), %d solder joints%s",
                 p.pieces.size(), p.width_mm, p.height_mm, p.lead_length_m, cames.c_str(), p.heart_mm, p.solder_joints,

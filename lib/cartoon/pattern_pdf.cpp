@@ -58,10 +58,10 @@ void draw_window(cairo_t* cr, const Pattern& p) {
   cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
   cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
   cairo_set_source_rgba(cr, 0.19, 0.19, 0.19, 0.55);
-  for (std::size_t k = 0; k < p.lead.size(); ++k) {
-    cairo_set_line_width(cr, k < p.lead_face_mm.size() ? p.lead_face_mm[k] : p.face_mm);
+  for (const LeadLine& line : p.lead) {
+    cairo_set_line_width(cr, line.face_mm);
     cairo_new_path(cr);
-    pdf_path(cr, p.lead[k], false);
+    pdf_path(cr, line.pts, false);
     cairo_stroke(cr);
   }
   cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);

@@ -55,14 +55,13 @@ Status write_pattern_svg(const Pattern& p, const std::string& path, PendingFiles
   s += "</g>\n";
   s += "<g id=\"lead\" fill=\"none\" stroke=\"#303030\" stroke-opacity=\"0.55\" stroke-width=\"" + svg_number(p.face_mm) +
        "\" stroke-linecap=\"round\" stroke-linejoin=\"round\">\n";
-  for (std::size_t k = 0; k < p.lead.size(); ++k) {
-    const auto& curve = p.lead[k];
+  for (const LeadLine& line : p.lead) {
+    const auto& curve = line.pts;
     std::string d;
     const bool closed = curve.size() > 2 && curve.front().x == curve.back().x && curve.front().y == curve.back().y;
     svg_path_data(d, curve, closed);
     // A wider came (an outline, the border) says its own width; the group's is the inside came's.
-    const double face = k < p.lead_face_mm.size() ? p.lead_face_mm[k] : p.face_mm;
-    const std::string width = face != p.face_mm ? "\" stroke-width=\"" + svg_number(face) : "";
+    const std::string width = line.face_mm != p.face_mm ? "\" stroke-width=\"" + svg_number(line.face_mm) : "";
     s += "<path d=\"" + d + width + "\"/>\n";
   }
   s += "</g>\n";

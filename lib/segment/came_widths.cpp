@@ -34,8 +34,6 @@ OutlineReport widen_outlines(PlanarTiling& t, const std::vector<PieceGlass>& pie
   OutlineReport report;
   if (rule.width <= t.lead_width || contour.empty()) return report;
   const std::size_t n = t.curves.size();
-  std::vector<Lab> lab(pieces.size());
-  for (std::size_t l = 0; l < pieces.size(); ++l) lab[l] = pieces[l].mean;
   // Each inner curve's score and length, then the scores above which the best shares of the
   // length lie.
   std::vector<double> area(pieces.size(), 0);
@@ -49,8 +47,8 @@ OutlineReport widen_outlines(PlanarTiling& t, const std::vector<PieceGlass>& pie
     if (c.frame()) continue;
     inner_length += length[k];
     const auto a = static_cast<std::size_t>(c.left), b = static_cast<std::size_t>(c.right);
-    if (a >= lab.size() || b >= lab.size()) continue;
-    const double contrast = delta_e(lab[a], lab[b]);
+    if (a >= pieces.size() || b >= pieces.size()) continue;
+    const double contrast = delta_e(pieces[a].mean, pieces[b].mean);
     if (contrast < rule.weak_score) continue; // the share on the contour is at most 1
     score[k] = contrast * share_on_contour(c.pts, contour, scale);
   }

@@ -19,6 +19,7 @@ constexpr int tiling_band_rows = 64;
 struct LeadSegment {
   Pt a, b; // a before b in (y, x): both pieces it bounds find the same crossings
   double half = 0; // half its came's face width (lead segments only)
+  double reach() const { return half + 1.0; } // past it, coverage is 1 anyway
   double ylo() const { return std::min(a.y, b.y); }
   double yhi() const { return std::max(a.y, b.y); }
 };
@@ -73,7 +74,7 @@ void draw_tiling(const PlanarTiling& t, std::vector<std::int32_t>& tile, std::ve
     for (std::size_t i = 1; i < c.pts.size(); ++i) {
       LeadSegment s = canonical_segment(c.pts[i - 1], c.pts[i]);
       s.half = c.width / 2;
-      const double reach = s.half + 1.0; // past it, coverage is 1 anyway
+      const double reach = s.reach();
       const int b0 = std::clamp(first_centre_at(s.ylo() - reach) / tiling_band_rows, 0, bands - 1);
       const int b1 = std::clamp(first_centre_at(s.yhi() + reach) / tiling_band_rows, 0, bands - 1);
       for (int b = b0; b <= b1; ++b) band_lead[static_cast<std::size_t>(b)].push_back(static_cast<int>(lead.size()));
@@ -108,7 +109,7 @@ void draw_tiling(const PlanarTiling& t, std::vector<std::int32_t>& tile, std::ve
     // The distance to the nearest came's edge (negative inside a came), near the lead.
     for (const int k : band_lead[static_cast<std::size_t>(band)]) {
       const LeadSegment& s = lead[static_cast<std::size_t>(k)];
-      const double reach = s.half + 1.0;
+      const double reach = s.reach();
       const int r0 = std::max(y0, first_centre_at(s.ylo() - reach)), r1 = std::min(y1, first_centre_at(s.yhi() + reach));
       const int c0 = std::max(0, first_centre_at(std::min(s.a.x, s.b.x) - reach));
       const int c1 = std::min(W, first_centre_at(std::max(s.a.x, s.b.x) + reach));
