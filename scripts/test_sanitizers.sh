@@ -68,12 +68,14 @@ export MESA_SHADER_CACHE_DISABLE=true
 #  - the determinism tests (Determinism.*): the same runs repeated and compared byte for
 #    byte, which under ASan repeat the paths that other tests already run once;
 #  - the window-quality measures (DefaultRender.*, DefaultPaint.*, their Shipped/ photos, and
-#    Segment.GeneralisesToUnseenPhotos, PieceSize.*, FullSizeLead.*): default segment and render runs, the corpus's own
-#    paths (faces and paint included), repeated on more photos to grade how the window looks;
+#    Segment.GeneralisesToUnseenPhotos, PieceSize.*, FullSizeLead.*, and the photos fetched
+#    from Debian, UnseenPhotos.Fetch and Debian/UnseenPhoto.*): default segment and render
+#    runs, the corpus's own paths (faces and paint included), repeated on more photos to
+#    grade how the window looks;
 #  - the large-photo tests (LargePhoto.*): memory measured and limited with ulimit -v, which
 #    a sanitizer's shadow memory would make meaningless;
 #  - the browser tests (Browser.*): what they check is the page in Chromium; the vitrail runs
 #    that write the page are WindowPageCli.*'s, which run here.
 cd "$build_dir"
 ctest --output-on-failure -j"$(nproc)" \
-  -E '^(GlFrames\.MemoryIsFlatOver(200Frames|RepeatedLoads)|Options\..*|Determinism\..*|(Shipped/)?Default(Render|Paint)\..*|Segment\.GeneralisesToUnseenPhotos|PieceSize\..*|FullSizeLead\..*|LargePhoto\..*|Browser\..*)$' "$@"
+  -E '^(GlFrames\.MemoryIsFlatOver(200Frames|RepeatedLoads)|Options\..*|Determinism\..*|(Shipped/)?Default(Render|Paint)\..*|Segment\.GeneralisesToUnseenPhotos|UnseenPhotos\.Fetch|Debian/UnseenPhoto\..*|PieceSize\..*|FullSizeLead\..*|LargePhoto\..*|Browser\..*)$' "$@"

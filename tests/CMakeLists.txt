@@ -13,6 +13,7 @@ add_library(vitrail_test_support STATIC
   support/json_reader.cpp
   support/window_measures.cpp
   support/synthetic_photos.cpp
+  support/default_window.cpp
 )
 target_include_directories(vitrail_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(vitrail_test_support PUBLIC vitrail_lib vitrail_cli GTest::gtest opencv_core opencv_imgproc
@@ -28,12 +29,12 @@ target_compile_definitions(vitrail_test_support PUBLIC
 add_library(vitrail_test_main OBJECT support/test_main.cpp)
 target_link_libraries(vitrail_test_main PRIVATE vitrail_test_support vitrail_warnings)
 
-# vitrail_add_test_binary(NAME SOURCES... [LABELS l] [TIMEOUT s] [ENVIRONMENT e] [COST c]): a GoogleTest
+# vitrail_add_test_binary(NAME SOURCES... [LABELS l] [TIMEOUT s] [ENVIRONMENT e] [COST c] [FIXTURES f]): a GoogleTest
 # binary over the support library, one ctest test per gtest test (so that ctest -j spreads
 # them over the cores).  Binaries that run vitrail depend on the executable: the runner
 # compares with it and falls back to it.
 function(vitrail_add_test_binary name)
-  cmake_parse_arguments(T "" "LABELS;TIMEOUT;ENVIRONMENT;COST" "SOURCES" ${ARGN})
+  cmake_parse_arguments(T "" "LABELS;TIMEOUT;ENVIRONMENT;COST;FIXTURES" "SOURCES" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   # A unity build (8 sources a unit) parses GoogleTest's, OpenCV's and OIIO's headers once per
   # batch instead of once per test file, in this build and the sanitizer build alike.  Small
@@ -53,6 +54,9 @@ function(vitrail_add_test_binary name)
   endif()
   if(T_COST)
     list(APPEND props COST ${T_COST})
+  endif()
+  if(T_FIXTURES)
+    list(APPEND props FIXTURES_REQUIRED ${T_FIXTURES})
   endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ${props})
 endfunction()

@@ -17,6 +17,14 @@ vitrail_add_test_binary(vitrail_segment_tests SOURCES
   segment/came_widths_test.cpp
 )
 
+# Issue 11's targets on photos vitrail does not ship, fetched from Debian's archive once per
+# build tree by the fixture (scripts/fetch_unseen_photos.sh; about 20 s, then nothing).
+set(VITRAIL_UNSEEN_DIR ${PROJECT_BINARY_DIR}/unseen-photos)
+add_test(NAME UnseenPhotos.Fetch COMMAND ${PROJECT_SOURCE_DIR}/scripts/fetch_unseen_photos.sh ${VITRAIL_UNSEEN_DIR})
+set_tests_properties(UnseenPhotos.Fetch PROPERTIES FIXTURES_SETUP unseen_photos TIMEOUT 600)
+vitrail_add_test_binary(vitrail_unseen_tests FIXTURES unseen_photos SOURCES segment/unseen_photos_test.cpp)
+target_compile_definitions(vitrail_unseen_tests PRIVATE VITRAIL_UNSEEN_DIR="${VITRAIL_UNSEEN_DIR}")
+
 add_executable(vitrail-measure-window segment/measure_window.cpp)
 target_link_libraries(vitrail-measure-window PRIVATE vitrail_lib opencv_core opencv_imgproc vitrail_warnings)
 

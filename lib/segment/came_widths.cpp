@@ -36,9 +36,6 @@ OutlineReport widen_outlines(PlanarTiling& t, const std::vector<PieceGlass>& pie
   const std::size_t n = t.curves.size();
   // Each inner curve's score and length, then the scores above which the best shares of the
   // length lie.
-  std::vector<double> area(pieces.size(), 0);
-  for (std::size_t l = 1; l < t.outlines.size() && l < area.size(); ++l)
-    for (const auto& outline : t.outlines[l]) area[l] += polygon_area(t.polygon(outline)); // holes subtract
   std::vector<double> score(n, 0), length(n, 0);
   double inner_length = 0;
   for (std::size_t k = 0; k < n; ++k) {
@@ -79,16 +76,11 @@ OutlineReport widen_outlines(PlanarTiling& t, const std::vector<PieceGlass>& pie
     if (c.from >= 0) at[static_cast<std::size_t>(c.from)].push_back(static_cast<int>(k));
     if (c.to >= 0 && c.to != c.from) at[static_cast<std::size_t>(c.to)].push_back(static_cast<int>(k));
   }
-  // Each piece's glass: its area inside the centreline less half of each came's face along
-  // its outline (exact for straight sides).  A curve becomes an outline only while both its
-  // pieces keep min_glass (a wide came never swallows a small piece), and only an outline
-  // leads on to its weak neighbours.
-  std::vector<double> glass = area;
-  for (std::size_t k = 0; k < n; ++k) {
-    const Curve& c = t.curves[k];
-    for (const int l : {c.left, c.right})
-      if (l > 0 && static_cast<std::size_t>(l) < glass.size()) glass[static_cast<std::size_t>(l)] -= length[k] * c.width / 2;
-  }
+  // Each piece's glass (PlanarTiling::glass_areas).  A curve becomes an outline only while
+  // both its pieces keep min_glass (a wide came never swallows a small piece), and only an
+  // outline leads on to its weak neighbours.
+  std::vector<double> glass = t.glass_areas();
+  glass.resize(std::max(glass.size(), pieces.size()), 0.0);
   std::vector<char> seen(n, 0);
   double widened = 0;
   std::deque<int> queue;

@@ -10,8 +10,8 @@
 namespace vitrail::seg {
 namespace {
 
-// Lightness gradients, in L* per pixel of the photo smoothed at sigma = 2 full-size pixels
-// (at least 1 working pixel): the
+// Lightness gradients, in L* per full-size pixel of the photo smoothed at sigma = 2 full-size
+// pixels (at least 1 working pixel): the
 // trace follows edges stronger than `strong` and continues along them while they stay above
 // `weak` (Canny's hysteresis), so that a line runs the length of a contour instead of
 // breaking into dashes where it fades.
@@ -21,6 +21,15 @@ constexpr double weak_edge = 2.0, strong_edge = 5.0;
 // of the working copy's side are texture (fur, seeds, grain, noise), not drawing: a painter
 // traces the form, not every hair.
 constexpr double min_trace_fraction = 0.02;
+
+// ...unless the short piece stands alone: a small form on a plain ground (a star, a pupil, a
+// button, a bird far off) is drawn, as a painter outlines it.  It stands alone when the other
+// edges round it, within twice its extent (and at least the short pieces' limit), are fewer
+// than its own, so that a field of hairs or grain, where every short edge has many
+// neighbours, stays untraced (tests/segment/grisaille_test.cpp: dots two diameters apart
+// are grain, dots ten diameters apart are stars).  Under `min_feature` working pixels it is
+// a speck of noise.
+constexpr int min_feature = 4;
 
 // The matting wash: at most this opacity per unit of strength, so that it shades the glass
 // without ever reading as a line.
@@ -58,12 +67,28 @@ void trace_edges(const cv::Mat1f& L, const cv::Rect& roi, const TraceStyle& styl
   cv::Mat1i parts;
   cv::Mat stats, centroids;
   const int n = cv::connectedComponentsWithStats(edges, parts, stats, centroids, 8, CV_32S);
+  cv::Mat1i count; // edge pixels above and left of each corner
+  cv::integral(edges / 255, count, CV_32S);
+  std::vector<char> keep(static_cast<std::size_t>(std::max(n, 1)), 0);
+  for (int part = 1; part < n; ++part) {
+    const cv::Rect box(stats.at<int>(part, cv::CC_STAT_LEFT), stats.at<int>(part, cv::CC_STAT_TOP),
+                       stats.at<int>(part, cv::CC_STAT_WIDTH), stats.at<int>(part, cv::CC_STAT_HEIGHT));
+    const int extent = std::max(box.width, box.height);
+    if (extent >= style.min_extent) {
+      keep[static_cast<std::size_t>(part)] = 1;
+    } else if (extent >= min_feature) {
+      const int m = std::max(style.min_extent, 2 * extent);
+      const int x0 = std::max(0, box.x - m), y0 = std::max(0, box.y - m);
+      const int x1 = std::min(roi.width, box.br().x + m), y1 = std::min(roi.height, box.br().y + m);
+      const int around = count(y1, x1) - count(y0, x1) - count(y1, x0) + count(y0, x0);
+      const int own = stats.at<int>(part, cv::CC_STAT_AREA);
+      keep[static_cast<std::size_t>(part)] = around - own < own;
+    }
+  }
   for (int y = 0; y < roi.height; ++y)
     for (int x = 0; x < roi.width; ++x) {
       const int part = parts(y, x);
-      if (part == 0 || part >= n ||
-          std::max(stats.at<int>(part, cv::CC_STAT_WIDTH), stats.at<int>(part, cv::CC_STAT_HEIGHT)) < style.min_extent)
-        continue;
+      if (part <= 0 || part >= n || !keep[static_cast<std::size_t>(part)]) continue;
       const double gx = dx.at<short>(y, x) / unit, gy = dy.at<short>(y, x) / unit;
       const double g = std::sqrt(gx * gx + gy * gy);
       // From 0.7 at the weakest traced edge to 0.92 at three times the strong threshold:
@@ -76,7 +101,12 @@ void trace_edges(const cv::Mat1f& L, const cv::Rect& roi, const TraceStyle& styl
 cv::Mat1f trace_lines(const cv::Mat1f& L, double scale, const std::vector<cv::Rect>& faces, double strength) {
   const double side = std::sqrt(static_cast<double>(L.total()));
   cv::Mat1f opacity(L.size(), 0.0f);
-  const TraceStyle everywhere{std::max(1.0, 2.0 / scale), weak_edge, strong_edge,
+  // The thresholds are per full-size pixel, as the photo's edges are judged (paint_metrics):
+  // on a working copy `scale` times smaller, an edge's gradient per working pixel is `scale`
+  // times larger.  (Without this, a large photo traced edges half as strong as it should: a
+  // retina's faint vessels inside its pieces.)
+  const double g = std::max(1.0, scale);
+  const TraceStyle everywhere{std::max(1.0, 2.0 / scale), weak_edge * g, strong_edge * g,
                               std::max(5, static_cast<int>(std::lround(min_trace_fraction * side)))};
   trace_edges(L, cv::Rect(0, 0, L.cols, L.rows), everywhere, strength, opacity);
   // A face is drawn finer: its features are small and soft-edged (an eye is a few percent of
@@ -85,7 +115,7 @@ cv::Mat1f trace_lines(const cv::Mat1f& L, double scale, const std::vector<cv::Re
   for (const cv::Rect& face : faces) {
     const cv::Rect roi = face & cv::Rect(0, 0, L.cols, L.rows);
     if (roi.width < 8 || roi.height < 8) continue;
-    const TraceStyle fine{std::max(0.7, 1.0 / scale), 0.5 * weak_edge, 0.5 * strong_edge,
+    const TraceStyle fine{std::max(0.7, 1.0 / scale), 0.5 * weak_edge * g, 0.5 * strong_edge * g,
                           std::max(3, roi.width / 12)};
     cv::Mat1f face_opacity(L.size(), 0.0f);
     trace_edges(L, roi, fine, strength, face_opacity);

@@ -26,6 +26,8 @@ cv::Mat1f form_detail(const WorkingCopy& wc) {
   cv::Sobel(L, gx, CV_32F, 1, 0, 3, 1.0 / 8.0);
   cv::Sobel(L, gy, CV_32F, 0, 1, 3, 1.0 / 8.0);
   cv::magnitude(gx, gy, mag);
+  const double spread = 0.02 * std::max(L.cols, L.rows);
+  cv::GaussianBlur(mag, mag, cv::Size(0, 0), std::max(0.5, spread), 0, cv::BORDER_REPLICATE);
   return normalised(mag);
 }
 

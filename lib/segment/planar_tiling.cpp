@@ -326,6 +326,16 @@ std::vector<Pt> PlanarTiling::polygon(const std::vector<CurveUse>& outline) cons
   return poly;
 }
 
+std::vector<double> PlanarTiling::glass_areas() const {
+  std::vector<double> glass(static_cast<std::size_t>(pieces) + 1, 0.0);
+  for (std::size_t l = 1; l < outlines.size() && l < glass.size(); ++l)
+    for (const auto& outline : outlines[l]) glass[l] += polygon_area(polygon(outline)); // holes subtract
+  for (const Curve& c : curves)
+    for (const int l : {c.left, c.right})
+      if (l > 0 && static_cast<std::size_t>(l) < glass.size()) glass[static_cast<std::size_t>(l)] -= polyline_length(c.pts) * c.width / 2;
+  return glass;
+}
+
 PlanarTiling planar_tiling(const cv::Mat1i& labels, int width, int height, double lead_width, double frame_width) {
   PlanarTiling t;
   t.width = width, t.height = height, t.lead_width = lead_width, t.frame_width = frame_width;

@@ -60,6 +60,11 @@ struct PlanarTiling {
 
   // An outline as one closed polygon (the first point not repeated at the end).
   std::vector<Pt> polygon(const std::vector<CurveUse>& outline) const;
+
+  // Per piece (index 0 unused): its glass, the area inside its centrelines less half of each
+  // came's face along them (full pixels squared; exact for straight sides, a little under
+  // at corners, where the strips overlap).
+  std::vector<double> glass_areas() const;
 };
 
 // Traces the labels' (1..n, working size) boundaries and faires them, then scales them to the

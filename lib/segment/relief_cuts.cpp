@@ -117,6 +117,61 @@ std::vector<cv::Point> chords(cv::Point f, cv::Point2d away, const cv::Mat1b& ma
   return out;
 }
 
+// The bays of closed contour `c`: its convexity defects (start, end, deepest point, depth x
+// 256, as OpenCV gives them).  With `nested` > 0, each bay at least that deep is also split at
+// the horn tips inside it that come within `nested_touch` pixels of its mouth: a tip that falls
+// just inside the hull by a pixel's rounding makes one bay of two, while the faired cut line,
+// with that tip on its hull, shows each as a bay of its own.  Each part is a bay measured
+// against its own mouth.
+constexpr double nested_touch = 1.5;
+std::vector<cv::Vec4i> bays(const std::vector<cv::Point>& c, double nested) {
+  std::vector<cv::Vec4i> out;
+  std::vector<int> hull;
+  cv::convexHull(c, hull, false, false);
+  if (hull.size() < 3) return out;
+  try {
+    cv::convexityDefects(c, hull, out);
+  } catch (const cv::Exception&) {
+    return {}; // a contour that touches itself: its bays are not measured
+  }
+  if (!(nested > 0)) return out;
+  const int n = static_cast<int>(c.size());
+  auto at = [&](int i) { return c[static_cast<std::size_t>(((i % n) + n) % n)]; };
+  // Distance of point p from the line through a and b (signed: inward is positive).
+  auto off_line = [](cv::Point p, cv::Point a, cv::Point b) {
+    const double dx = b.x - a.x, dy = b.y - a.y, len = std::max(1e-9, std::hypot(dx, dy));
+    return std::fabs((p.x - a.x) * dy - (p.y - a.y) * dx) / len;
+  };
+  const std::size_t top = out.size();
+  for (std::size_t k = 0; k < top; ++k) {
+    const cv::Vec4i d = out[k];
+    if (d[3] / 256.0 < nested) continue;
+    const int length = (d[1] - d[0] + n) % n;
+    if (length < 8) continue;
+    // Split points: local minima of the distance to the mouth, within nested_touch of it.
+    std::vector<int> splits{0};
+    for (int i = 2; i + 2 < length; ++i) {
+      const double h = off_line(at(d[0] + i), at(d[0]), at(d[1]));
+      if (h <= nested_touch && h <= off_line(at(d[0] + i - 1), at(d[0]), at(d[1])) &&
+          h < off_line(at(d[0] + i + 1), at(d[0]), at(d[1])) && i - splits.back() >= 3)
+        splits.push_back(i);
+    }
+    if (splits.size() < 2) continue;
+    splits.push_back(length);
+    for (std::size_t s = 0; s + 1 < splits.size(); ++s) {
+      const int p = d[0] + splits[s], q = d[0] + splits[s + 1];
+      double depth = 0;
+      int far = p;
+      for (int i = p + 1; i < q; ++i) {
+        const double h = off_line(at(i), at(p), at(q));
+        if (h > depth) depth = h, far = i;
+      }
+      if (depth > 0) out.push_back({p % n, q % n, far % n, static_cast<int>(std::lround(depth * 256))});
+    }
+  }
+  return out;
+}
+
 // The 4-neighbour label of (x, y) other than `self` that the most pixels of `part` touch.
 int best_neighbour(const cv::Mat1i& labels, const std::vector<cv::Point>& part, int self) {
   std::vector<std::pair<int, int>> count; // (label, contacts)
@@ -213,11 +268,11 @@ std::vector<char> changed_pieces(const cv::Mat1i& before, const cv::Mat1i& after
 }
 
 int trim_narrow_parts(cv::Mat1i& labels, double radius, double min_area, double frame_inset,
-                      const std::vector<char>* only) {
+                      const std::vector<char>* only, double corner_factor) {
   int changed = 0;
   const int n = relabel(labels);
   int next = n + 1;
-  const double corner = 3.0 * radius * radius; // a corner loses less to the disc (30 degrees: 2.4 r^2)
+  const double corner = corner_factor * radius * radius;
   const std::vector<cv::Rect> boxes = label_boxes(labels, n);
   for (int l = 1; l <= n; ++l) {
     if (boxes[static_cast<std::size_t>(l)].area() == 0) continue;
@@ -326,20 +381,10 @@ int relief_cuts(cv::Mat1i& labels, const ReliefRule& rule, const std::vector<cha
         else a = {centre.x, 0}, b = {centre.x, h - 1};
         found = true;
       }
-      // The deepest bay deeper than 0.45 of its mouth: a little under the cartoon's half,
-      // because fairing rounds the horns beside a bay and so narrows its mouth.
+      // The deepest bay deeper than rule.mouth_ratio of its mouth.
       const std::vector<cv::Point>& c = contours[outer];
       if (!found && c.size() >= 8) {
-        std::vector<int> hull;
-        cv::convexHull(c, hull, false, false);
-        std::vector<cv::Vec4i> defects;
-        if (hull.size() >= 3) {
-          try {
-            cv::convexityDefects(c, hull, defects);
-          } catch (const cv::Exception&) {
-            defects.clear();
-          }
-        }
+        const std::vector<cv::Vec4i> defects = bays(c, rule.nested ? min_depth : 0);
         double deepest = 0;
         // Where no cut leaves two pieces of the smallest size (a small piece wrapped round its
         // neighbour), the shortest cut that splits off a horn: the horn goes to the piece it
@@ -348,7 +393,7 @@ int relief_cuts(cv::Mat1i& labels, const ReliefRule& rule, const std::vector<cha
           const double depth = d[3] / 256.0;
           const double mouth = std::hypot(c[static_cast<std::size_t>(d[0])].x - c[static_cast<std::size_t>(d[1])].x,
                                           c[static_cast<std::size_t>(d[0])].y - c[static_cast<std::size_t>(d[1])].y);
-          if (depth >= min_depth && depth > 0.45 * mouth && depth > deepest) {
+          if (depth >= min_depth && depth > rule.mouth_ratio * mouth && depth > deepest) {
             const cv::Point fp = c[static_cast<std::size_t>(d[2])];
             const cv::Point2d mid((c[static_cast<std::size_t>(d[0])].x + c[static_cast<std::size_t>(d[1])].x) / 2.0,
                                   (c[static_cast<std::size_t>(d[0])].y + c[static_cast<std::size_t>(d[1])].y) / 2.0);
@@ -387,7 +432,7 @@ int relief_cuts(cv::Mat1i& labels, const ReliefRule& rule, const std::vector<cha
         cv::Mat1b part2;
         cv::compare(parts, 2, part2, cv::CMP_EQ);
         cv::Mat1i unused;
-        horn = opening_bodies(part2, narrow_radius, std::max(rule.min_area, 3.0 * narrow_radius * narrow_radius), unused)
+        horn = opening_bodies(part2, narrow_radius, std::max(rule.min_area, rule.corner * narrow_radius * narrow_radius), unused)
                    .empty();
       }
       const int to = horn ? best_neighbour(labels, second, l) : next;

@@ -222,6 +222,15 @@ Result<SegmentResult> segment_photo(const Photo& photo, const Params& params, co
 }
 
 namespace {
+cartoon::PatternSettings pattern_settings(const Params& params) {
+  cartoon::PatternSettings s;
+  s.window_width_m = window_width_m(params);
+  s.heart_mm = params.segment.heart_mm;
+  s.min_width_mm = params.segment.min_width_mm;
+  s.threads = resolve_threads(static_cast<int>(params.run.threads));
+  return s;
+}
+
 // The cartoon of the plan: each piece's glass by name, its sheet's colour and the colour it
 // shows lit.
 cartoon::Pattern make_window_pattern(const seg::WindowPlan& plan, const seg::Palette& palette, const Params& params) {
@@ -236,12 +245,7 @@ cartoon::Pattern make_window_pattern(const seg::WindowPlan& plan, const seg::Pal
     }
     c.glass = from_palette ? palette.glasses[static_cast<std::size_t>(g.glass)].name : "photo " + cartoon::srgb_hex(c.sheet);
   }
-  cartoon::PatternSettings s;
-  s.window_width_m = window_width_m(params);
-  s.heart_mm = params.segment.heart_mm;
-  s.min_width_mm = params.segment.min_width_mm;
-  s.threads = resolve_threads(static_cast<int>(params.run.threads));
-  return cartoon::make_pattern(plan.geometry, glass, s);
+  return cartoon::make_pattern(plan.geometry, glass, pattern_settings(params));
 }
 
 Result<PlannedWindow> plan_window(const Photo& photo, const Params& params, const Log& log) {
@@ -359,40 +363,42 @@ Result<PlannedWindow> plan_window(const Photo& photo, const Params& params, cons
       seg::choose_glass(plan, wc, *palette, seed, sp.glass_variation);
     }
   }
-  {
-    // What a glazier cannot cut as drawn (a bay deeper than half its mouth, a piece round a
-    // hole) is cut in two, as the cartoon would otherwise warn (lib/cartoon/cuttability.hpp).
-    const double mm_per_working_px = window_width_m(params) * 1000.0 / wc.rgb8.cols;
-    // The narrowest cut piece, --min-width-mm, is the centreline's width less the heart.
-    // A pixel's distance to the piece's edge is half a pixel more than its distance to the
-    // crack between pixels, where the centreline runs.
-    const double narrowest = (sp.min_width_mm + sp.heart_mm) / 2 / mm_per_working_px + 0.5;
-    // Narrow parts first (a relief cut through a neck would leave slivers), then the cuts,
-    // then the narrow parts the cuts left and the crumbs, until nothing changes.
-    seg::ReliefRule relief;
-    relief.min_depth = 4.0 / mm_per_working_px;
-    relief.min_glass = 1.1 * min_area; // a little above absorb_small's, which frames lower
-    relief.min_area = min_area;
-    relief.narrow_radius = narrowest;
-    relief.lead = lead;
-    relief.frame_inset = frame / 2; // where the frame's came runs (planar_tiling)
-    // After its first pass, each step looks again only at the pieces changed since it was last
-    // given them (its own changes among them: a tail given away can make its new piece narrow).
+  // What a glazier cannot cut as drawn (a bay deeper than half its mouth, a piece round a
+  // hole, a neck or a strip too narrow to groze) is mended on the labels: narrow parts go to a
+  // neighbour or are split at their necks, bays and holes get relief cuts.
+  const double mm_per_working_px = window_width_m(params) * 1000.0 / wc.rgb8.cols;
+  // The narrowest cut piece, --min-width-mm, is the centreline's width less the heart.
+  // A pixel's distance to the piece's edge is half a pixel more than its distance to the
+  // crack between pixels, where the centreline runs.
+  const double narrowest = (sp.min_width_mm + sp.heart_mm) / 2 / mm_per_working_px + 0.5;
+  seg::ReliefRule relief;
+  relief.min_depth = 4.0 / mm_per_working_px;
+  relief.min_glass = 1.1 * min_area; // a little above absorb_small's, which frames lower
+  relief.min_area = min_area;
+  relief.narrow_radius = narrowest;
+  relief.lead = lead;
+  relief.frame_inset = frame / 2; // where the frame's came runs (planar_tiling)
+  // Narrow parts first (a relief cut through a neck would leave slivers), then the cuts, then
+  // the narrow parts the cuts left and the crumbs, until nothing changes.  The first pass of
+  // each step looks at the pieces in `look` (all of them when null); after it, each step looks
+  // again only at the pieces changed since it was last given them (its own changes among
+  // them: a tail given away can make its new piece narrow).  Returns the changes made.
+  auto make_cuttable = [&](const seg::ReliefRule& rule, const std::vector<char>* look) {
     cv::Mat1i trim_seen, relief_seen;
-    // A step run on the pieces that changed since it last ran (all of them the first time).
     auto on_changed = [&](cv::Mat1i& seen, auto&& step) {
-      std::vector<char> look;
-      if (!seen.empty()) look = seg::changed_pieces(seen, plan.labels);
+      std::vector<char> changed;
+      const bool first = seen.empty();
+      if (!first) changed = seg::changed_pieces(seen, plan.labels);
       seen = plan.labels.clone();
-      return step(look.empty() ? nullptr : &look);
+      return step(first ? look : &changed);
     };
     auto trim = [&] {
       return on_changed(trim_seen, [&](const std::vector<char>* only) {
-        return seg::trim_narrow_parts(plan.labels, narrowest, min_area, relief.frame_inset, only);
+        return seg::trim_narrow_parts(plan.labels, rule.narrow_radius, min_area, rule.frame_inset, only, rule.corner);
       });
     };
     auto cut = [&] {
-      return on_changed(relief_seen, [&](const std::vector<char>* only) { return seg::relief_cuts(plan.labels, relief, only); });
+      return on_changed(relief_seen, [&](const std::vector<char>* only) { return seg::relief_cuts(plan.labels, rule, only); });
     };
     int changed = trim();
     for (int round = 0; round < 4; ++round) {
@@ -408,14 +414,59 @@ Result<PlannedWindow> plan_window(const Photo& photo, const Params& params, cons
       changed += trimmed;
     }
     if (changed > 0) {
+      // The last trim can leave a crumb where it gave a tail away.
+      seg::absorb_small(plan.labels, wc, glass_weight(plan.labels), min_area);
+      seg::relabel(plan.labels);
       plan.boundary = seg::boundary_distance(plan.labels);
       seg::choose_glass(plan, wc, *palette, seed, sp.glass_variation);
     }
-  }
+    return changed;
+  };
+  make_cuttable(relief, nullptr);
   // The labels are final: their boundaries become the window's one geometry, from which the
   // lead is drawn (and the cartoon).
   const auto t_geometry = Clock::now();
   plan.geometry = seg::planar_tiling(plan.labels, plan.width, plan.height, plan.lead_width, t.frame_width);
+  // The drawing and the cartoon have the last word: the labels are measured in working
+  // pixels, the pieces drawn and cut from the faired curves, and fairing can shrink a small
+  // piece under the smallest piece's glass (a cat's piece of 123 pixels kept a polygon of 73),
+  // deepen a bay or pinch a neck.  A piece left too small joins a neighbour; the pieces the cartoon
+  // would warn about are mended again, more strictly (a shallower bay, bays within bays, a
+  // wider disc, smaller tails); and the geometry is redrawn.
+  seg::ReliefRule strict = relief;
+  strict.mouth_ratio = 0.3;
+  strict.min_depth = 0.75 * relief.min_depth;
+  strict.corner = 1.0; // a tail larger than a right angle's corner goes
+  strict.nested = true;
+  const double too_small = 0.85 * t.min_area;
+  for (int repair = 0; repair < 3; ++repair) {
+    strict.narrow_radius = narrowest + 1.0 + repair;
+    const std::vector<double> drawn = plan.geometry.glass_areas();
+    bool small = false;
+    for (int l = 1; l <= plan.geometry.pieces; ++l) small |= drawn[static_cast<std::size_t>(l)] < too_small;
+    if (small) {
+      const cv::Mat1i before = plan.labels.clone();
+      cv::Mat1f glass = glass_weight(plan.labels);
+      for (int y = 0; y < glass.rows; ++y)
+        for (int x = 0; x < glass.cols; ++x)
+          if (drawn[static_cast<std::size_t>(plan.labels(y, x))] < too_small) glass(y, x) = 0.0f;
+      seg::absorb_small(plan.labels, wc, glass, min_area);
+      seg::relabel(plan.labels);
+      const std::vector<char> changed = seg::changed_pieces(before, plan.labels);
+      if (make_cuttable(relief, &changed) == 0) {
+        plan.boundary = seg::boundary_distance(plan.labels);
+        seg::choose_glass(plan, wc, *palette, seed, sp.glass_variation);
+      }
+    } else {
+      const cartoon::Pattern check = cartoon::make_pattern(plan.geometry, {}, pattern_settings(params));
+      if (check.warnings.empty()) break;
+      std::vector<char> flagged(static_cast<std::size_t>(plan.geometry.pieces) + 1, 0);
+      for (const cartoon::Warning& w : check.warnings)
+        if (w.piece > 0 && w.piece <= plan.geometry.pieces) flagged[static_cast<std::size_t>(w.piece)] = 1;
+      if (make_cuttable(strict, &flagged) == 0) break;
+    }
+    plan.geometry = seg::planar_tiling(plan.labels, plan.width, plan.height, plan.lead_width, t.frame_width);
+  }
   {
     seg::OutlineRule outline;
     outline.width = t.outline_width;

@@ -88,8 +88,8 @@ void mould_smooth(cv::Mat1i& labels, const cv::Mat1f& grad, double radius, doubl
 // Returns one more than the largest label.
 int split_disconnected(cv::Mat1i& labels);
 
-// Relief cuts (relief_cuts.cpp): a piece with a bay deeper than 0.45 of its mouth and than
-// `min_depth`, or round a hole, is cut in two along the shortest straight chord from the bay's
+// Relief cuts (relief_cuts.cpp): a piece with a bay deeper than `mouth_ratio` of its mouth and
+// than `min_depth`, or round a hole, is cut in two along the shortest straight chord from the bay's
 // deepest point (or through the hole), where both parts keep `min_glass` glass pixels (more
 // than half the `lead` width inside).  A part that no cut leaves that large, or that is
 // narrower than `narrow_radius` throughout (what trim_narrow_parts would give back; its bodies
@@ -99,6 +99,11 @@ int split_disconnected(cv::Mat1i& labels);
 // renumbered 1..n.
 struct ReliefRule {
   double min_depth = 0, min_glass = 0, min_area = 0, narrow_radius = 0, lead = 0, frame_inset = 0;
+  // A little under the cartoon's half, because fairing rounds the horns beside a bay and so
+  // narrows its mouth.
+  double mouth_ratio = 0.45;
+  double corner = 3.0; // trim_narrow_parts' corner, for the narrow parts the cuts leave
+  bool nested = false; // also bays within bays (relief_cuts.cpp, bays())
 };
 int relief_cuts(cv::Mat1i& labels, const ReliefRule& rule, const std::vector<char>* only = nullptr);
 
@@ -110,12 +115,14 @@ std::vector<char> changed_pieces(const cv::Mat1i& before, const cv::Mat1i& after
 // Narrow parts, as the disc of `radius` rolled inside each piece finds them: a piece whose
 // opening falls in two or more parts (of `min_area` / 2 at least) is split at its necks;
 // otherwise the narrow tails the opening leaves (each larger than a corner's loss) go to the
-// neighbour they touch most, and a piece that is narrow throughout goes whole.  Returns the
-// pieces changed; labels end renumbered 1..n.  Pixels within `frame_inset` of the image's
-// edge lie outside the frame's came: a piece is measured without them, and they follow the
-// glass inside them.
+// neighbour they touch most, and a piece that is narrow throughout goes whole.  A tail counts
+// when it is larger than `corner` r^2, what the disc loses in a corner (2.4 r^2 at 30 degrees,
+// the default 3 spares the corners; the cartoon's check, which allows the piece's corners
+// together, is stricter about many small tails).  Returns the pieces changed; labels end
+// renumbered 1..n.  Pixels within `frame_inset` of the image's edge lie outside the frame's
+// came: a piece is measured without them, and they follow the glass inside them.
 int trim_narrow_parts(cv::Mat1i& labels, double radius, double min_area, double frame_inset = 0,
-                      const std::vector<char>* only = nullptr);
+                      const std::vector<char>* only = nullptr, double corner = 3.0);
 
 // Distance in working pixels from each pixel centre to the nearest boundary between labels
 // (the midline between two pixels of different labels), CV_32F; exact Euclidean.

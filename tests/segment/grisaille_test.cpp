@@ -119,6 +119,41 @@ TEST(DefaultPaint, MeetsItsTargetsOnAnUnseenSketch) {
   expect_targets(dir.file("sketch.png"), "synthetic sketch");
 }
 
+// A star field: small bright forms, each alone on a dark, even ground, too small to be
+// pieces and shorter than the trace's texture limit (2% of the side).  A painter outlines
+// each; the same forms packed close together are a texture, and stay untraced.
+Photo star_field(int spacing, unsigned seed) {
+  Photo photo;
+  photo.width = 480, photo.height = 360;
+  photo.rgb.assign(static_cast<std::size_t>(photo.width) * photo.height * 3, 0);
+  cv::Mat img(photo.height, photo.width, CV_8UC3, photo.rgb.data());
+  img.setTo(cv::Scalar(12, 10, 24));
+  std::mt19937 rng(seed);
+  std::uniform_int_distribution<int> jitter(-spacing / 4, spacing / 4), radius(2, 3), tint(150, 255);
+  for (int y = spacing; y < photo.height - spacing; y += spacing)
+    for (int x = spacing; x < photo.width - spacing; x += spacing)
+      cv::circle(img, cv::Point(x + jitter(rng), y + jitter(rng)), radius(rng), cv::Scalar(tint(rng), tint(rng), 230),
+                 cv::FILLED, cv::LINE_AA);
+  return photo;
+}
+
+TEST(DefaultPaint, OutlinesSmallFormsThatStandAloneButNotATexture) {
+  test::TempDir dir;
+  const Photo sparse = star_field(40, 3);
+  test::write_photo_png(sparse, dir.file("stars.png"));
+  expect_targets(dir.file("stars.png"), "a star field");
+
+  const Photo dense = star_field(16, 3);
+  test::write_photo_png(dense, dir.file("grain.png"));
+  const Painted p = segment(dir.file("grain.png"));
+  const test::PaintMeasures m = test::measure_paint(test::resized(test::read_rgb(dir.file("grain.png")), p.map.width(),
+                                                                  p.map.height()),
+                                                    p.map, lead_width_of(p));
+  ASSERT_GT(m.far_edges, 0);
+  EXPECT_LT(m.edge_recall, 0.2) << "a grain of small forms, each with many neighbours, is not traced";
+  std::printf("grain: mean paint %.3f, recall %.3f\n", m.mean_paint, m.edge_recall);
+}
+
 TEST(Paint, ZeroPaintsNothingAndTwoPaintsDarker) {
   const std::string photo = test::data_path("photos/coffee.png");
   const Painted none = segment(photo, {"--paint", "0"});

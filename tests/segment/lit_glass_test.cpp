@@ -7,6 +7,7 @@
 #include "relight/model_frame.hpp"
 #include "segment/colour.hpp"
 #include "segment/segment.hpp"
+#include "support/default_window.hpp"
 #include "support/json_reader.hpp"
 #include "support/synthetic_photos.hpp"
 #include "support/test_support.hpp"
@@ -14,6 +15,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 
@@ -36,7 +38,10 @@ LinearRGB relit_at_defaults(const MapSource& map, const std::string& model) {
   return out;
 }
 
-// Each piece's interior (all glass, two pixels from any other tile), mean of `img` there.
+// Each piece's glass (full coverage, its four neighbours the same piece), mean of `img` there.
+// All of it, not a deeper interior: the solve matches the mean over the whole piece, and the
+// physical model's light varies by a fifth along a long, thin piece, whose deeper interior is
+// only its widest part.
 std::map<int, std::array<double, 4>> piece_means(const MapSource& m, const LinearRGB& img) {
   std::map<int, std::array<double, 4>> out;
   const int W = m.width(), H = m.height();
@@ -45,7 +50,7 @@ std::map<int, std::array<double, 4>> piece_means(const MapSource& m, const Linea
       const float t = m.planes.at(ch_tile, x, y);
       if (t == 0 || m.planes.at(ch_a, x, y) < 1) continue;
       bool inside = true;
-      for (const auto& [dx, dy] : {std::pair{-2, 0}, std::pair{2, 0}, std::pair{0, -2}, std::pair{0, 2}})
+      for (const auto& [dx, dy] : {std::pair{-1, 0}, std::pair{1, 0}, std::pair{0, -1}, std::pair{0, 1}})
         inside &= m.planes.at(ch_tile, x + dx, y + dy) == t && m.planes.at(ch_a, x + dx, y + dy) >= 1;
       if (!inside) continue;
       auto& s = out[static_cast<int>(t)];
@@ -107,9 +112,14 @@ TEST(GlassChoice, DarkColouredRegionsGetDeepGlassOfTheirHueNeutralOnesNeutral) {
   auto r = segment_photo(photo, default_params(), Log{}, false);
   ASSERT_TRUE(r.ok()) << r.error().what();
   for (const auto& patch : patches) {
-    const int cx = (patch.x0 + patch.x1) / 2, cy = (patch.y0 + patch.y1) / 2;
-    const auto t = static_cast<std::size_t>(r->map.planes.at(ch_tile, cx, cy));
-    ASSERT_GT(t, 0u);
+    // The piece that covers most of the patch (lead may cross a large patch).
+    std::map<int, int> cover;
+    for (int y = patch.y0; y < patch.y1; ++y)
+      for (int x = patch.x0; x < patch.x1; ++x) ++cover[static_cast<int>(r->map.planes.at(ch_tile, x, y))];
+    cover.erase(0);
+    ASSERT_FALSE(cover.empty());
+    const auto most = std::max_element(cover.begin(), cover.end(), [](const auto& a, const auto& b) { return a.second < b.second; });
+    const auto t = static_cast<std::size_t>(most->first);
     const auto& c = r->shown[t];
     const seg::Lab g = seg::linear_rgb_to_lab(c[0], c[1], c[2]);
     const double chroma = std::hypot(g.a, g.b), want_chroma = std::hypot(patch.a, patch.b);
@@ -128,32 +138,14 @@ TEST(GlassChoice, DarkColouredRegionsGetDeepGlassOfTheirHueNeutralOnesNeutral) {
   }
 }
 
-// The default render against its photo (the measures of tests/support/window_measures).
+// The default render against its photo (tests/support/default_window).
 void expect_luminous(const std::string& photo_path, const std::string& what) {
   test::TempDir dir;
-  const auto r = test::run_vitrail({"render", photo_path, "-o", dir.file("lit.png"), "--preview",
-                                    dir.file("flat.png"), "--save-map", dir.file("map.exr"), "--quiet", "--json"});
-  ASSERT_EQ(r.exit_code, 0) << r.err;
-  auto map = read_map_source(dir.file("map.exr"), MapReadOptions{});
-  ASSERT_TRUE(map.ok());
-  const int W = map->width(), H = map->height();
-  const test::RgbImage photo = test::resized(test::read_rgb(photo_path), W, H);
-  const test::RgbImage flat = test::read_rgb(dir.file("flat.png")), lit = test::read_rgb(dir.file("lit.png"));
-  const test::GlassClipping g = test::glass_clipping(*map, lit);
-  const test::BlockDeltaE f = test::block_delta_e(photo, flat, g.glass), l = test::block_delta_e(photo, lit, g.glass);
-  EXPECT_LE(f.median, 12) << what << ": the preview against the photo";
-  EXPECT_LE(l.median, 12) << what << ": the lit window against the photo";
-  EXPECT_LE(l.median, f.median + 2.5) << what << ": the lit window against its preview's";
-  EXPECT_NEAR(l.mean_lightness_b, l.mean_lightness_a, 6) << what << ": mean L* of the lit glass and the photo";
-  EXPECT_LE(static_cast<double>(g.clipped), 0.01 * static_cast<double>(g.glass_px)) << what << ": clipped glass";
-  std::printf("%s: preview %.2f, lit %.2f dE (24-block medians); L* photo %.1f lit %.1f; clipped %.3f%%\n",
-              what.c_str(), f.median, l.median, l.mean_lightness_a, l.mean_lightness_b,
-              100.0 * g.clipped_fraction());
-  std::string why;
-  const auto j = test::parse_json_lines(r.out, &why);
-  ASSERT_TRUE(j && j->size() == 1) << why;
-  EXPECT_EQ((*j)[0].str("glass.for"), "paper");
-  EXPECT_GE((*j)[0].num("glass.unreachable_pieces"), 0);
+  const test::DefaultWindow w = test::render_at_defaults(photo_path, dir);
+  ASSERT_TRUE(w.ok) << w.error;
+  test::expect_true_and_luminous(w, what);
+  EXPECT_EQ(w.json.str("glass.for"), "paper");
+  EXPECT_GE(w.json.num("glass.unreachable_pieces"), 0);
 }
 
 class DefaultRender : public ::testing::TestWithParam<const char*> {};
