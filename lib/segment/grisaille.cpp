@@ -101,11 +101,13 @@ void trace_edges(const cv::Mat1f& L, const cv::Rect& roi, const TraceStyle& styl
 cv::Mat1f trace_lines(const cv::Mat1f& L, double scale, const std::vector<cv::Rect>& faces, double strength) {
   const double side = std::sqrt(static_cast<double>(L.total()));
   cv::Mat1f opacity(L.size(), 0.0f);
-  // The thresholds are per full-size pixel, as the photo's edges are judged (paint_metrics):
-  // on a working copy `scale` times smaller, an edge's gradient per working pixel is `scale`
-  // times larger.  (Without this, a large photo traced edges half as strong as it should: a
-  // retina's faint vessels inside its pieces.)
-  const double g = std::max(1.0, scale);
+  // The thresholds are per full-size pixel, as the photo's edges are judged (paint_metrics,
+  // at sigma = 2 full-size pixels).  On a working copy `scale` times smaller, smoothed at
+  // sigma = max(2 / scale, 1) working pixels, i.e. max(2, scale) full-size ones, a sharp
+  // edge's peak gradient per working pixel is 2 scale / max(2, scale) = min(scale, 2) times
+  // its gradient per full-size pixel there.  (Without this, a photo of twice the working
+  // copy's side or more traced edges half as strong as it should: a retina's faint vessels.)
+  const double g = std::clamp(scale, 1.0, 2.0);
   const TraceStyle everywhere{std::max(1.0, 2.0 / scale), weak_edge * g, strong_edge * g,
                               std::max(5, static_cast<int>(std::lround(min_trace_fraction * side)))};
   trace_edges(L, cv::Rect(0, 0, L.cols, L.rows), everywhere, strength, opacity);

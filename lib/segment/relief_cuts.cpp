@@ -137,7 +137,7 @@ std::vector<cv::Vec4i> bays(const std::vector<cv::Point>& c, double nested) {
   if (!(nested > 0)) return out;
   const int n = static_cast<int>(c.size());
   auto at = [&](int i) { return c[static_cast<std::size_t>(((i % n) + n) % n)]; };
-  // Distance of point p from the line through a and b (signed: inward is positive).
+  // Distance of point p from the line through a and b.
   auto off_line = [](cv::Point p, cv::Point a, cv::Point b) {
     const double dx = b.x - a.x, dy = b.y - a.y, len = std::max(1e-9, std::hypot(dx, dy));
     return std::fabs((p.x - a.x) * dy - (p.y - a.y) * dx) / len;
@@ -267,6 +267,18 @@ std::vector<char> changed_pieces(const cv::Mat1i& before, const cv::Mat1i& after
   return changed;
 }
 
+std::vector<char> carried_over(const std::vector<char>& flags, const cv::Mat1i& before, const cv::Mat1i& after) {
+  std::vector<char> out = changed_pieces(before, after);
+  for (int y = 0; y < after.rows; ++y)
+    for (int x = 0; x < after.cols; ++x) {
+      const int b = before(y, x), a = after(y, x);
+      if (b >= 0 && static_cast<std::size_t>(b) < flags.size() && flags[static_cast<std::size_t>(b)] && a >= 0 &&
+          static_cast<std::size_t>(a) < out.size())
+        out[static_cast<std::size_t>(a)] = 1;
+    }
+  return out;
+}
+
 int trim_narrow_parts(cv::Mat1i& labels, double radius, double min_area, double frame_inset,
                       const std::vector<char>* only, double corner_factor) {
   int changed = 0;
@@ -384,7 +396,7 @@ int relief_cuts(cv::Mat1i& labels, const ReliefRule& rule, const std::vector<cha
       // The deepest bay deeper than rule.mouth_ratio of its mouth.
       const std::vector<cv::Point>& c = contours[outer];
       if (!found && c.size() >= 8) {
-        const std::vector<cv::Vec4i> defects = bays(c, rule.nested ? min_depth : 0);
+        const std::vector<cv::Vec4i> defects = bays(c, rule.nested ? std::max(1.0, min_depth) : 0);
         double deepest = 0;
         // Where no cut leaves two pieces of the smallest size (a small piece wrapped round its
         // neighbour), the shortest cut that splits off a horn: the horn goes to the piece it

@@ -385,12 +385,14 @@ Result<PlannedWindow> plan_window(const Photo& photo, const Params& params, cons
   // them: a tail given away can make its new piece narrow).  Returns the changes made.
   auto make_cuttable = [&](const seg::ReliefRule& rule, const std::vector<char>* look) {
     cv::Mat1i trim_seen, relief_seen;
+    const cv::Mat1i entry = look ? plan.labels.clone() : cv::Mat1i();
     auto on_changed = [&](cv::Mat1i& seen, auto&& step) {
       std::vector<char> changed;
       const bool first = seen.empty();
       if (!first) changed = seg::changed_pieces(seen, plan.labels);
+      else if (look) changed = seg::carried_over(*look, entry, plan.labels); // renumbered since
       seen = plan.labels.clone();
-      return step(first ? look : &changed);
+      return step(first && !look ? nullptr : &changed);
     };
     auto trim = [&] {
       return on_changed(trim_seen, [&](const std::vector<char>* only) {
@@ -436,14 +438,17 @@ Result<PlannedWindow> plan_window(const Photo& photo, const Params& params, cons
   seg::ReliefRule strict = relief;
   strict.mouth_ratio = 0.3;
   strict.min_depth = 0.75 * relief.min_depth;
-  strict.corner = 1.0; // a tail larger than a right angle's corner goes
+  strict.corner = 1.0; // tails larger than a 50-degree corner's loss to the disc go
   strict.nested = true;
   const double too_small = 0.85 * t.min_area;
-  for (int repair = 0; repair < 3; ++repair) {
-    strict.narrow_radius = narrowest + 1.0 + repair;
+  for (int repair = 0;; ++repair) {
     const std::vector<double> drawn = plan.geometry.glass_areas();
     bool small = false;
     for (int l = 1; l <= plan.geometry.pieces; ++l) small |= drawn[static_cast<std::size_t>(l)] < too_small;
+    cartoon::Pattern check;
+    if (!small) check = cartoon::make_pattern(plan.geometry, {}, pattern_settings(params));
+    // Three mendings at most: what is left then is the cartoon's to report.
+    if ((!small && check.warnings.empty()) || repair == 3) break;
     if (small) {
       const cv::Mat1i before = plan.labels.clone();
       cv::Mat1f glass = glass_weight(plan.labels);
@@ -458,11 +463,10 @@ Result<PlannedWindow> plan_window(const Photo& photo, const Params& params, cons
         seg::choose_glass(plan, wc, *palette, seed, sp.glass_variation);
       }
     } else {
-      const cartoon::Pattern check = cartoon::make_pattern(plan.geometry, {}, pattern_settings(params));
-      if (check.warnings.empty()) break;
       std::vector<char> flagged(static_cast<std::size_t>(plan.geometry.pieces) + 1, 0);
       for (const cartoon::Warning& w : check.warnings)
         if (w.piece > 0 && w.piece <= plan.geometry.pieces) flagged[static_cast<std::size_t>(w.piece)] = 1;
+      strict.narrow_radius = narrowest + 1.0 + repair; // a pixel wider each time
       if (make_cuttable(strict, &flagged) == 0) break;
     }
     plan.geometry = seg::planar_tiling(plan.labels, plan.width, plan.height, plan.lead_width, t.frame_width);

@@ -103,7 +103,7 @@ struct ReliefRule {
   // narrows its mouth.
   double mouth_ratio = 0.45;
   double corner = 3.0; // trim_narrow_parts' corner, for the narrow parts the cuts leave
-  bool nested = false; // also bays within bays (relief_cuts.cpp, bays())
+  bool nested = false; // also bays within bays, from min_depth deep (relief_cuts.cpp, bays())
 };
 int relief_cuts(cv::Mat1i& labels, const ReliefRule& rule, const std::vector<char>* only = nullptr);
 
@@ -111,6 +111,11 @@ int relief_cuts(cv::Mat1i& labels, const ReliefRule& rule, const std::vector<cha
 // one label of `before`: the pieces a step changed, which are all that the next step need look
 // at again (`only` in relief_cuts and trim_narrow_parts; labels 1..n, as they leave them).
 std::vector<char> changed_pieces(const cv::Mat1i& before, const cv::Mat1i& after);
+
+// `flags` (indexed by the labels of `before`) carried over to the labels of `after`: a label
+// of `after` is flagged when any of its pixels had a flagged label, or when it changed
+// (changed_pieces).  For a list of pieces to look at, kept across a step that renumbers.
+std::vector<char> carried_over(const std::vector<char>& flags, const cv::Mat1i& before, const cv::Mat1i& after);
 
 // Narrow parts, as the disc of `radius` rolled inside each piece finds them: a piece whose
 // opening falls in two or more parts (of `min_area` / 2 at least) is split at its necks;

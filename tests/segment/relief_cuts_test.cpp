@@ -173,7 +173,8 @@ TEST(ChangedPieces, FlagsExactlyThePiecesWhosePixelsChanged) {
 }
 
 // A body with a tower at its left end, a low bump at its right, and a peak between them whose
-// tip lies a pixel inside the line from the tower's top to the bump's: the deep, narrow bay
+// tip lies just inside the line from the tower's top to the bump's (OpenCV's hull runs
+// through pixel centres, and leaves it off): the deep, narrow bay
 // between tower and peak is then, to the hull, one shallow bay with the wide one beyond the
 // peak (depth about 0.37 of a mouth of 89 pixels).  The faired cut line puts the tip on its
 // hull and the cartoon sees the deep bay; the nested search sees it too.
@@ -199,4 +200,27 @@ TEST(ReliefCuts, ABayBesideAHornWhoseTipFallsJustInsideTheHullIsFoundByTheNested
     EXPECT_TRUE(only_from(l, nested, k, 2));
     EXPECT_GE(cv::countNonZero(nested == k), 150);
   }
+}
+
+TEST(CarriedOver, AFlagFollowsItsPixelsThroughARenumbering) {
+  // Piece 1 a band on top, 2 and 3 side by side below.  Piece 1 is given away to 2 and 3
+  // (a trim can do that), and relabelling renumbers 2 and 3 as 1 and 2.
+  cv::Mat1i before(20, 30, 1);
+  before(cv::Rect(0, 10, 15, 10)).setTo(2);
+  before(cv::Rect(15, 10, 15, 10)).setTo(3);
+  cv::Mat1i after(20, 30, 1);
+  after(cv::Rect(15, 0, 15, 20)).setTo(2);
+  const std::vector<char> only3 = {0, 0, 0, 1};
+  std::vector<char> c = carried_over(only3, before, after);
+  ASSERT_EQ(c.size(), 3u);
+  EXPECT_TRUE(c[2]) << "piece 3 is now 2, and flagged";
+  EXPECT_TRUE(c[1]) << "piece 2, now 1, changed (it took half of piece 1)";
+  // Renumbered only: the flag moves with the pixels and nothing else is flagged.
+  cv::Mat1i renumbered = before.clone();
+  renumbered.setTo(5, before == 3);
+  c = carried_over(only3, before, renumbered);
+  ASSERT_EQ(c.size(), 6u);
+  EXPECT_TRUE(c[5]);
+  EXPECT_FALSE(c[1]);
+  EXPECT_FALSE(c[2]);
 }

@@ -2,7 +2,7 @@
 // scikit-image's sample photos, fetched from Debian's archive by scripts/fetch_unseen_photos.sh
 // (this binary's ctest fixture) into VITRAIL_UNSEEN_DIR.  A face, a fish on a plain ground,
 // fur, a building, a painting, fruit, a butterfly, a squirrel, a room, a star field, a machine,
-// a retina and a stained tissue section, from 256x256 to 1000x872.  Each is rendered at the
+// a retina and a stained tissue section, from 259x194 to 1411x1411.  Each is rendered at the
 // defaults, and the window is judged against its photo by the tests' own measures
 // (support/window_measures): the same bounds as the shipped photos' tests.  A missing photo
 // fails: these are the project's judges, not optional extras.

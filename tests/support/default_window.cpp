@@ -30,7 +30,8 @@ DefaultWindow render_at_defaults(const std::string& photo_path, const TempDir& d
   w.photo = resized(read_rgb(photo_path), w.map.width(), w.map.height());
   w.flat = read_rgb(dir.file("flat.png"));
   w.lit = read_rgb(dir.file("lit.png"));
-  w.ok = w.flat.width == w.map.width() && w.lit.width == w.map.width() && w.lit.height == w.map.height();
+  w.ok = w.flat.width == w.map.width() && w.flat.height == w.map.height() && w.lit.width == w.map.width() &&
+         w.lit.height == w.map.height();
   if (!w.ok) w.error = "the preview or the lit window is not the map's size";
   return w;
 }
