@@ -6,6 +6,7 @@ add_library(vitrail_lib STATIC
   core/parallel.cpp
   core/atomic_file.cpp
   core/quiet_stderr.cpp
+  core/image_input.cpp
   core/memory.cpp
   params/param_table.cpp
   params/param_values.cpp

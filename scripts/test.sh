@@ -32,10 +32,11 @@ stage() {
     failed+=("$name")
   fi
 }
-# A failed test is run once more, and the log shows both runs: Corpus.StandardInput failed once
-# in about twenty full runs on these shared machines (2026-12-16, 2026-12-17) and passed on
-# every rerun, including 24 runs under load, so its cause is still unknown.  A test that fails
-# twice fails the stage.
+# A failed test is run once more, and the log shows both runs; a test that fails twice fails
+# the stage.  The one flaky test there was, Corpus.StandardInput (once in about twenty runs,
+# 2026-12-16 to 12-21, once under ASan where no rerun is made), was not the machines: standard
+# input's buffer had a random name, and OpenImageIO gave one whose tail ended in "Qt" to its
+# film reader.  Inputs are now opened by their content (lib/core/image_input.hpp).
 suite() { (cd "$build_dir" && ctest --output-on-failure -j"$(nproc)" --repeat until-pass:2 "$@"); }
 
 stage "install missing packages" scripts/setup.sh --no-build

@@ -1,6 +1,7 @@
 #include "batch/batch.hpp"
 
 #include "core/atomic_file.hpp"
+#include "core/image_input.hpp"
 #include "core/parallel.hpp"
 #include "sequence/frame_plan.hpp"
 
@@ -162,14 +163,46 @@ int run_batch(const std::vector<BatchItem>& items, const Params& params, int job
   return failed.load();
 }
 
+const char* buffered_input_suffix(const unsigned char* head, std::size_t n) {
+  const SniffedFormat* format = sniff_image_format(head, n);
+  return format ? format->suffix : ".stdin";
+}
+
 Result<StdinFile> StdinFile::read_all(std::size_t max_bytes) {
+  // The first block is read before the temporary file is made, so that its name can end in
+  // the extension of what it holds (see buffered_input_suffix).
+  std::vector<char> buf(1 << 16);
+  std::size_t have = 0;
+  bool ended = false;
+  while (have < buf.size()) {
+    const ssize_t n = ::read(STDIN_FILENO, buf.data() + have, buf.size() - have);
+    if (n == 0) {
+      ended = true;
+      break;
+    }
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      return Error::input("standard input", std::string("read failed: ") + std::strerror(errno));
+    }
+    have += static_cast<std::size_t>(n);
+  }
+  if (have == 0) return Error::input("standard input", "is empty (0 bytes)");
+  if (have > max_bytes)
+    return Error::input("standard input", "is larger than " + std::to_string(max_bytes >> 20) + " MiB");
+
   StdinFile f;
-  const int fd = make_temp_file("stdin", "", f.path_);
+  const char* suffix = buffered_input_suffix(reinterpret_cast<const unsigned char*>(buf.data()), have);
+  const int fd = make_temp_file("stdin", suffix, f.path_);
   if (fd < 0) return Error::runtime("standard input", std::string("cannot buffer it: ") + std::strerror(errno));
   f.cleanup_ = std::make_unique<TempFileCleanup>(f.path_);
-  std::vector<char> buf(1 << 16);
-  std::size_t total = 0;
-  for (;;) {
+  auto buffer_failed = [&](int e) {
+    ::close(fd);
+    return Error::runtime("standard input",
+                          std::string("cannot buffer it in the temporary folder ($TMPDIR): ") + std::strerror(e));
+  };
+  if (const int e = write_all(fd, buf.data(), have)) return buffer_failed(e);
+  std::size_t total = have;
+  while (!ended) {
     const ssize_t n = ::read(STDIN_FILENO, buf.data(), buf.size());
     if (n == 0) break;
     if (n < 0) {
@@ -182,14 +215,9 @@ Result<StdinFile> StdinFile::read_all(std::size_t max_bytes) {
       ::close(fd);
       return Error::input("standard input", "is larger than " + std::to_string(max_bytes >> 20) + " MiB");
     }
-    if (const int e = write_all(fd, buf.data(), static_cast<std::size_t>(n))) {
-      ::close(fd);
-      return Error::runtime("standard input", std::string("cannot buffer it in the temporary folder ($TMPDIR): ") +
-                                                  std::strerror(e));
-    }
+    if (const int e = write_all(fd, buf.data(), static_cast<std::size_t>(n))) return buffer_failed(e);
   }
   ::close(fd);
-  if (total == 0) return Error::input("standard input", "is empty (0 bytes)");
   return f;
 }
 

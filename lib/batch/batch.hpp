@@ -61,7 +61,13 @@ using BatchDone = std::function<void(const BatchItem& item, const Result<Json>& 
 int run_batch(const std::vector<BatchItem>& items, const Params& params, int jobs, const BatchJob& job,
               const BatchDone& done);
 
-// Standard input read to a temporary file (formats are detected from content), removed on
+// The extension a buffer of standard input is named with, from its first bytes (`head`, `n` of
+// them): the sniffed format's (core/image_input.hpp), else ".stdin".  Never the buffer's
+// random tail: OpenImageIO judges a name without an extension by its last letters, and a
+// tail ending in "Qt" was read as a film (core/image_input.hpp says more).
+const char* buffered_input_suffix(const unsigned char* head, std::size_t n);
+
+// Standard input read to a temporary file named by buffered_input_suffix, removed on
 // destruction.  Errors that name the temporary path are renamed to "standard input".
 class StdinFile {
 public:

@@ -1,6 +1,7 @@
 #include "mapsource/map_source.hpp"
 
 #include "core/parallel.hpp"
+#include "core/image_input.hpp"
 #include "core/quiet_stderr.hpp"
 #include "core/srgb.hpp"
 #include "mapsource/exr_header_guard.hpp"
@@ -135,12 +136,9 @@ Result<DecodedFile> decode_file(const std::string& path, const MapReadOptions& o
   OIIO::ImageSpec config;
   config.attribute("oiio:UnassociatedAlpha", 1);
   QuietStderr quiet; // libpng and friends report through OIIO's geterror() instead
-  auto in = OIIO::ImageInput::open(path, &config);
-  if (!in) {
-    std::string why = OIIO::geterror();
-    if (why.empty()) why = "not an image that can be read";
-    return Error::input(path, "cannot read: " + why);
-  }
+  std::string why;
+  auto in = open_image_input(path, config, why);
+  if (!in) return Error::input(path, "cannot read: " + why);
   // Decoded on this thread alone: OpenImageIO's parallel conversion of a read buds off its
   // own threads and keeps their errors to them, and a rare failure then reached us as a
   // false with no reason (1 in ~300 reads of a small PNG under load).  Decoding itself is
@@ -180,7 +178,7 @@ Result<DecodedFile> decode_file(const std::string& path, const MapReadOptions& o
       native ? in->read_image(0, 0, 0, nch, OIIO::TypeUnknown, decoded.native.data())
              : in->read_image(0, 0, 0, nch, OIIO::TypeFloat, decoded.samples.data());
   if (!read_ok || in->has_error()) {
-    std::string why = in->geterror();
+    why = in->geterror();
     if (why.empty()) why = "the file is damaged or truncated";
     return Error::input(path, "cannot decode: " + why);
   }

@@ -1,5 +1,6 @@
 #include "segment/photo.hpp"
 
+#include "core/image_input.hpp"
 #include "core/quiet_stderr.hpp"
 #include "core/srgb.hpp"
 
@@ -24,12 +25,9 @@ Result<std::unique_ptr<OIIO::ImageInput>> open_photo(const std::string& path) {
   if (st.st_size == 0) return Error::input(path, "is empty (0 bytes)");
   OIIO::ImageSpec config;
   config.attribute("oiio:UnassociatedAlpha", 1); // composite ourselves, from raw values
-  auto in = OIIO::ImageInput::open(path, &config);
-  if (!in) {
-    std::string why = OIIO::geterror();
-    if (why.empty()) why = "not an image that can be read";
-    return Error::input(path, "cannot read: " + one_line(why));
-  }
+  std::string why;
+  auto in = open_image_input(path, config, why);
+  if (!in) return Error::input(path, "cannot read: " + one_line(why));
   in->threads(1); // see read_map.cpp
   const auto& spec = in->spec();
   if (spec.width <= 0 || spec.height <= 0 || spec.depth > 1)
