@@ -348,9 +348,13 @@ Result<PlannedWindow> plan_window(const Photo& photo, const Params& params, cons
   plan.lead_width = t.lead_width;
   plan.ref_thickness_mm = map_ref_thickness_mm;
   plan.labels = labels;
-  plan.boundary = seg::boundary_distance(labels);
   const auto seed = static_cast<std::uint64_t>(sp.seed);
-  seg::choose_glass(plan, wc, *palette, seed, sp.glass_variation);
+  // Each time the labels change, the pieces' glass is chosen again, from their new boundary.
+  auto refresh_glass = [&] {
+    plan.boundary = seg::boundary_distance(plan.labels);
+    seg::choose_glass(plan, wc, *palette, seed, sp.glass_variation);
+  };
+  refresh_glass();
   {
     // Neighbours given the same glass are one sheet unless lead must draw their boundary.
     std::vector<int> sheet(plan.pieces.size(), -1);
@@ -358,10 +362,7 @@ Result<PlannedWindow> plan_window(const Photo& photo, const Params& params, cons
     seg::JoinRule same = join; // the same rules, by glass alone
     same.target = 0;
     same.glass = &sheet;
-    if (seg::join_pieces(plan.labels, wc, density, same) > 0) {
-      plan.boundary = seg::boundary_distance(plan.labels);
-      seg::choose_glass(plan, wc, *palette, seed, sp.glass_variation);
-    }
+    if (seg::join_pieces(plan.labels, wc, density, same) > 0) refresh_glass();
   }
   // What a glazier cannot cut as drawn (a bay deeper than half its mouth, a piece round a
   // hole, a neck or a strip too narrow to groze) is mended on the labels: narrow parts go to a
@@ -419,8 +420,7 @@ Result<PlannedWindow> plan_window(const Photo& photo, const Params& params, cons
       // The last trim can leave a crumb where it gave a tail away.
       seg::absorb_small(plan.labels, wc, glass_weight(plan.labels), min_area);
       seg::relabel(plan.labels);
-      plan.boundary = seg::boundary_distance(plan.labels);
-      seg::choose_glass(plan, wc, *palette, seed, sp.glass_variation);
+      refresh_glass();
     }
     return changed;
   };
@@ -458,10 +458,7 @@ Result<PlannedWindow> plan_window(const Photo& photo, const Params& params, cons
       seg::absorb_small(plan.labels, wc, glass, min_area);
       seg::relabel(plan.labels);
       const std::vector<char> changed = seg::changed_pieces(before, plan.labels);
-      if (make_cuttable(relief, &changed) == 0) {
-        plan.boundary = seg::boundary_distance(plan.labels);
-        seg::choose_glass(plan, wc, *palette, seed, sp.glass_variation);
-      }
+      if (make_cuttable(relief, &changed) == 0) refresh_glass(); // the small pieces' joining changed them
     } else {
       std::vector<char> flagged(static_cast<std::size_t>(plan.geometry.pieces) + 1, 0);
       for (const cartoon::Warning& w : check.warnings)

@@ -1,5 +1,9 @@
 // The fuzzers' one scratch file: the readers under test take a path, so each input is written
-// to a file of this process (made once with mkstemp, removed at exit) and read back.
+// to a file of this process (made once with mkstemps, removed at exit) and read back.  Its
+// name ends in a fixed "-input", not in mkstemp's random letters: readers may judge a file by
+// its name's last letters (lib/core/image_input.hpp), and a run whose name happened to end in
+// "Qt" or "mpg" would find what its replay under another name cannot: the likely cause of the
+// map_source crash of 2026-12-21 (at 1223517) that did not replay.
 #pragma once
 
 #include <cstdint>
@@ -13,10 +17,10 @@ namespace vitrail::fuzz {
 inline const std::string& scratch_path() {
   static const std::string path = [] {
     const char* dir = std::getenv("TMPDIR");
-    std::string p = std::string(dir && *dir ? dir : "/tmp") + "/vitrail-fuzz-XXXXXX";
-    const int fd = ::mkstemp(p.data());
+    std::string p = std::string(dir && *dir ? dir : "/tmp") + "/vitrail-fuzz-XXXXXX-input";
+    const int fd = ::mkstemps(p.data(), 6);
     if (fd < 0) {
-      std::perror("vitrail fuzz: mkstemp");
+      std::perror("vitrail fuzz: mkstemps");
       std::abort();
     }
     ::close(fd);
