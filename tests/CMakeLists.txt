@@ -75,6 +75,7 @@ vitrail_add_test_binary(vitrail_unit_tests ENVIRONMENT "MESA_SHADER_CACHE_DISABL
   unit/config_file_test.cpp
   unit/fuzz_regressions_test.cpp
   unit/image_input_test.cpp
+  unit/atomic_file_test.cpp
 )
 vitrail_add_test_binary(vitrail_cli_tests SOURCES
   cli/runner_test.cpp

@@ -21,18 +21,27 @@ namespace {
 // Temporary files alive right now, for the signal handler.  Fixed-size slots of plain
 // chars, because a signal handler may only touch async-signal-safe state.  Enough for every
 // writer at once: --jobs is at most 256, and each job holds at most a few temporary files.
+//
+// An AtomicFile's temporary file lives alone in a private folder of its own.  The handler
+// runs on one thread while a writer on another may be about to create the file (OIIO opens
+// it when it starts writing): a file unlinked just before its writer's open came back, and an
+// interrupted sequence left a hidden .tmp beside its frames, under load.  A folder once
+// removed lets nothing be created in it, so the handler removes the file and then the folder,
+// and again if a writer got its file in between.
 constexpr int max_live = 1024;
 constexpr int max_path = 4096;
 char live_paths[max_live][max_path];
+std::atomic<bool> live_in_folder[max_live]; // the file's folder is its own, removed with it
 std::atomic<bool> live_used[max_live];
 std::mutex live_mutex;
 
-int register_live(const std::string& path) {
+int register_live(const std::string& path, bool own_folder = false) {
   if (path.size() >= max_path) return -1;
   std::lock_guard<std::mutex> lock(live_mutex);
   for (int k = 0; k < max_live; ++k)
     if (!live_used[k].load()) {
       std::memcpy(live_paths[k], path.c_str(), path.size() + 1);
+      live_in_folder[k].store(own_folder);
       live_used[k].store(true);
       return k;
     }
@@ -45,9 +54,56 @@ void unregister_live(const std::string& path) {
     if (live_used[k].load() && path == live_paths[k]) live_used[k].store(false);
 }
 
+// Async-signal-safe: unlink, rmdir and plain memory only.
+void remove_live(int k) {
+  ::unlink(live_paths[k]);
+  if (!live_in_folder[k].load()) return;
+  char folder[max_path];
+  std::size_t slash = 0;
+  for (std::size_t i = 0; i < max_path && live_paths[k][i]; ++i)
+    if (live_paths[k][i] == '/') slash = i;
+  if (slash == 0) return;
+  std::memcpy(folder, live_paths[k], slash);
+  folder[slash] = 0;
+  // ENOTEMPTY: a writer created the file after the unlink; it cannot once the folder is gone.
+  for (int attempt = 0; attempt < 100; ++attempt) {
+    if (::rmdir(folder) == 0 || errno != ENOTEMPTY) return;
+    ::unlink(live_paths[k]);
+  }
+}
+
+// A temporary folder is registered before it is made, so a signal that comes once it exists
+// finds it.  A thread making one while the handler runs on another is the last gap: `dying`
+// and `making` close it (each side writes its flag, then reads the other's; sequentially
+// consistent atomics): a maker that saw no signal is waited for, one that came later stops.
+std::atomic<bool> dying{false};
+std::atomic<int> making{0};
+
 void unlink_live() {
+  dying.store(true);
+  // Bounded: the handler may be running on the maker's own thread, which cannot finish.
+  for (int spin = 0; spin < 2000 && making.load() > 0; ++spin) {
+    const timespec pause{0, 100000}; // 0.1 ms; nanosleep is async-signal-safe
+    ::nanosleep(&pause, nullptr);
+  }
   for (int k = 0; k < max_live; ++k)
-    if (live_used[k].load()) ::unlink(live_paths[k]);
+    if (live_used[k].load()) remove_live(k);
+}
+
+// Makes the folder registered as `temp`'s (mkdir or mkdtemp in `make`), unless the process
+// is being ended by a signal, in which case the thread waits for that end.
+template <class Make>
+bool make_live_folder(const std::string& temp, Make&& make) {
+  making.fetch_add(1);
+  if (dying.load()) {
+    making.fetch_sub(1);
+    for (;;) ::pause(); // the handler is removing what exists; the process ends with it
+  }
+  register_live(temp, true);
+  const bool made = make();
+  making.fetch_sub(1);
+  if (!made) unregister_live(temp);
+  return made;
 }
 
 // A line for the person who pressed Ctrl-C (set_interrupt_hint), written with write(2) to
@@ -77,11 +133,6 @@ std::string folder_of(const std::string& path) {
   if (slash == std::string::npos) return ".";
   if (slash == 0) return "/";
   return path.substr(0, slash);
-}
-
-std::string name_of(const std::string& path) {
-  const auto slash = path.find_last_of('/');
-  return slash == std::string::npos ? path : path.substr(slash + 1);
 }
 
 std::atomic<unsigned> temp_counter{0};
@@ -142,32 +193,39 @@ AtomicFile::AtomicFile(std::string final_path, const std::string& suffix) : fina
   if (stream_) {
     // A stream gets the whole file at once: the writers (OIIO, OpenCV) want a seekable path.
     target_ = final_ == "-" ? "standard output" : final_;
-    const int fd = make_temp_file("stream", suffix, temp_);
-    if (fd < 0) {
-      status_ = Error::output(target_, "cannot make a temporary file for it in '" + temp_folder() +
-                                           "': " + std::strerror(errno));
-      return;
-    }
-    ::close(fd);
-    register_live(temp_);
-    return;
+  } else {
+    target_ = link_target(final_);
   }
-  // Hidden, unique per process and per file, in the target's folder (rename stays atomic).
-  // The name is shortened if need be: a temporary name over NAME_MAX (255) bytes would make a
-  // valid output path fail.
-  target_ = link_target(final_);
-  const std::string tail = ".vitrail-" + std::to_string(::getpid()) + "-" +
-                           std::to_string(temp_counter.fetch_add(1)) + suffix;
-  std::string name = name_of(target_);
-  constexpr std::size_t name_max = 255;
-  if (1 + name.size() + tail.size() > name_max) name.resize(name_max > 1 + tail.size() ? name_max - 1 - tail.size() : 0);
-  temp_ = folder_of(target_) + "/." + name + tail;
-  register_live(temp_);
+  // The folder: hidden, unique per process and per file, in the target's folder, so that the
+  // rename stays atomic; a stream's in $TMPDIR.  Named from the process and a counter, not by
+  // mkdtemp, whose name is known only once the folder exists (it must be registered before).
+  // A name left by a killed process of the same number is passed over.
+  const std::string base = stream_ ? temp_folder() + "/vitrail-stream-" : folder_of(target_) + "/.vitrail-";
+  int e = 0;
+  for (int attempt = 0; attempt < 100; ++attempt) {
+    folder_ = base + std::to_string(::getpid()) + "-" + std::to_string(temp_counter.fetch_add(1));
+    // The file's own name inside: short, whatever the target's (a name over NAME_MAX, 255
+    // bytes, would make a valid output path fail), with the suffix the writer may want.
+    temp_ = folder_ + "/output" + suffix;
+    if (make_live_folder(temp_, [&] {
+          const bool made = ::mkdir(folder_.c_str(), 0700) == 0;
+          e = made ? 0 : errno;
+          return made;
+        }))
+      return;
+    if (e != EEXIST) break;
+  }
+  status_ = stream_ ? Error::output(target_, "cannot make a temporary file for it in '" + temp_folder() + "': " +
+                                                 std::strerror(e))
+                    : Error::output(final_, "cannot make a temporary file beside it in '" + folder_of(target_) +
+                                                "': " + std::strerror(e));
+  folder_.clear();
 }
 
 AtomicFile::~AtomicFile() {
-  if (temp_.empty()) return;
+  if (folder_.empty()) return;
   if (!committed_ || stream_) ::unlink(temp_.c_str());
+  ::rmdir(folder_.c_str());
   unregister_live(temp_);
 }
 
@@ -227,6 +285,7 @@ Status AtomicFile::commit() {
   if (::rename(temp_.c_str(), target_.c_str()) != 0)
     return Error::output(final_, std::string("cannot rename into place: ") + std::strerror(errno));
   committed_ = true;
+  ::rmdir(folder_.c_str());
   return {};
 }
 

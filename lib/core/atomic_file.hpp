@@ -1,5 +1,5 @@
-// Outputs are written atomically: to a temporary file in the destination's folder, then
-// renamed over the destination.  An interrupted or failed run never leaves a truncated
+// Outputs are written atomically: to a temporary file in the destination's folder (alone in
+// a hidden folder of its own, .vitrail-PID-N), then renamed over the destination.  An interrupted or failed run never leaves a truncated
 // output and never touches an existing file until the new one is complete.
 //
 // Destinations that are not plain files (design.md section 4):
@@ -42,6 +42,7 @@ public:
 
 private:
   std::string final_, target_, temp_;
+  std::string folder_; // the temporary file's own folder (atomic_file.cpp says why)
   Status status_;
   bool stream_ = false;
   bool committed_ = false;
