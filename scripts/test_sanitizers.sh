@@ -5,8 +5,9 @@
 # the library.  Any report fails the run: UB is not recoverable, ASan and LSan halt, and the
 # sanitizers exit with 86, a status no vitrail command uses (a report cannot pass for an
 # expected "exit 1").
-#   scripts/test_sanitizers.sh               configure if needed, build, run every test
-#   scripts/test_sanitizers.sh -R Config     extra arguments go to ctest
+#   scripts/test_sanitizers.sh               configure if needed, build, run every test, as
+#                                            shards: a share of a binary's tests per process
+#   scripts/test_sanitizers.sh -R Config     extra arguments go to ctest (one process a test)
 #   BUILD_DIR=out scripts/test_sanitizers.sh
 # Suppressions (third-party allocations only, each justified): tests/sanitizers/lsan.supp.
 set -euo pipefail
@@ -35,9 +36,11 @@ if [ ! -f "$build_dir/CMakeCache.txt" ]; then
     -DCMAKE_EXE_LINKER_FLAGS_SANITIZE="$sanitize" \
     -DCMAKE_SHARED_LINKER_FLAGS_SANITIZE="$sanitize" \
     -DVITRAIL_OUTER_COMPILE_OPTIONS=-O0 \
-    -DVITRAIL_BUILD_BENCH=OFF -DCMAKE_UNITY_BUILD=ON -DCMAKE_UNITY_BUILD_BATCH_SIZE=16 \
+    -DVITRAIL_BUILD_BENCH=OFF -DCMAKE_UNITY_BUILD=ON -DCMAKE_UNITY_BUILD_BATCH_SIZE=16 -DVITRAIL_TEST_SHARDS=ON \
     >"$build_dir/configure.log" 2>&1 ||
     { cat "$build_dir/configure.log" >&2; exit 1; }
+elif ! grep -q '^VITRAIL_TEST_SHARDS:BOOL=ON' "$build_dir/CMakeCache.txt"; then
+  cmake -DVITRAIL_TEST_SHARDS=ON "$build_dir" >"$build_dir/configure.log" 2>&1 || { cat "$build_dir/configure.log" >&2; exit 1; }
 fi
 if ! cmake --build "$build_dir" -j"$(nproc)" >"$build_dir/build.log" 2>&1; then
   cat "$build_dir/build.log" >&2
@@ -76,6 +79,17 @@ export MESA_SHADER_CACHE_DISABLE=true
 #    a sanitizer's shadow memory would make meaningless;
 #  - the browser tests (Browser.*): what they check is the page in Chromium; the vitrail runs
 #    that write the page are WindowPageCli.*'s, which run here.
+# The whole suite runs as shards (tests/CMakeLists.txt, VITRAIL_TEST_SHARDS): each a share of
+# one binary's tests in one process, the left-out tests named in GoogleTest's filter.  Extra
+# arguments select tests by name, as in the ordinary suite: those run one process a test.
+exclude='GlFrames.MemoryIsFlatOver200Frames:GlFrames.MemoryIsFlatOverRepeatedLoads:Options.*:Determinism.*'
+exclude+=':DefaultRender.*:DefaultPaint.*:Shipped/DefaultRender.*:Shipped/DefaultPaint.*'
+exclude+=':Segment.GeneralisesToUnseenPhotos:Debian/UnseenPhoto.*:PieceSize.*:FullSizeLead.*:LargePhoto.*:Browser.*'
 cd "$build_dir"
-ctest --output-on-failure -j"$(nproc)" \
-  -E '^(GlFrames\.MemoryIsFlatOver(200Frames|RepeatedLoads)|Options\..*|Determinism\..*|(Shipped/)?Default(Render|Paint)\..*|Segment\.GeneralisesToUnseenPhotos|UnseenPhotos\.Fetch|Debian/UnseenPhoto\..*|PieceSize\..*|FullSizeLead\..*|LargePhoto\..*|Browser\..*)$' "$@"
+if (($# == 0)); then
+  GTEST_FILTER="-$exclude" ctest --output-on-failure -j"$(nproc)" -L '^shard$' \
+    -E '^(UnseenPhotos\.Fetch|vitrail_unseen_tests/.*)$'
+else
+  regex="^($(sed -e 's/\./\\./g' -e 's/\*/.*/g' -e 's/:/|/g' <<<"$exclude")|UnseenPhotos\.Fetch)\$"
+  ctest --output-on-failure -j"$(nproc)" -LE '^shard$' -E "$regex" "$@"
+fi

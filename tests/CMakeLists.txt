@@ -29,12 +29,19 @@ target_compile_definitions(vitrail_test_support PUBLIC
 add_library(vitrail_test_main OBJECT support/test_main.cpp)
 target_link_libraries(vitrail_test_main PRIVATE vitrail_test_support vitrail_warnings)
 
-# vitrail_add_test_binary(NAME SOURCES... [LABELS l] [TIMEOUT s] [ENVIRONMENT e] [COST c] [FIXTURES f]): a GoogleTest
+# With VITRAIL_TEST_SHARDS, each binary is also registered as SHARDS ctest tests labelled
+# "shard", each running its share of the binary's tests in one process (GoogleTest's own
+# sharding; GTEST_FILTER narrows them).  The sanitizer build runs those: a test process there
+# takes about a second to start (the 270 libraries OpenImageIO brings, under ASan) and to
+# check for leaks at its end, a third of that suite's time when every test had its own.
+option(VITRAIL_TEST_SHARDS "also register each test binary as shards, ctest label 'shard'" OFF)
+
+# vitrail_add_test_binary(NAME SOURCES... [LABELS l] [TIMEOUT s] [ENVIRONMENT e] [COST c] [FIXTURES f] [SHARDS n]): a GoogleTest
 # binary over the support library, one ctest test per gtest test (so that ctest -j spreads
 # them over the cores).  Binaries that run vitrail depend on the executable: the runner
 # compares with it and falls back to it.
 function(vitrail_add_test_binary name)
-  cmake_parse_arguments(T "" "LABELS;TIMEOUT;ENVIRONMENT;COST;FIXTURES" "SOURCES" ${ARGN})
+  cmake_parse_arguments(T "" "LABELS;TIMEOUT;ENVIRONMENT;COST;FIXTURES;SHARDS" "SOURCES" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   # A unity build (8 sources a unit) parses GoogleTest's, OpenCV's and OIIO's headers once per
   # batch instead of once per test file, in this build and the sanitizer build alike.  Small
@@ -59,6 +66,30 @@ function(vitrail_add_test_binary name)
     list(APPEND props FIXTURES_REQUIRED ${T_FIXTURES})
   endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ${props})
+  if(VITRAIL_TEST_SHARDS)
+    if(NOT T_SHARDS)
+      set(T_SHARDS 2)
+    endif()
+    math(EXPR last "${T_SHARDS} - 1")
+    foreach(i RANGE ${last})
+      set(shard ${name}/shard-${i})
+      add_test(NAME ${shard} COMMAND ${name})
+      set(env "GTEST_SHARD_INDEX=${i}" "GTEST_TOTAL_SHARDS=${T_SHARDS}")
+      if(T_ENVIRONMENT)
+        list(APPEND env ${T_ENVIRONMENT})
+      endif()
+      set_tests_properties(${shard} PROPERTIES LABELS "shard;${T_LABELS}" ENVIRONMENT "${env}" TIMEOUT 1800)
+      # The binaries with the most work have the most shards: theirs start first.
+      math(EXPR cost "10 * ${T_SHARDS}")
+      if(T_COST)
+        set(cost ${T_COST})
+      endif()
+      set_tests_properties(${shard} PROPERTIES COST ${cost})
+      if(T_FIXTURES)
+        set_tests_properties(${shard} PROPERTIES FIXTURES_REQUIRED ${T_FIXTURES})
+      endif()
+    endforeach()
+  endif()
 endfunction()
 
 # The library's contracts (the models, parameters, encoding, map sources, configs, the
@@ -66,7 +97,7 @@ endfunction()
 # exit codes, messages, files).  Areas add their binaries or sources in tests/<area>.cmake.
 # The shader cache is off where a binary runs the GL pass: tests must not write under $HOME,
 # and every run then exercises the full compile path.
-vitrail_add_test_binary(vitrail_unit_tests ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true" SOURCES
+vitrail_add_test_binary(vitrail_unit_tests ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true" SHARDS 4 SOURCES
   unit/fresnel_test.cpp
   unit/model_test.cpp
   unit/param_table_test.cpp
@@ -77,7 +108,7 @@ vitrail_add_test_binary(vitrail_unit_tests ENVIRONMENT "MESA_SHADER_CACHE_DISABL
   unit/image_input_test.cpp
   unit/atomic_file_test.cpp
 )
-vitrail_add_test_binary(vitrail_cli_tests SOURCES
+vitrail_add_test_binary(vitrail_cli_tests SHARDS 8 SOURCES
   cli/runner_test.cpp
   cli/relight_cli_test.cpp
   cli/sequence_cli_test.cpp

@@ -1,7 +1,7 @@
 # Segmentation tests (issue 3): library contracts and quality on the shipped photos, and the
 # command line (exit codes, messages, nothing written on failure).  Plus the window-measuring
 # tool that scripts/bench_segment.sh uses to score vitrail and G'MIC alike.
-vitrail_add_test_binary(vitrail_segment_tests SOURCES
+vitrail_add_test_binary(vitrail_segment_tests SHARDS 6 SOURCES
   segment/palette_test.cpp
   segment/tiling_quality_test.cpp
   segment/segment_cli_test.cpp
@@ -22,7 +22,7 @@ vitrail_add_test_binary(vitrail_segment_tests SOURCES
 set(VITRAIL_UNSEEN_DIR ${PROJECT_BINARY_DIR}/unseen-photos)
 add_test(NAME UnseenPhotos.Fetch COMMAND ${PROJECT_SOURCE_DIR}/scripts/fetch_unseen_photos.sh ${VITRAIL_UNSEEN_DIR})
 set_tests_properties(UnseenPhotos.Fetch PROPERTIES FIXTURES_SETUP unseen_photos TIMEOUT 600)
-vitrail_add_test_binary(vitrail_unseen_tests FIXTURES unseen_photos SOURCES segment/unseen_photos_test.cpp)
+vitrail_add_test_binary(vitrail_unseen_tests FIXTURES unseen_photos SHARDS 1 SOURCES segment/unseen_photos_test.cpp)
 target_compile_definitions(vitrail_unseen_tests PRIVATE VITRAIL_UNSEEN_DIR="${VITRAIL_UNSEEN_DIR}")
 
 add_executable(vitrail-measure-window segment/measure_window.cpp)
