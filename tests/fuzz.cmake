@@ -21,6 +21,7 @@ add_library(vitrail_fuzz_lib STATIC
   ${_vt_lib}/core/json.cpp
   ${_vt_lib}/core/parallel.cpp
   ${_vt_lib}/core/quiet_stderr.cpp
+  ${_vt_lib}/core/image_input.cpp
   ${_vt_lib}/params/param_table.cpp
   ${_vt_lib}/params/param_values.cpp
   ${_vt_lib}/params/param_report.cpp
