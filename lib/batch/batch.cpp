@@ -169,53 +169,55 @@ const char* buffered_input_suffix(const unsigned char* head, std::size_t n) {
 }
 
 Result<StdinFile> StdinFile::read_all(std::size_t max_bytes) {
+  std::vector<char> buf(1 << 16);
+  // Fills `buf` (short reads and EINTR retried) until it is full or standard input ends: how
+  // many bytes it holds, or -1 with errno set.
+  auto fill = [&]() -> ssize_t {
+    std::size_t have = 0;
+    while (have < buf.size()) {
+      const ssize_t n = ::read(STDIN_FILENO, buf.data() + have, buf.size() - have);
+      if (n == 0) break;
+      if (n < 0 && errno == EINTR) continue;
+      if (n < 0) return -1;
+      have += static_cast<std::size_t>(n);
+    }
+    return static_cast<ssize_t>(have);
+  };
+  auto read_failed = [] { return Error::input("standard input", std::string("read failed: ") + std::strerror(errno)); };
+  auto too_large = [&] {
+    return Error::input("standard input", "is larger than " + std::to_string(max_bytes >> 20) + " MiB");
+  };
   // The first block is read before the temporary file is made, so that its name can end in
   // the extension of what it holds (see buffered_input_suffix).
-  std::vector<char> buf(1 << 16);
-  std::size_t have = 0;
-  bool ended = false;
-  while (have < buf.size()) {
-    const ssize_t n = ::read(STDIN_FILENO, buf.data() + have, buf.size() - have);
-    if (n == 0) {
-      ended = true;
-      break;
-    }
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      return Error::input("standard input", std::string("read failed: ") + std::strerror(errno));
-    }
-    have += static_cast<std::size_t>(n);
-  }
-  if (have == 0) return Error::input("standard input", "is empty (0 bytes)");
-  if (have > max_bytes)
-    return Error::input("standard input", "is larger than " + std::to_string(max_bytes >> 20) + " MiB");
+  ssize_t n = fill();
+  if (n < 0) return read_failed();
+  if (n == 0) return Error::input("standard input", "is empty (0 bytes)");
 
   StdinFile f;
-  const char* suffix = buffered_input_suffix(reinterpret_cast<const unsigned char*>(buf.data()), have);
+  const char* suffix = buffered_input_suffix(reinterpret_cast<const unsigned char*>(buf.data()), static_cast<std::size_t>(n));
   const int fd = make_temp_file("stdin", suffix, f.path_);
   if (fd < 0) return Error::runtime("standard input", std::string("cannot buffer it: ") + std::strerror(errno));
   f.cleanup_ = std::make_unique<TempFileCleanup>(f.path_);
-  auto buffer_failed = [&](int e) {
-    ::close(fd);
-    return Error::runtime("standard input",
-                          std::string("cannot buffer it in the temporary folder ($TMPDIR): ") + std::strerror(e));
-  };
-  if (const int e = write_all(fd, buf.data(), have)) return buffer_failed(e);
-  std::size_t total = have;
-  while (!ended) {
-    const ssize_t n = ::read(STDIN_FILENO, buf.data(), buf.size());
-    if (n == 0) break;
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      ::close(fd);
-      return Error::input("standard input", std::string("read failed: ") + std::strerror(errno));
-    }
+  std::size_t total = 0;
+  for (;;) {
     total += static_cast<std::size_t>(n);
     if (total > max_bytes) {
       ::close(fd);
-      return Error::input("standard input", "is larger than " + std::to_string(max_bytes >> 20) + " MiB");
+      return too_large();
     }
-    if (const int e = write_all(fd, buf.data(), static_cast<std::size_t>(n))) return buffer_failed(e);
+    if (const int e = write_all(fd, buf.data(), static_cast<std::size_t>(n))) {
+      ::close(fd);
+      return Error::runtime("standard input", std::string("cannot buffer it in the temporary folder ($TMPDIR): ") +
+                                                  std::strerror(e));
+    }
+    if (static_cast<std::size_t>(n) < buf.size()) break; // standard input ended
+    n = fill();
+    if (n < 0) {
+      const Error e = read_failed();
+      ::close(fd);
+      return e;
+    }
+    if (n == 0) break;
   }
   ::close(fd);
   return f;

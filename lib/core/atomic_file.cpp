@@ -90,19 +90,20 @@ void unlink_live() {
     if (live_used[k].load()) remove_live(k);
 }
 
-// Makes the folder registered as `temp`'s (mkdir or mkdtemp in `make`), unless the process
+// Makes `folder`, registered first as `temp`'s (errno set when it fails), unless the process
 // is being ended by a signal, in which case the thread waits for that end.
-template <class Make>
-bool make_live_folder(const std::string& temp, Make&& make) {
+bool make_live_folder(const std::string& temp, const std::string& folder) {
   making.fetch_add(1);
   if (dying.load()) {
     making.fetch_sub(1);
     for (;;) ::pause(); // the handler is removing what exists; the process ends with it
   }
   register_live(temp, true);
-  const bool made = make();
+  const bool made = ::mkdir(folder.c_str(), 0700) == 0;
+  const int e = errno;
   making.fetch_sub(1);
   if (!made) unregister_live(temp);
+  errno = e;
   return made;
 }
 
@@ -207,12 +208,8 @@ AtomicFile::AtomicFile(std::string final_path, const std::string& suffix) : fina
     // The file's own name inside: short, whatever the target's (a name over NAME_MAX, 255
     // bytes, would make a valid output path fail), with the suffix the writer may want.
     temp_ = folder_ + "/output" + suffix;
-    if (make_live_folder(temp_, [&] {
-          const bool made = ::mkdir(folder_.c_str(), 0700) == 0;
-          e = made ? 0 : errno;
-          return made;
-        }))
-      return;
+    if (make_live_folder(temp_, folder_)) return;
+    e = errno;
     if (e != EEXIST) break;
   }
   status_ = stream_ ? Error::output(target_, "cannot make a temporary file for it in '" + temp_folder() + "': " +
