@@ -37,14 +37,21 @@ stage() {
 # 2026-12-16 to 12-21, once under ASan where no rerun is made), was not the machines: standard
 # input's buffer had a random name, and OpenImageIO gave one whose tail ended in "Qt" to its
 # film reader.  Inputs are now opened by their content (lib/core/image_input.hpp).
-suite() { (cd "$build_dir" && ctest --output-on-failure -j"$(nproc)" --repeat until-pass:2 "$@"); }
+# The speed guards (label `speed`) are never rerun: a rerun is a second chance for a
+# regression to pass; they take the median of several rounds in one process instead.
+suite() {
+  local failed=0
+  (cd "$build_dir" && ctest --output-on-failure -j"$(nproc)" --repeat until-pass:2 -LE speed "$@") || failed=1
+  (cd "$build_dir" && ctest --output-on-failure -L speed "$@") || failed=1
+  return $failed
+}
 
 stage "install missing packages" scripts/setup.sh --no-build
 stage "build" scripts/setup.sh
 if ((${#failed[@]} == 0)); then
   stage "test suite" suite "$@"
   if ((all)); then
-    stage "Debian package" scripts/check_package.sh "$build_dir"
+    stage "Debian package" scripts/check_package.sh
     stage "test suite under ASan + UBSan" env -u BUILD_DIR scripts/test_sanitizers.sh "$@"
     stage "fuzzing" env -u BUILD_DIR scripts/fuzz.sh "${FUZZ_SECONDS:-20}"
   fi

@@ -71,8 +71,8 @@ export MESA_SHADER_CACHE_DISABLE=true
 #  - the determinism tests (Determinism.*): the same runs repeated and compared byte for
 #    byte, which under ASan repeat the paths that other tests already run once;
 #  - the window-quality measures (DefaultRender.*, DefaultPaint.*, their Shipped/ photos, and
-#    Segment.GeneralisesToUnseenPhotos, PieceSize.*, FullSizeLead.*, and the photos fetched
-#    from Debian, UnseenPhotos.Fetch and Debian/UnseenPhoto.*): default segment and render
+#    Segment.MeetsTheContractOnSyntheticPhotos, PieceSize.*, FullSizeLead.*, and the photos fetched
+#    from Debian, SamplePhotos.Fetch and TuningSet/SamplePhoto.*): default segment and render
 #    runs, the corpus's own paths (faces and paint included), repeated on more photos to
 #    grade how the window looks;
 #  - the large-photo tests (LargePhoto.*): memory measured and limited with ulimit -v, which
@@ -84,12 +84,12 @@ export MESA_SHADER_CACHE_DISABLE=true
 # arguments select tests by name, as in the ordinary suite: those run one process a test.
 exclude='GlFrames.MemoryIsFlatOver200Frames:GlFrames.MemoryIsFlatOverRepeatedLoads:Options.*:Determinism.*'
 exclude+=':DefaultRender.*:DefaultPaint.*:Shipped/DefaultRender.*:Shipped/DefaultPaint.*'
-exclude+=':Segment.GeneralisesToUnseenPhotos:Debian/UnseenPhoto.*:PieceSize.*:FullSizeLead.*:LargePhoto.*:Browser.*'
+exclude+=':Segment.MeetsTheContractOnSyntheticPhotos:TuningSet/SamplePhoto.*:PieceSize.*:FullSizeLead.*:LargePhoto.*:Browser.*'
 cd "$build_dir"
 if (($# == 0)); then
   GTEST_FILTER="-$exclude" ctest --output-on-failure -j"$(nproc)" -L '^shard$' \
-    -E '^(UnseenPhotos\.Fetch|vitrail_unseen_tests/.*)$'
+    -E '^(SamplePhotos\.Fetch|vitrail_sample_tests/.*)$'
 else
-  regex="^($(sed -e 's/\./\\./g' -e 's/\*/.*/g' -e 's/:/|/g' <<<"$exclude")|UnseenPhotos\.Fetch)\$"
+  regex="^($(sed -e 's/\./\\./g' -e 's/\*/.*/g' -e 's/:/|/g' <<<"$exclude")|SamplePhotos\.Fetch)\$"
   ctest --output-on-failure -j"$(nproc)" -LE '^shard$' -E "$regex" "$@"
 fi

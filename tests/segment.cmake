@@ -15,15 +15,18 @@ vitrail_add_test_binary(vitrail_segment_tests SHARDS 6 SOURCES
   segment/planar_tiling_test.cpp
   segment/relief_cuts_test.cpp
   segment/came_widths_test.cpp
+  segment/glass_bodies_test.cpp
+  segment/cuttability_test.cpp
 )
 
-# Issue 11's targets on photos vitrail does not ship, fetched from Debian's archive once per
-# build tree by the fixture (scripts/fetch_unseen_photos.sh; about 20 s, then nothing).
-set(VITRAIL_UNSEEN_DIR ${PROJECT_BINARY_DIR}/unseen-photos)
-add_test(NAME UnseenPhotos.Fetch COMMAND ${PROJECT_SOURCE_DIR}/scripts/fetch_unseen_photos.sh ${VITRAIL_UNSEEN_DIR})
-set_tests_properties(UnseenPhotos.Fetch PROPERTIES FIXTURES_SETUP unseen_photos TIMEOUT 600)
-vitrail_add_test_binary(vitrail_unseen_tests FIXTURES unseen_photos SHARDS 1 SOURCES segment/unseen_photos_test.cpp)
-target_compile_definitions(vitrail_unseen_tests PRIVATE VITRAIL_UNSEEN_DIR="${VITRAIL_UNSEEN_DIR}")
+# Issue 11's targets on the sample photos: photos vitrail does not ship, which chose its constants
+# (the tuning set: issue 17, item 6), fetched from Debian's archive once per build tree by the
+# fixture (scripts/fetch_sample_photos.sh; about 20 s, then nothing).
+set(VITRAIL_SAMPLE_DIR ${PROJECT_BINARY_DIR}/sample-photos)
+add_test(NAME SamplePhotos.Fetch COMMAND ${PROJECT_SOURCE_DIR}/scripts/fetch_sample_photos.sh ${VITRAIL_SAMPLE_DIR})
+set_tests_properties(SamplePhotos.Fetch PROPERTIES FIXTURES_SETUP sample_photos TIMEOUT 600)
+vitrail_add_test_binary(vitrail_sample_tests FIXTURES sample_photos SHARDS 1 SOURCES segment/sample_photos_test.cpp)
+target_compile_definitions(vitrail_sample_tests PRIVATE VITRAIL_SAMPLE_DIR="${VITRAIL_SAMPLE_DIR}")
 
 add_executable(vitrail-measure-window segment/measure_window.cpp)
 target_link_libraries(vitrail-measure-window PRIVATE vitrail_lib opencv_core opencv_imgproc vitrail_warnings)

@@ -1,15 +1,83 @@
 #include "cartoon/cuttability.hpp"
 
+#include "segment/bay.hpp"
+
+#include <polyclipping/clipper.hpp>
+
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace vitrail::cartoon {
 namespace {
 
+constexpr double um = 1000.0; // Clipper works in integers: micrometres
+
+ClipperLib::Paths to_clipper(const std::vector<std::vector<seg::Pt>>& cut) {
+  ClipperLib::Paths out;
+  for (const auto& path : cut) {
+    ClipperLib::Path q;
+    q.reserve(path.size());
+    for (const seg::Pt& p : path)
+      q.emplace_back(static_cast<ClipperLib::cInt>(std::llround(p.x * um)), static_cast<ClipperLib::cInt>(std::llround(p.y * um)));
+    out.push_back(std::move(q));
+  }
+  return out;
+}
+
+double area_of(const ClipperLib::Paths& paths) { // mm², the holes (wound the other way) taken out
+  double a = 0;
+  for (const auto& p : paths) a += ClipperLib::Area(p);
+  return std::abs(a) / (um * um);
+}
+
+// The piece moved in (delta < 0) or out by |delta| mm, as a disc rolled along it moves: round
+// where it turns away from the disc.  The arcs are chords within 0.005 mm.
+ClipperLib::Paths offset(const ClipperLib::Paths& piece, double delta) {
+  ClipperLib::ClipperOffset off(2.0, 0.005 * um);
+  off.AddPaths(piece, ClipperLib::jtRound, ClipperLib::etClosedPolygon);
+  ClipperLib::Paths out;
+  off.Execute(out, delta * um);
+  return out;
+}
+
+// The parts of `paths` (outer outlines at any depth, each with its holes).
+std::vector<ClipperLib::Paths> parts_of(const ClipperLib::Paths& paths) {
+  ClipperLib::Clipper c;
+  c.AddPaths(paths, ClipperLib::ptSubject, true);
+  ClipperLib::PolyTree tree;
+  c.Execute(ClipperLib::ctUnion, tree, ClipperLib::pftNonZero, ClipperLib::pftNonZero);
+  std::vector<ClipperLib::Paths> out;
+  for (const ClipperLib::PolyNode* n = tree.GetFirst(); n; n = n->GetNext()) {
+    if (n->IsHole()) continue;
+    ClipperLib::Paths part{n->Contour};
+    for (const ClipperLib::PolyNode* h : n->Childs) part.push_back(h->Contour);
+    out.push_back(std::move(part));
+  }
+  return out;
+}
+
+// The centre of a part's area (mm).
+seg::Pt centroid(const ClipperLib::Paths& part) {
+  double a = 0, cx = 0, cy = 0;
+  for (const auto& p : part)
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const auto& u = p[i];
+      const auto& v = p[(i + 1) % p.size()];
+      const double x0 = static_cast<double>(u.X) / um, y0 = static_cast<double>(u.Y) / um;
+      const double x1 = static_cast<double>(v.X) / um, y1 = static_cast<double>(v.Y) / um;
+      const double k = x0 * y1 - x1 * y0;
+      a += k, cx += (x0 + x1) * k, cy += (y0 + y1) * k;
+    }
+  if (a == 0) return part.empty() || part[0].empty() ? seg::Pt{} : seg::Pt{static_cast<double>(part[0][0].X) / um, static_cast<double>(part[0][0].Y) / um};
+  return {cx / (3 * a), cy / (3 * a)};
+}
+
 // The inside curves of the outer cut line: the convex hull's defects, deeper than half their
-// mouth and than 5 mm (a shallower bay is grozed away).
+// mouth and than 5 mm (a shallower bay is grozed away), each measured from where it opens
+// (segment/bay.hpp).
 std::vector<InsideCurve> inside_curves(const std::vector<seg::Pt>& outer) {
   std::vector<InsideCurve> out;
   if (outer.size() < 4) return out;
@@ -26,12 +94,18 @@ std::vector<InsideCurve> inside_curves(const std::vector<seg::Pt>& outer) {
     return out; // a cut line that touches itself: its bays are not measured
   }
   for (const cv::Vec4i& d : defects) {
-    const double depth = d[3] / 256.0 / 100.0;
-    const cv::Point a = pts[static_cast<std::size_t>(d[0])], b = pts[static_cast<std::size_t>(d[1])];
-    const double mouth = std::hypot(a.x - b.x, a.y - b.y) / 100.0;
+    if (d[3] / 256.0 / 100.0 < 5.0) continue;
+    const seg::Bay bay = seg::bay_of(pts, d, 50.0); // on the chord within half a millimetre
+    const double depth = bay.depth / 100.0, mouth = bay.mouth / 100.0;
     if (depth >= 5.0 && depth > 0.5 * mouth) out.push_back({depth, mouth});
   }
   return out;
+}
+
+std::string mm_text(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.1f", v);
+  return buf;
 }
 
 } // namespace
@@ -39,62 +113,49 @@ std::vector<InsideCurve> inside_curves(const std::vector<seg::Pt>& outer) {
 Cuttability measure_cuttability(const std::vector<std::vector<seg::Pt>>& cut, double min_width_mm) {
   Cuttability c;
   if (cut.empty()) return c;
-  double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
-  for (const auto& path : cut)
-    for (const seg::Pt& p : path) x0 = std::min(x0, p.x), x1 = std::max(x1, p.x), y0 = std::min(y0, p.y), y1 = std::max(y1, p.y);
-  const double res = std::max(0.25, std::max(x1 - x0, y1 - y0) / 96.0); // mm per raster pixel
-  constexpr int margin = 2, shift = 4;
-  const int W = static_cast<int>(std::ceil((x1 - x0) / res)) + 2 * margin;
-  const int H = static_cast<int>(std::ceil((y1 - y0) / res)) + 2 * margin;
-  std::vector<std::vector<cv::Point>> polys;
-  for (const auto& path : cut) {
-    std::vector<cv::Point> q;
-    for (const seg::Pt& p : path)
-      q.emplace_back(static_cast<int>(std::lround(((p.x - x0) / res + margin) * (1 << shift))),
-                     static_cast<int>(std::lround(((p.y - y0) / res + margin) * (1 << shift))));
-    polys.push_back(std::move(q));
-  }
-  cv::Mat1b mask(H, W, static_cast<unsigned char>(0));
-  cv::fillPoly(mask, polys, 255, cv::LINE_8, shift); // holes come out (odd coverage only)
-  const int area = cv::countNonZero(mask);
-  c.label = {(x0 + x1) / 2, (y0 + y1) / 2};
-  if (area == 0) {
+  // Vertices a hundredth of a millimetre off the line through their neighbours go first: a
+  // dense outline moved in by nearly its inner radius crosses itself at every vertex, which
+  // Clipper sorts out in quadratic time (a disc of 720 vertices took seconds).
+  ClipperLib::Paths piece = to_clipper(cut);
+  ClipperLib::CleanPolygons(piece, 0.01 * um);
+  const double area = area_of(piece);
+  if (cut.front().empty() || area <= 0) {
     c.narrow = true;
     return c;
   }
-  cv::Mat1f dt;
-  cv::distanceTransform(mask, dt, cv::DIST_L2, cv::DIST_MASK_5);
-  double max_dt = 0;
-  cv::Point at;
-  cv::minMaxLoc(dt, nullptr, &max_dt, nullptr, &at);
-  c.label = {x0 + (at.x + 0.5 - margin) * res, y0 + (at.y + 0.5 - margin) * res};
-
-  // 0: a disc of width w reaches the piece but its corners; 1: it does not (narrow); 2: the
-  // opening splits the piece (a neck).
+  // On the exact outline (Clipper's offsets, not a raster): the opening by a disc of width w is
+  // the piece moved in by w/2 and out again.  0: the disc reaches all of the piece but its
+  // corners; 1: it does not (narrow); 2: the piece moved in falls in two or more parts that
+  // each hold 2% of the piece once grown back (a neck between them).  The parts moved in of
+  // the last width that passed are kept: the piece's number goes inside them.
+  std::vector<ClipperLib::Paths> passed;
   auto test = [&](double w) {
-    const double r = w / 2 / res;
-    if (r <= 0.5) return 0; // finer than the raster
-    const cv::Mat core = dt >= r;
-    if (cv::countNonZero(core) == 0) return 1;
-    cv::Mat1f to_core;
-    cv::distanceTransform(~core, to_core, cv::DIST_L2, cv::DIST_MASK_5);
-    const cv::Mat opened = (to_core <= r) & mask;
-    cv::Mat labels, stats, centroids;
-    const int n = cv::connectedComponentsWithStats(opened, labels, stats, centroids, 8, CV_32S);
+    const double r = w / 2;
+    std::vector<ClipperLib::Paths> cores = parts_of(offset(piece, -r));
+    if (cores.empty()) return 1;
+    double kept = 0;
     int parts = 0;
-    for (int k = 1; k < n; ++k) parts += stats.at<int>(k, cv::CC_STAT_AREA) >= std::max(4.0, 0.02 * area);
+    for (const ClipperLib::Paths& core : cores) {
+      const double a = area_of(offset(core, r));
+      parts += a >= 0.02 * area;
+      kept += a;
+    }
     if (parts >= 2) return 2;
     // A corner of angle a loses (cot(a/2) - (pi - a)/2) r^2 to the disc: under 0.6 w^2 down
     // to 30 degrees.  Allow that and 3% of the piece.
-    const double lost = area - cv::countNonZero(opened);
-    return lost > 0.03 * area + (w / res) * (w / res) ? 1 : 0;
+    if (area - kept > 0.03 * area + w * w) return 1;
+    passed = std::move(cores);
+    return 0;
   };
-  // Bisection for the widest disc that passes: first at --min-width-mm, where a warning turns
-  // on it; then to a tenth of a millimetre below it, or to 5% above it.
-  double lo = 0, hi = 2 * max_dt * res + res;
+  // Bisection for the widest disc that passes, no wider than the piece's box: first at
+  // --min-width-mm, where a warning turns on it; then to 0.05 mm, or 2% above 2.5 mm.
+  double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
+  for (const auto& path : cut)
+    for (const seg::Pt& p : path) x0 = std::min(x0, p.x), x1 = std::max(x1, p.x), y0 = std::min(y0, p.y), y1 = std::max(y1, p.y);
+  double lo = 0, hi = std::min(x1 - x0, y1 - y0) + 0.05;
   const int at_min = min_width_mm < hi ? test(min_width_mm) : 1;
   (at_min == 0 ? lo : hi) = std::min(min_width_mm, hi);
-  while (hi - lo > (lo >= min_width_mm ? 0.05 * lo : 0.1)) {
+  while (hi - lo > std::max(0.05, 0.02 * lo)) {
     const double mid = (lo + hi) / 2;
     (test(mid) == 0 ? lo : hi) = mid;
   }
@@ -103,12 +164,47 @@ Cuttability measure_cuttability(const std::vector<std::vector<seg::Pt>>& cut, do
     c.neck = at_min == 2;
     c.narrow = !c.neck;
   }
+  // The number: at the centre of the largest part the widest passing disc's centre sweeps, or
+  // of the piece when none passed (inside it, or on its first point for a piece it falls outside).
+  const ClipperLib::Paths* label_part = nullptr;
+  double largest = -1;
+  for (const ClipperLib::Paths& part : passed)
+    if (area_of(part) > largest) largest = area_of(part), label_part = &part;
+  const ClipperLib::Paths& where = label_part ? *label_part : piece;
+  c.label = centroid(where);
+  const ClipperLib::IntPoint at{static_cast<ClipperLib::cInt>(std::llround(c.label.x * um)),
+                                static_cast<ClipperLib::cInt>(std::llround(c.label.y * um))};
+  if (!where.empty() && !where[0].empty() && ClipperLib::PointInPolygon(at, where[0]) == 0)
+    c.label = {static_cast<double>(where[0][0].X) / um, static_cast<double>(where[0][0].Y) / um};
   // The outer cut line: the path of largest area.
   const std::vector<seg::Pt>* outer = &cut.front();
   for (const auto& path : cut)
     if (std::abs(seg::polygon_area(path)) > std::abs(seg::polygon_area(*outer))) outer = &path;
   c.inside_curves = inside_curves(*outer);
   return c;
+}
+
+std::vector<Warning> cut_warnings(int id, const std::vector<std::vector<seg::Pt>>& cut, std::size_t holes,
+                                  const Cuttability& c, double heart_mm, double min_width_mm) {
+  std::vector<Warning> out;
+  const std::string piece = "piece " + std::to_string(id);
+  if (cut.empty()) {
+    out.push_back({id, "narrow", piece + " vanishes when its cut line is moved in by half the heart (" +
+                                     mm_text(heart_mm / 2) + " mm): it is a sliver"});
+  } else if (c.narrow) {
+    out.push_back({id, "narrow", piece + " is " + mm_text(c.min_width_mm) + " mm wide at its narrowest, under --min-width-mm " +
+                                     mm_text(min_width_mm) + ": a strip that narrow snaps when it is grozed"});
+  } else if (c.neck) {
+    out.push_back({id, "neck", piece + " has a neck " + mm_text(c.min_width_mm) + " mm wide between wider parts, under "
+                               "--min-width-mm " + mm_text(min_width_mm) + ": it breaks there; cut it as two pieces"});
+  }
+  for (const InsideCurve& ic : c.inside_curves)
+    out.push_back({id, "inside-curve", piece + " has an inside curve " + mm_text(ic.depth_mm) + " mm deep across a mouth of " +
+                                           mm_text(ic.mouth_mm) + " mm: deeper than a hand cutter can follow"});
+  if (holes > 0)
+    out.push_back({id, "hole", piece + " surrounds " + std::to_string(holes) +
+                                   " other piece(s): glass is not cut round a hole; cut it in two across it"});
+  return out;
 }
 
 } // namespace vitrail::cartoon

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <map>
 
 namespace vitrail::cartoon {
@@ -47,11 +48,21 @@ double area_mm2(const ClipperLib::Paths& paths) {
   return std::abs(a) / (um_per_mm * um_per_mm);
 }
 
-
-std::string mm_text(double v, int decimals = 1) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-  return buf;
+// The cut line and the width asked for, hashed (FNV-1a over their bits): the key of a
+// measurement in a CuttabilityCache.
+std::uint64_t cut_key(const std::vector<std::vector<Pt>>& cut, double min_width_mm) {
+  std::uint64_t h = 1469598103934665603ull;
+  auto mix = [&](double v) {
+    std::uint64_t b = 0;
+    std::memcpy(&b, &v, sizeof b);
+    for (int k = 0; k < 8; ++k) h = (h ^ ((b >> (8 * k)) & 0xff)) * 1099511628211ull;
+  };
+  mix(min_width_mm);
+  for (const auto& path : cut) {
+    mix(static_cast<double>(path.size()));
+    for (const Pt& q : path) mix(q.x), mix(q.y);
+  }
+  return h;
 }
 
 } // namespace
@@ -115,39 +126,39 @@ Pattern make_pattern(const seg::PlanarTiling& t, const std::vector<PieceGlass>& 
         piece.cut.push_back(std::move(q));
       }
       if (!piece.cut.empty()) piece.width_mm = x1 - x0, piece.height_mm = y1 - y0;
-      Cuttability& c = measured[static_cast<std::size_t>(i)];
-      c = measure_cuttability(piece.cut, s.min_width_mm);
-      piece.min_width_mm = c.min_width_mm;
-      piece.label = c.label;
-      if (piece.cut.empty())
-        piece.label = piece.centreline.empty() || piece.centreline[0].empty() ? Pt{} : piece.centreline[0][0];
     }
   }, 1);
+  // Each cut line measured once: a piece the segmenter's mending left as it was is looked up.
+  std::vector<std::uint64_t> keys(p.pieces.size());
+  std::vector<char> known(p.pieces.size(), 0);
+  for (std::size_t i = 0; i < p.pieces.size(); ++i) {
+    keys[i] = cut_key(p.pieces[i].cut, s.min_width_mm);
+    if (s.cache) {
+      const auto hit = s.cache->find(keys[i]);
+      if (hit != s.cache->end()) measured[i] = hit->second, known[i] = 1;
+    }
+  }
+  parallel_rows(t.pieces, s.threads, [&](int i0, int i1) {
+    for (int i = i0; i < i1; ++i)
+      if (!known[static_cast<std::size_t>(i)])
+        measured[static_cast<std::size_t>(i)] = measure_cuttability(p.pieces[static_cast<std::size_t>(i)].cut, s.min_width_mm);
+  }, 1);
+  for (std::size_t i = 0; i < p.pieces.size(); ++i) {
+    CutPiece& piece = p.pieces[i];
+    const Cuttability& c = measured[i];
+    if (s.cache && !known[i]) s.cache->emplace(keys[i], c);
+    piece.min_width_mm = c.min_width_mm;
+    piece.label = c.label;
+    if (piece.cut.empty()) piece.label = piece.centreline.empty() || piece.centreline[0].empty() ? Pt{} : piece.centreline[0][0];
+  }
   std::map<std::string, std::size_t> total_of;
   for (CutPiece& piece : p.pieces) {
     const int id = piece.id;
     const Cuttability& c = measured[static_cast<std::size_t>(id - 1)];
     const PieceGlass& g = static_cast<std::size_t>(id) < glass.size() ? glass[static_cast<std::size_t>(id)] : PieceGlass{};
-    if (piece.cut.empty()) {
-      p.warnings.push_back({id, "narrow", "piece " + std::to_string(id) + " vanishes when its cut line is moved in by "
-                                              "half the heart (" + mm_text(s.heart_mm / 2) + " mm): it is a sliver"});
-    } else if (c.narrow) {
-      p.warnings.push_back({id, "narrow", "piece " + std::to_string(id) + " is " + mm_text(c.min_width_mm) +
-                                              " mm wide at its narrowest, under --min-width-mm " + mm_text(s.min_width_mm) +
-                                              ": a strip that narrow snaps when it is grozed"});
-    } else if (c.neck) {
-      p.warnings.push_back({id, "neck", "piece " + std::to_string(id) + " has a neck " + mm_text(c.min_width_mm) +
-                                            " mm wide between wider parts, under --min-width-mm " + mm_text(s.min_width_mm) +
-                                            ": it breaks there; cut it as two pieces"});
-    }
-    for (const InsideCurve& ic : c.inside_curves)
-      p.warnings.push_back({id, "inside-curve", "piece " + std::to_string(id) + " has an inside curve " + mm_text(ic.depth_mm) +
-                                                    " mm deep across a mouth of " + mm_text(ic.mouth_mm) +
-                                                    " mm: deeper than a hand cutter can follow"});
-    if (piece.centreline.size() > 1)
-      p.warnings.push_back({id, "hole", "piece " + std::to_string(id) + " surrounds " +
-                                            std::to_string(piece.centreline.size() - 1) +
-                                            " other piece(s): glass is not cut round a hole; cut it in two across it"});
+    for (Warning& w : cut_warnings(id, piece.cut, piece.centreline.size() > 0 ? piece.centreline.size() - 1 : 0, c,
+                                   s.heart_mm, s.min_width_mm))
+      p.warnings.push_back(std::move(w));
     auto it = total_of.find(piece.glass);
     if (it == total_of.end()) {
       it = total_of.emplace(piece.glass, p.glasses.size()).first;

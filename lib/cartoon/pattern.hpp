@@ -8,13 +8,16 @@
 // (--outline-lead) and round the border (--frame-lead); the heart is the same in all three.
 #pragma once
 
+#include "cartoon/cuttability.hpp"
 #include "core/atomic_file.hpp"
 #include "core/json.hpp"
 #include "core/result.hpp"
 #include "segment/planar_tiling.hpp"
 
 #include <array>
+#include <cstdint>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 namespace vitrail::cartoon {
@@ -29,11 +32,17 @@ struct PieceGlass {
   std::array<float, 3> shown{1, 1, 1};
 };
 
+// Measurements of cut lines by their key (the cut line's points and the width asked for): the
+// segmenter makes the pattern again after each mending, of which most pieces come out as they
+// went in.  Not shared between threads.
+using CuttabilityCache = std::unordered_map<std::uint64_t, Cuttability>;
+
 struct PatternSettings {
   double window_width_m = 1;
   double heart_mm = 1.6;     // --heart-mm
   double min_width_mm = 6;   // --min-width-mm: narrower than this, a piece is warned of
   int threads = 1;           // pieces are measured in parallel; the pattern does not depend on it
+  CuttabilityCache* cache = nullptr; // when given, looked in first and filled
 };
 
 struct CutPiece {
@@ -46,12 +55,6 @@ struct CutPiece {
   double min_width_mm = 0;    // the widest disc that reaches all of the piece but its corners
   double centreline_mm2 = 0;  // inside the lead's centreline (the piece's share of the lead)
   Pt label;                   // the centre of the largest disc inside it: where its number goes
-};
-
-struct Warning {
-  int piece = 0;
-  std::string kind;    // "narrow", "neck", "inside-curve" or "hole"
-  std::string message; // for people: what and by how much
 };
 
 struct GlassTotal {

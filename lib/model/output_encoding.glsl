@@ -10,15 +10,18 @@
 #ifndef VITRAIL_OUTPUT_ENCODING_GLSL
 #define VITRAIL_OUTPUT_ENCODING_GLSL
 
-// soft: the identity up to the knee at 0.9, then an exponential shoulder towards 1, value
-// and slope continuous at the knee: y = k + (1 - k)(1 - e^(-(x - k)/(1 - k))).  A window's
-// highlights roll off instead of clipping (only radiance above about 1.7 reaches the top code).
+// soft: the identity up to the knee at 0.8, then a rational shoulder towards 1, value and
+// slope continuous at the knee: y = k + (1 - k) t / (1 + t), t = (x - k) / (1 - k).  A window's
+// highlights roll off instead of clipping, and keep their gradation: the paper model's
+// highlight can double a light piece's radiance, and code 250 of 255 is reached only at 1.49
+// (the exponential shoulder this replaced reached it at 0.98 and flattened every glare).
 VT_FN float tonemap_soft(float x) {
-  // Above 32 the shoulder is 1 in float, and mix(x, 1, 1) = x + (1 - x) would lose the 1 once
-  // x passes 2^24 (an exposure of +25 EV): clamp first, which changes no result.
-  x = min(x, 32.0f);
-  float shoulder = 0.9f + 0.1f * (1.0f - exp2(-14.4269504f * (x - 0.9f)));
-  return mix(x, shoulder, step(0.9f, x));
+  // Clamped first, at 64 (0.9994, the top code): mix(x, s, 1) = x + (s - x) loses s once x is
+  // large (2^25 gave 0), and t / (1 + t) of an infinite t is not a number.
+  x = min(x, 64.0f);
+  float t = (x - 0.8f) * 5.0f;
+  float shoulder = 0.8f + 0.2f * t / (1.0f + max(t, 0.0f));
+  return mix(x, shoulder, step(0.8f, x));
 }
 
 VT_FN float tonemap_reinhard(float x) { return x / (1.0f + x); }

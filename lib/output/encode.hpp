@@ -12,9 +12,9 @@
 
 namespace vitrail {
 
-// none clamps to [0, 1]; soft (the default) is the identity up to 0.8 and then an
-// exponential shoulder towards 1, so that a window's highlights roll off instead of
-// clipping (only radiance above about 1.7 reaches the top code); reinhard x / (1 + x); aces
+// none clamps to [0, 1]; soft (the default) is the identity up to 0.8 and then a rational
+// shoulder towards 1, so that a window's highlights roll off instead of clipping (code 250
+// of 255 only above 1.49; model/output_encoding.glsl); reinhard x / (1 + x); aces
 // Narkowicz's fit of the ACES filmic curve.
 enum class Tonemap { none, soft, reinhard, aces };
 Tonemap tonemap_from_name(const std::string& name); // "none" | "soft" | "reinhard" | "aces"

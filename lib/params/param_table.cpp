@@ -125,8 +125,8 @@ void add_relight_params(std::vector<ParamDef>& t) {
        "exposure in EV: output = radiance * 2^EV", -30, 30, nullptr, nullptr,
        +[](Params& p) -> double& { return p.output.exposure; }});
   add({"tonemap", ParamType::choice, cmd_lighting, "Output", "soft",
-       "tone map for 8- and 16-bit outputs: soft is the identity up to 0.9, then rolls off "
-       "towards 1 so highlights do not clip; none clamps to [0,1]; reinhard x/(1+x); aces "
+       "tone map for 8- and 16-bit outputs: soft is the identity up to 0.8, then rolls off "
+       "towards 1 so highlights keep their gradation (code 250 only above 1.49); none clamps to [0,1]; reinhard x/(1+x); aces "
        "(Narkowicz's ACES filmic fit)",
        unbounded_lo, unbounded_hi, "soft|none|reinhard|aces", nullptr,
        +[](Params& p) -> std::string& { return p.output.tonemap; }});

@@ -64,103 +64,6 @@ float bspline_sum(const BSplineTaps& tx, const BSplineTaps& ty, const Tap& tap) 
   return acc;
 }
 
-// Union-find over pixel indices for the connectivity check.  A parent always has a smaller
-// index than its child (unions point the larger root at the smaller), which lets the roots
-// be read off in one ascending pass.
-int find_root(std::vector<int>& parent, int i) {
-  while (parent[i] != i) i = parent[i] = parent[parent[i]];
-  return i;
-}
-
-constexpr int band_rows = 64; // rows per band of the connectivity check
-
-// Every piece must be one connected piece of glass, with no glass on the far side of a came
-// (issue 13, item 8: lit from behind, such a speck is a point of light in the lead).  The
-// piece's body is the largest 4-connected part of its solid glass (coverage >= 0.5; for a
-// sliver with none, of all its pixels); solid glass elsewhere becomes lead, and so does an
-// anti-aliased edge pixel that does not touch the body (a ramp one pixel wide always has a
-// solid 4-neighbour on its inner side).  The union-find runs in bands of rows, each joined
-// within itself in parallel (every union stays inside its band), then the bands' borders
-// are joined in one pass.  5 bytes a pixel besides the tiles and coverage; the result does
-// not depend on the thread count.
-void fill_stray_glass(std::vector<std::int32_t>& tile, std::vector<float>& cov, int W, int H, int threads) {
-  const std::size_t N = tile.size();
-  const int n_tiles = N ? *std::max_element(tile.begin(), tile.end()) + 1 : 1;
-  std::vector<char> has_solid(static_cast<std::size_t>(n_tiles), 0);
-  for (std::size_t i = 0; i < N; ++i)
-    if (tile[i] != 0 && cov[i] >= 0.5f) has_solid[tile[i]] = 1;
-  auto solid = [&](std::size_t i) { return tile[i] != 0 && (cov[i] >= 0.5f || !has_solid[tile[i]]); };
-  std::vector<int> parent(N);
-  auto join = [&](std::size_t i, std::size_t j) {
-    const int a = find_root(parent, static_cast<int>(i)), b = find_root(parent, static_cast<int>(j));
-    if (a != b) parent[std::max(a, b)] = std::min(a, b);
-  };
-  parallel_rows(H, threads, [&](int y0, int y1) {
-    for (std::size_t i = static_cast<std::size_t>(y0) * W; i < static_cast<std::size_t>(y1) * W; ++i)
-      parent[i] = static_cast<int>(i);
-    for (int y = y0; y < y1; ++y)
-      for (int x = 0; x < W; ++x) {
-        const std::size_t i = static_cast<std::size_t>(y) * W + x;
-        if (!solid(i)) continue;
-        if (x + 1 < W && tile[i + 1] == tile[i] && solid(i + 1)) join(i, i + 1);
-        if (y + 1 < y1 && tile[i + W] == tile[i] && solid(i + W)) join(i, i + W);
-      }
-  }, band_rows);
-  for (int y = band_rows - 1; y + 1 < H; y += band_rows)
-    for (int x = 0; x < W; ++x) {
-      const std::size_t i = static_cast<std::size_t>(y) * W + x;
-      if (solid(i) && tile[i + W] == tile[i] && solid(i + W)) join(i, i + W);
-    }
-  // In one ascending pass every solid pixel's entry becomes -1 - k, k its part's number: a
-  // parent is met before its children, so it already holds the part's number.  Other pixels
-  // get INT_MAX.
-  std::vector<int> part_size;
-  for (std::size_t i = 0; i < N; ++i) {
-    if (!solid(i)) {
-      parent[i] = std::numeric_limits<int>::max();
-      continue;
-    }
-    const int p = parent[i];
-    if (p == static_cast<int>(i)) {
-      parent[i] = -1 - static_cast<int>(part_size.size());
-      part_size.push_back(0);
-    } else {
-      parent[i] = parent[p];
-    }
-    ++part_size[static_cast<std::size_t>(-1 - parent[i])];
-  }
-  const std::vector<int>& part = parent;
-  std::vector<int> body(static_cast<std::size_t>(n_tiles), std::numeric_limits<int>::max()); // part number
-  std::vector<int> body_size(static_cast<std::size_t>(n_tiles), 0);
-  for (std::size_t i = 0; i < N; ++i) {
-    if (part[i] >= 0) continue;
-    const int k = -1 - part[i];
-    if (part_size[k] > body_size[tile[i]] || (part_size[k] == body_size[tile[i]] && part[i] > body[tile[i]])) {
-      body_size[tile[i]] = part_size[k];
-      body[tile[i]] = part[i];
-    }
-  }
-  auto in_body = [&](std::size_t i, std::int32_t t) { return part[i] < 0 && tile[i] == t && part[i] == body[t]; };
-  std::vector<char> clear(N, 0);
-  parallel_rows(H, threads, [&](int y0, int y1) {
-    for (int y = y0; y < y1; ++y)
-      for (int x = 0; x < W; ++x) {
-        const std::size_t i = static_cast<std::size_t>(y) * W + x;
-        const std::int32_t t = tile[i];
-        if (t == 0) continue;
-        if (part[i] < 0) {
-          clear[i] = part[i] != body[t];
-          continue;
-        }
-        const bool touches = (x > 0 && in_body(i - 1, t)) || (x + 1 < W && in_body(i + 1, t)) ||
-                             (y > 0 && in_body(i - W, t)) || (y + 1 < H && in_body(i + W, t));
-        clear[i] = !touches;
-      }
-  }, band_rows);
-  for (std::size_t i = 0; i < N; ++i)
-    if (clear[i]) tile[i] = 0, cov[i] = 0;
-}
-
 // The bilinear taps of one column (the same arithmetic as Bilinear).
 struct Column {
   int x0, x1;
@@ -229,9 +132,8 @@ struct RowTaps {
 
 MapDrawing::MapDrawing(const WindowPlan& plan, double variation, int threads)
     : setup_(std::make_unique<Setup>(plan, variation)), width_(plan.width), height_(plan.height) {
-  const Setup& d = *setup_;
+  // No fill after it: the plan's pieces are each one body of glass (glass_bodies.hpp).
   draw_tiling(plan.geometry, tiles_, coverage_, threads);
-  fill_stray_glass(tiles_, coverage_, d.W, d.H, threads);
 }
 
 MapDrawing::~MapDrawing() = default;

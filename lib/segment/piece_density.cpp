@@ -51,7 +51,7 @@ cv::Mat1f piece_density(const WorkingCopy& wc, const std::vector<cv::Rect>& face
   }
   // Detail from half to twice the mean, raised to the 5th power at focus 1: a steep contrast,
   // since the tiling realises a density only roughly (colour decides where the boundaries go)
-  // and a gentle one was lost in that noise (measured on 16 unseen photos: the rank
+  // and a gentle one was lost in that noise (measured on the 16 sample photos, its tuning set: the rank
   // correlation of pieces to detail fell below 0.5 on busy photos).  The pieces' sizes stay
   // bounded by the tiling itself: no smaller than the minimum piece, no larger than six mean
   // pieces.

@@ -8,6 +8,8 @@
 // pixels outside the frame's came, as the cartoon's cut lines are drawn.
 #include "segment/tiling.hpp"
 
+#include "segment/bay.hpp"
+
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
@@ -402,13 +404,14 @@ int relief_cuts(cv::Mat1i& labels, const ReliefRule& rule, const std::vector<cha
         // neighbour), the shortest cut that splits off a horn: the horn goes to the piece it
         // touches most, usually the one in the bay, as a narrow tail does.
         for (const cv::Vec4i& d : defects) {
-          const double depth = d[3] / 256.0;
-          const double mouth = std::hypot(c[static_cast<std::size_t>(d[0])].x - c[static_cast<std::size_t>(d[1])].x,
-                                          c[static_cast<std::size_t>(d[0])].y - c[static_cast<std::size_t>(d[1])].y);
+          // Measured from where the bay opens, as the cartoon measures it (bay.hpp); a working
+          // pixel's staircase off the chord still lies on it.
+          const Bay bay = bay_of(c, d, 1.0);
+          const double depth = bay.depth, mouth = bay.mouth;
           if (depth >= min_depth && depth > rule.mouth_ratio * mouth && depth > deepest) {
-            const cv::Point fp = c[static_cast<std::size_t>(d[2])];
-            const cv::Point2d mid((c[static_cast<std::size_t>(d[0])].x + c[static_cast<std::size_t>(d[1])].x) / 2.0,
-                                  (c[static_cast<std::size_t>(d[0])].y + c[static_cast<std::size_t>(d[1])].y) / 2.0);
+            const cv::Point fp = c[static_cast<std::size_t>(bay.far)];
+            const cv::Point2d mid((c[static_cast<std::size_t>(bay.from)].x + c[static_cast<std::size_t>(bay.to)].x) / 2.0,
+                                  (c[static_cast<std::size_t>(bay.from)].y + c[static_cast<std::size_t>(bay.to)].y) / 2.0);
             // The shortest cut that leaves both parts pieces of the smallest size.
             const std::vector<cv::Point> ends = chords(fp, cv::Point2d(fp.x - mid.x, fp.y - mid.y), mask);
             for (const cv::Point& to : ends)

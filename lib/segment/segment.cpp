@@ -14,6 +14,7 @@
 #include "relight/room_outputs.hpp"
 #include "segment/came_widths.hpp"
 #include "segment/faces.hpp"
+#include "segment/glass_bodies.hpp"
 #include "segment/glass_character.hpp"
 #include "segment/lit_glass.hpp"
 #include "segment/paint_metrics.hpp"
@@ -222,8 +223,9 @@ Result<SegmentResult> segment_photo(const Photo& photo, const Params& params, co
 }
 
 namespace {
-cartoon::PatternSettings pattern_settings(const Params& params) {
+cartoon::PatternSettings pattern_settings(const Params& params, cartoon::CuttabilityCache* cache = nullptr) {
   cartoon::PatternSettings s;
+  s.cache = cache;
   s.window_width_m = window_width_m(params);
   s.heart_mm = params.segment.heart_mm;
   s.min_width_mm = params.segment.min_width_mm;
@@ -233,7 +235,8 @@ cartoon::PatternSettings pattern_settings(const Params& params) {
 
 // The cartoon of the plan: each piece's glass by name, its sheet's colour and the colour it
 // shows lit.
-cartoon::Pattern make_window_pattern(const seg::WindowPlan& plan, const seg::Palette& palette, const Params& params) {
+cartoon::Pattern make_window_pattern(const seg::WindowPlan& plan, const seg::Palette& palette, const Params& params,
+                                     cartoon::CuttabilityCache* cache) {
   std::vector<cartoon::PieceGlass> glass(plan.pieces.size());
   for (std::size_t l = 1; l < plan.pieces.size(); ++l) {
     const seg::PieceGlass& g = plan.pieces[l];
@@ -245,7 +248,7 @@ cartoon::Pattern make_window_pattern(const seg::WindowPlan& plan, const seg::Pal
     }
     c.glass = from_palette ? palette.glasses[static_cast<std::size_t>(g.glass)].name : "photo " + cartoon::srgb_hex(c.sheet);
   }
-  return cartoon::make_pattern(plan.geometry, glass, pattern_settings(params));
+  return cartoon::make_pattern(plan.geometry, glass, pattern_settings(params, cache));
 }
 
 Result<PlannedWindow> plan_window(const Photo& photo, const Params& params, const Log& log) {
@@ -384,7 +387,11 @@ Result<PlannedWindow> plan_window(const Photo& photo, const Params& params, cons
   // each step looks at the pieces in `look` (all of them when null); after it, each step looks
   // again only at the pieces changed since it was last given them (its own changes among
   // them: a tail given away can make its new piece narrow).  Returns the changes made.
-  auto make_cuttable = [&](const seg::ReliefRule& rule, const std::vector<char>* look) {
+  // `rule` is the first look's at each step (a stricter one for the pieces the cartoon flagged);
+  // the pieces changed after it, the flagged pieces' neighbours among them, are looked at again
+  // with `relief`'s own rule (the strict one spread from neighbour to neighbour: one flagged
+  // bay made 34 more pieces of a 194-piece window).
+  auto make_cuttable = [&](const seg::ReliefRule& first_rule, const std::vector<char>* look) {
     cv::Mat1i trim_seen, relief_seen;
     const cv::Mat1i entry = look ? plan.labels.clone() : cv::Mat1i();
     auto on_changed = [&](cv::Mat1i& seen, auto&& step) {
@@ -393,15 +400,17 @@ Result<PlannedWindow> plan_window(const Photo& photo, const Params& params, cons
       if (!first) changed = seg::changed_pieces(seen, plan.labels);
       else if (look) changed = seg::carried_over(*look, entry, plan.labels); // renumbered since
       seen = plan.labels.clone();
-      return step(first && !look ? nullptr : &changed);
+      return step(first && !look ? nullptr : &changed, first ? first_rule : relief);
     };
     auto trim = [&] {
-      return on_changed(trim_seen, [&](const std::vector<char>* only) {
+      return on_changed(trim_seen, [&](const std::vector<char>* only, const seg::ReliefRule& rule) {
         return seg::trim_narrow_parts(plan.labels, rule.narrow_radius, min_area, rule.frame_inset, only, rule.corner);
       });
     };
     auto cut = [&] {
-      return on_changed(relief_seen, [&](const std::vector<char>* only) { return seg::relief_cuts(plan.labels, rule, only); });
+      return on_changed(relief_seen, [&](const std::vector<char>* only, const seg::ReliefRule& rule) {
+        return seg::relief_cuts(plan.labels, rule, only);
+      });
     };
     int changed = trim();
     for (int round = 0; round < 4; ++round) {
@@ -441,49 +450,84 @@ Result<PlannedWindow> plan_window(const Photo& photo, const Params& params, cons
   strict.corner = 1.0; // tails larger than a 50-degree corner's loss to the disc go
   strict.nested = true;
   const double too_small = 0.85 * t.min_area;
+  cartoon::CuttabilityCache measured; // the cartoon's checks of the pieces, each cut line once
+  seg::OutlineRule outline;
+  outline.width = t.outline_width;
+  outline.min_glass = 1.5 * t.min_area;
+  // A stray body's part of its piece: the body widened to the lead's centreline round it (half
+  // the widest came between pieces, the thread it hangs by, and a working pixel).
+  const double stray_reach = t.outline_width / 2 + 0.5 + s;
+  // Five mendings at most (a mending of one kind can make a fault of another: a tail given
+  // away to mend a pinch can leave a neck): what is left then is the cartoon's to report, and
+  // the glass bodies' (tiling.pinched_pieces).
+  constexpr int max_repairs = 5;
   for (int repair = 0;; ++repair) {
-    const std::vector<double> drawn = plan.geometry.glass_areas();
-    bool small = false;
-    for (int l = 1; l <= plan.geometry.pieces; ++l) small |= drawn[static_cast<std::size_t>(l)] < too_small;
-    cartoon::Pattern check;
-    if (!small) check = cartoon::make_pattern(plan.geometry, {}, pattern_settings(params));
-    // Three mendings at most: what is left then is the cartoon's to report.
-    if ((!small && check.warnings.empty()) || repair == 3) break;
-    if (small) {
+    const bool last = repair == max_repairs;
+    bool mended = false;
+    if (!last) {
+      const std::vector<double> drawn = plan.geometry.glass_areas();
+      bool small = false;
+      for (int l = 1; l <= plan.geometry.pieces; ++l) small |= drawn[static_cast<std::size_t>(l)] < too_small;
+      if (small) {
+        const cv::Mat1i before = plan.labels.clone();
+        cv::Mat1f glass = glass_weight(plan.labels);
+        for (int y = 0; y < glass.rows; ++y)
+          for (int x = 0; x < glass.cols; ++x)
+            if (drawn[static_cast<std::size_t>(plan.labels(y, x))] < too_small) glass(y, x) = 0.0f;
+        seg::absorb_small(plan.labels, wc, glass, min_area);
+        seg::relabel(plan.labels);
+        const std::vector<char> changed = seg::changed_pieces(before, plan.labels);
+        if (make_cuttable(relief, &changed) == 0) refresh_glass(); // the small pieces' joining changed them
+        mended = true;
+      } else {
+        const cartoon::Pattern check = cartoon::make_pattern(plan.geometry, {}, pattern_settings(params, &measured));
+        std::vector<char> flagged(static_cast<std::size_t>(plan.geometry.pieces) + 1, 0);
+        for (const cartoon::Warning& w : check.warnings)
+          if (w.piece > 0 && w.piece <= plan.geometry.pieces) flagged[static_cast<std::size_t>(w.piece)] = 1;
+        strict.narrow_radius = narrowest + 1.0 + repair; // a pixel wider each time
+        mended = !check.warnings.empty() && make_cuttable(strict, &flagged) > 0;
+      }
+    }
+    if (!mended) {
+      // The outlines' wider came, then the glass it leaves: a piece whose cames meet over its
+      // glass is mended like the others, and the geometry measured again.
+      const seg::OutlineReport widened = seg::widen_outlines(plan.geometry, plan.pieces, join.contour, s, outline);
+      out.outline_curves = widened.curves, out.outline_length_fraction = widened.length_fraction;
+      const seg::GlassBodies bodies = seg::glass_bodies(plan.geometry);
+      out.pinched_pieces = bodies.pinched_pieces(), out.threaded_pieces = bodies.threaded_pieces();
+      if (bodies.stray.empty() || last) break;
       const cv::Mat1i before = plan.labels.clone();
-      cv::Mat1f glass = glass_weight(plan.labels);
-      for (int y = 0; y < glass.rows; ++y)
-        for (int x = 0; x < glass.cols; ++x)
-          if (drawn[static_cast<std::size_t>(plan.labels(y, x))] < too_small) glass(y, x) = 0.0f;
-      seg::absorb_small(plan.labels, wc, glass, min_area);
+      seg::mend_stray_glass(plan.labels, bodies, s, stray_reach, min_area);
       seg::relabel(plan.labels);
       const std::vector<char> changed = seg::changed_pieces(before, plan.labels);
-      if (make_cuttable(relief, &changed) == 0) refresh_glass(); // the small pieces' joining changed them
-    } else {
-      std::vector<char> flagged(static_cast<std::size_t>(plan.geometry.pieces) + 1, 0);
-      for (const cartoon::Warning& w : check.warnings)
-        if (w.piece > 0 && w.piece <= plan.geometry.pieces) flagged[static_cast<std::size_t>(w.piece)] = 1;
-      strict.narrow_radius = narrowest + 1.0 + repair; // a pixel wider each time
-      if (make_cuttable(strict, &flagged) == 0) break;
+      if (make_cuttable(relief, &changed) == 0) refresh_glass();
     }
     plan.geometry = seg::planar_tiling(plan.labels, plan.width, plan.height, plan.lead_width, t.frame_width);
-  }
-  {
-    seg::OutlineRule outline;
-    outline.width = t.outline_width;
-    outline.min_glass = 1.5 * t.min_area;
-    const seg::OutlineReport widened = seg::widen_outlines(plan.geometry, plan.pieces, join.contour, s, outline);
-    out.outline_curves = widened.curves, out.outline_length_fraction = widened.length_fraction;
   }
   out.timings.set("geometry_ms", ms_since(t_geometry));
   const auto t_paint = Clock::now();
   plan.paint = seg::design_grisaille(plan, wc, faces.faces, sp.paint);
-  if (plan.paint.on) {
-    // A painted piece passes less light: its glass is chosen that much lighter (as far as
-    // glass can be), so that the piece shows its colour on average, paint and all.
-    const std::vector<double> through = seg::paint_transmission(plan, plan.paint);
-    for (std::size_t l = 1; l < plan.pieces.size(); ++l)
-      for (float& c : plan.pieces[l].shown) c = static_cast<float>(c / std::max(0.5, through[l]));
+  {
+    // A painted piece passes less light, and so does a piece as a whole through its share of
+    // the lead: its glass is chosen that much lighter (as far as glass can be), so that seen
+    // from where the eye no longer tells lead from glass, the piece shows its colour on
+    // average, paint, lead and all.
+    // The lead's share is made up only up to the soft tone map's knee (0.8): a light piece
+    // pushed into the shoulder would grey, not brighten, and its glare would flatten.
+    std::vector<double> through(plan.pieces.size(), 1.0);
+    if (plan.paint.on) through = seg::paint_transmission(plan, plan.paint);
+    const std::vector<double> glass = plan.geometry.glass_areas();
+    constexpr double headroom = 0.8;
+    for (std::size_t l = 1; l < plan.pieces.size() && l < glass.size(); ++l) {
+      double whole = 0; // inside its centrelines: the glass and its half of the cames round it
+      for (const auto& loop : plan.geometry.outlines[l]) whole += seg::polygon_area(plan.geometry.polygon(loop));
+      const double lead_through = whole > 0 ? std::clamp(glass[l] / whole, 0.5, 1.0) : 1.0;
+      auto& shown = plan.pieces[l].shown;
+      const double painted = 1.0 / std::max(0.5, through[l]);
+      const double brightest = painted * std::max({shown[0], shown[1], shown[2]});
+      const double made_up = brightest > 0 ? std::clamp(headroom / brightest, 1.0, 1.0 / lead_through) : 1.0;
+      for (float& c : shown) c = static_cast<float>(c * painted * made_up);
+    }
   }
   out.timings.set("paint_ms", ms_since(t_paint)); // designing it; drawing it is in draw_ms
   const bool physical = sp.glass_for == "physical";
@@ -505,7 +549,7 @@ Result<PlannedWindow> plan_window(const Photo& photo, const Params& params, cons
   out.timings.set("glass_ms", ms_since(t0));
   if (!sp.pattern.empty() || !sp.cut_list.empty() || params.run.json) {
     t0 = Clock::now();
-    out.pattern = std::make_shared<const cartoon::Pattern>(make_window_pattern(plan, *palette, params));
+    out.pattern = std::make_shared<const cartoon::Pattern>(make_window_pattern(plan, *palette, params, &measured));
     out.timings.set("pattern_ms", ms_since(t0));
   }
   PlannedWindow pw{std::move(out), std::move(plan), wc, character, seed, threads};
@@ -548,6 +592,11 @@ Result<SegmentResult> segment_photo_unguarded(const Photo& photo, const Params& 
     out.stats = tiling_metrics(wc, view, t.lead_width);
     out.stats.set("target_tiles", t.tiles);
     out.stats.set("min_tile_area_px", t.min_area);
+    // Pieces whose glass the cames still part, or thin to a thread (0 unless three mendings
+    // were not enough): the map is drawn from the curves with no fill after it, so they show
+    // as specks.
+    out.stats.set("pinched_pieces", out.pinched_pieces);
+    out.stats.set("threaded_pieces", out.threaded_pieces);
     Json came = Json::object();
     came.set("face_px", t.lead_width);
     came.set("outline_px", t.outline_width);

@@ -54,6 +54,8 @@ struct SegmentResult {
   int faces = 0; // faces found for the painter
   int outline_curves = 0;            // curves given the outline came
   double outline_length_fraction = 0; // their share of the lead between pieces, by length
+  int pinched_pieces = 0, threaded_pieces = 0; // glass the cames still part or thin to a thread
+                                                // (glass_bodies.hpp): 0
   int orientation = 1; // the photo's EXIF orientation, applied (segment_photo_file)
   // The cartoon, made when --pattern, --cut-list or --json asks for it.
   std::shared_ptr<const cartoon::Pattern> pattern;

@@ -13,9 +13,11 @@ target_sources(vitrail_lib PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/grisaille.cpp
   ${CMAKE_CURRENT_LIST_DIR}/lit_glass.cpp
   ${CMAKE_CURRENT_LIST_DIR}/relief_cuts.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/bay.cpp
   ${CMAKE_CURRENT_LIST_DIR}/planar_tiling.cpp
   ${CMAKE_CURRENT_LIST_DIR}/draw_lead.cpp
   ${CMAKE_CURRENT_LIST_DIR}/came_widths.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/glass_bodies.cpp
   ${CMAKE_CURRENT_LIST_DIR}/draw_map.cpp
   ${CMAKE_CURRENT_LIST_DIR}/glass_character.cpp
   ${CMAKE_CURRENT_LIST_DIR}/tiling_metrics.cpp

@@ -99,9 +99,9 @@ int split_disconnected(cv::Mat1i& labels);
 // renumbered 1..n.
 struct ReliefRule {
   double min_depth = 0, min_glass = 0, min_area = 0, narrow_radius = 0, lead = 0, frame_inset = 0;
-  // A little under the cartoon's half, because fairing rounds the horns beside a bay and so
-  // narrows its mouth.
-  double mouth_ratio = 0.45;
+  // The cartoon's half, the bay measured as the cartoon measures it (bay.hpp).  (0.45 while
+  // the mouth was the hull's chord, which made most bays look shallower than they are.)
+  double mouth_ratio = 0.5;
   double corner = 3.0; // trim_narrow_parts' corner, for the narrow parts the cuts leave
   bool nested = false; // also bays within bays, from min_depth deep (relief_cuts.cpp, bays())
 };

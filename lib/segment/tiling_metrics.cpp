@@ -22,14 +22,14 @@ int root(std::vector<int>& p, int i) {
   return i;
 }
 
-// Per tile, the 4-connected parts of its pixels where `member(i)` holds: how many, their
-// pixels together, and the pixels of the largest.
+// Per tile, the 4-connected (or, `eight`, 8-connected) parts of its pixels where `member(i)`
+// holds: how many, their pixels together, and the pixels of the largest.
 struct TileParts {
   std::vector<int> parts, largest;
   std::vector<long long> total;
 };
 
-template <class Member> TileParts tile_parts(const TilingView& v, int n, const Member& member) {
+template <class Member> TileParts tile_parts(const TilingView& v, int n, const Member& member, bool eight = false) {
   const int W = v.width, H = v.height;
   std::vector<int> parent(v.tiles.size());
   std::iota(parent.begin(), parent.end(), 0);
@@ -37,7 +37,9 @@ template <class Member> TileParts tile_parts(const TilingView& v, int n, const M
     for (int x = 0; x < W; ++x) {
       const int i = y * W + x;
       if (!member(i)) continue;
-      for (int j : {x + 1 < W ? i + 1 : -1, y + 1 < H ? i + W : -1})
+      const bool below = y + 1 < H;
+      for (int j : {x + 1 < W ? i + 1 : -1, below ? i + W : -1, eight && below && x + 1 < W ? i + W + 1 : -1,
+                    eight && below && x > 0 ? i + W - 1 : -1})
         if (j >= 0 && member(j) && v.tiles[j] == v.tiles[i]) {
           const int a = root(parent, i), b = root(parent, j);
           if (a != b) parent[std::max(a, b)] = std::min(a, b);
@@ -60,17 +62,20 @@ template <class Member> TileParts tile_parts(const TilingView& v, int n, const M
   return p;
 }
 
-// Number of tiles made of more than one 4-connected part.
+// Number of tiles made of more than one 8-connected part (a thin tip of glass that crosses the
+// pixel grid diagonally is one piece).
 int count_disconnected(const TilingView& v, int n) {
-  const TileParts p = tile_parts(v, n, [&](int i) { return v.tiles[i] != 0; });
+  const TileParts p = tile_parts(v, n, [&](int i) { return v.tiles[i] != 0; }, true);
   return static_cast<int>(std::count_if(p.parts.begin(), p.parts.end(), [](int k) { return k > 1; }));
 }
 
-// Glass on the wrong side of a came (issue 13, item 8): per tile, the 4-connected parts of its
-// solid glass (coverage >= 0.5) other than the largest, and their pixels.  Lit from behind,
-// each shows as a point of light in the lead.
+// Glass on the wrong side of a came (issue 13, item 8): per tile, the 8-connected parts of its
+// glass (coverage > 0) other than the largest, and their pixels.  Lit from behind, each shows
+// as a point of light in the lead.  Lead is coverage 0: glass joined to its piece through
+// anti-aliased pixels, or corner to corner where a thin tip crosses the grid diagonally, is
+// not cut off by lead (a tip's last pixel can reach 0.5 beside pixels of 0.4).
 std::pair<int, long long> count_glass_specks(const TilingView& v, int n) {
-  const TileParts p = tile_parts(v, n, [&](int i) { return v.tiles[i] != 0 && v.coverage[i] >= 0.5f; });
+  const TileParts p = tile_parts(v, n, [&](int i) { return v.tiles[i] != 0 && v.coverage[i] > 0.0f; }, true);
   int specks = 0;
   long long pixels = 0;
   for (int t = 1; t <= n; ++t)

@@ -3,8 +3,8 @@
 //   tile_count, tile_area_px {min, median, max}, solidity {min, p05} (area / convex hull of
 //   the pixel squares), mean_delta_e (CIELAB Delta E76 between the photo and each piece's
 //   mean photo colour), lead_fraction (mean of 1 - coverage), disconnected_tiles,
-//   glass_specks and glass_speck_px (solid glass, coverage >= 0.5, cut off from the rest of its
-//   piece: a point of light in the lead), and
+//   glass_specks and glass_speck_px (8-connected parts of a piece's glass, coverage > 0, cut
+//   off from the rest of it by lead: points of light in the lead), and
 //   edge_on_lead_fraction: the share of the strong Canny edges of the simplified photo that
 //   lie within 1.5 lead widths of lead (null when there is none).  The tests measure the
 //   same qualities against the photo itself with code of their own

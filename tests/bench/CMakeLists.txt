@@ -22,8 +22,10 @@ target_link_libraries(physical_bench PRIVATE vitrail_lib benchmark::benchmark vi
 # The guards on the kernels' speed (issue 16), run by ctest in optimised builds only (label
 # `speed`; the sanitizer and fuzz builds have no benchmarks):
 #  - check_kernels_inline.sh: the kernels' loops call no per-pixel function (no timing);
-#  - kernel_speed_check: the paper kernel within 6x of the bandwidth floor and the physical
-#    kernel within 40x of the paper kernel, at 1920x1080, measured in the same process.
+#  - kernel_speed_check: at 1920x1080 in one process, medians of several rounds, the paper
+#    kernel against the same model unvectorised, the physical kernel against the paper kernel,
+#    and a whole frame (kernel, tone map, 8-bit sRGB) against the kernel, each bound at about
+#    1.3 times what these machines measure.  Never rerun (scripts/test.sh).
 add_executable(kernel_speed_check kernel_speed_check.cpp bench_maps.cpp bench_floor.cpp)
 target_include_directories(kernel_speed_check PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(kernel_speed_check PRIVATE vitrail_lib vitrail_warnings vitrail_simd)

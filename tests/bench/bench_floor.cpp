@@ -29,7 +29,30 @@ void floor_row(const Planes& in, LinearRGB& out, int y, int W) {
   }
 }
 
+__attribute__((optimize("no-tree-vectorize"))) void scalar_row(const Planes& in, LinearRGB& out, int y, int W,
+                                                                 const FrameConstants& f) {
+  using namespace glsl;
+  const float py = static_cast<float>(y) + 0.5f;
+  for (int x = 0; x < W; ++x) {
+    const vec3 c = paper_pixel(vec2(static_cast<float>(x) + 0.5f, py),
+                               vec3(in.row(pc_cov_r, y)[x], in.row(pc_cov_g, y)[x], in.row(pc_cov_b, y)[x]),
+                               vec3(in.row(pc_depth_r, y)[x], in.row(pc_depth_g, y)[x], in.row(pc_depth_b, y)[x]),
+                               vec3(in.row(pc_nx, y)[x], in.row(pc_ny, y)[x], in.row(pc_nz, y)[x]), f);
+    out.row(0, y)[x] = c.x;
+    out.row(1, y)[x] = c.y;
+    out.row(2, y)[x] = c.z;
+  }
+}
+
 } // namespace
+
+void scalar_paper_pass(const PreparedMap& map, const FrameConstants& frame, LinearRGB& out, int threads) {
+  const int W = map.width(), H = map.height();
+  if (out.width() != W || out.height() != H || out.channels() != 3) out = LinearRGB(W, H, 3);
+  parallel_rows(H, threads, [&](int y0, int y1) {
+    for (int y = y0; y < y1; ++y) scalar_row(map.planes, out, y, W, frame);
+  });
+}
 
 void bandwidth_floor(const PreparedMap& map, LinearRGB& out, int threads) {
   static_assert(prepared_channel_count == 9, "the floor reads every prepared plane");

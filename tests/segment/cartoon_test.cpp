@@ -11,6 +11,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -293,6 +294,99 @@ TEST(CartoonPdf, PopplerReadsThePagesAtTheirSize) {
     EXPECT_NE(text.find("25 mm"), std::string::npos) << "the check square's label";
     EXPECT_NE(text.find("Print at 100%"), std::string::npos);
   }
+}
+
+// Issue 17, item 4: printed, the page is true to size.  Poppler rasterises the first page at
+// 300 dpi: the 25 mm check square measures 295 px (25 / 25.4 * 300) between its strokes' centres,
+// and a piece's cut line on the page lies where the SVG's path for it says, within 0.5 mm.
+TEST(CartoonPdf, TheCheckSquareAndAPiecesCutLineAreTrueToSizeOnThePrintedPage) {
+  TempDir d;
+  // 150 mm wide: the whole window on the first A4 page, its top left at the 12 mm margins.
+  for (const char* file : {"c.pdf", "c.svg"}) {
+    auto r = run_vitrail({"segment", shipped("chelsea.png"), "-o", d.file("m.exr"), "--window-width", "0.15", "--pattern",
+                          d.file(file), "--quiet"});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+  }
+  int status = 0;
+  const std::string out = shell("pdftoppm -r 300 -f 1 -l 1 -gray -png " + d.file("c.pdf") + " " + d.file("page") + " 2>&1", &status);
+  ASSERT_EQ(status, 0) << "pdftoppm (poppler-utils): " << out;
+  const Image page = read_image(d.file("page-1.png"));
+  ASSERT_NEAR(page.width, 2480, 1) << "A4 at 300 dpi";
+  ASSERT_NEAR(page.height, 3508, 1);
+  const double px_per_mm = 300 / 25.4;
+  auto grey = [&](int x, int y) { return page.at(std::clamp(x, 0, page.width - 1), std::clamp(y, 0, page.height - 1), 0); };
+
+  // The check square, somewhere in the printable area's lower left 60 x 48 mm (above the
+  // footer's line of text): the columns and rows that are dark for more than 20 mm are its sides.
+  const int x0 = 0, x1 = static_cast<int>(60 * px_per_mm), y0 = page.height - static_cast<int>(60 * px_per_mm);
+  const int y1 = page.height - static_cast<int>(12 * px_per_mm);
+  auto side_centres = [&](bool columns) {
+    std::vector<double> runs; // centres of runs of long dark lines
+    const int n = columns ? x1 - x0 : y1 - y0;
+    double sum = 0;
+    int len = 0;
+    for (int i = 0; i <= n; ++i) {
+      int dark = 0;
+      if (i < n)
+        for (int j = 0; j < (columns ? y1 - y0 : x1 - x0); ++j)
+          dark += (columns ? grey(x0 + i, y0 + j) : grey(x0 + j, y0 + i)) < 0.5f;
+      if (i < n && dark > 20 * px_per_mm) {
+        sum += i, ++len;
+      } else if (len > 0) {
+        runs.push_back(sum / len);
+        sum = 0, len = 0;
+      }
+    }
+    return runs;
+  };
+  const std::vector<double> cols = side_centres(true), rows = side_centres(false);
+  ASSERT_EQ(cols.size(), 2u) << "the square's left and right sides";
+  ASSERT_EQ(rows.size(), 2u) << "the square's top and bottom";
+  EXPECT_NEAR(cols[1] - cols[0], 295, 3);
+  EXPECT_NEAR(rows[1] - rows[0], 295, 3);
+
+  // The largest piece's cut line: each point of the SVG's path (mm in the window, 12 mm from
+  // the page's corner) against the darkest pixel along its normal, within 1 mm either side
+  // (the neighbour's cut line is the heart away, 1.6 mm).
+  const std::string svg = read_file(d.file("c.svg"));
+  const std::regex path_re("<path id=\"piece-([0-9]+)\"[^>]* d=\"M([^Z\"]*) Z");
+  std::vector<std::pair<double, double>> best;
+  double best_area = 0;
+  for (auto it = std::sregex_iterator(svg.begin(), svg.end(), path_re); it != std::sregex_iterator(); ++it) {
+    std::vector<std::pair<double, double>> pts;
+    std::string text = (*it)[2].str();
+    std::replace(text.begin(), text.end(), 'L', ' ');
+    std::istringstream in(text);
+    std::string xy;
+    while (in >> xy) pts.push_back({std::stod(xy.substr(0, xy.find(','))), std::stod(xy.substr(xy.find(',') + 1))});
+    double a = 0;
+    for (std::size_t k = 0; k < pts.size(); ++k) {
+      const auto& p = pts[k];
+      const auto& q = pts[(k + 1) % pts.size()];
+      a += p.first * q.second - q.first * p.second;
+    }
+    if (std::abs(a) > best_area) best_area = std::abs(a), best = pts;
+  }
+  ASSERT_GT(best.size(), 8u);
+  std::vector<double> off;
+  for (std::size_t k = 0; k < best.size(); ++k) {
+    const auto& a = best[k];
+    const auto& b = best[(k + 1) % best.size()];
+    const double len = std::hypot(b.first - a.first, b.second - a.second);
+    if (len < 1.0) continue; // the points of long segments, whose normal is well defined
+    const double nx = -(b.second - a.second) / len, ny = (b.first - a.first) / len;
+    const double mx = (a.first + b.first) / 2, my = (a.second + b.second) / 2;
+    double darkest = 2, at = 0;
+    for (double t = -1.0; t <= 1.0; t += 0.02) {
+      const double g = grey(static_cast<int>((12 + mx + t * nx) * px_per_mm), static_cast<int>((12 + my + t * ny) * px_per_mm));
+      if (g < darkest) darkest = g, at = t;
+    }
+    off.push_back(std::abs(at));
+  }
+  ASSERT_GT(off.size(), 5u);
+  std::sort(off.begin(), off.end());
+  EXPECT_LE(off[off.size() / 2], 0.25) << "the median distance of the printed cut line from the SVG's (mm)";
+  EXPECT_LE(off.back(), 0.5) << "the farthest (mm)";
 }
 
 TEST(CartoonCli, HostilePhotoOrOptionLeavesNoneOfTheFiles) {

@@ -86,6 +86,11 @@ void expect_targets(const std::string& photo_path, const std::string& what) {
   EXPECT_LE(m.mean_paint, 0.25) << what;
   ASSERT_GT(m.far_edges, 0) << what << ": the photo has fine edges inside its pieces";
   EXPECT_GE(m.edge_recall, 0.35) << what << ": fine edges traced";
+  // And the strong lines found by another rule than the painter's Canny of L* (issue 17, item
+  // 5), where there are enough far from the lead to judge.
+  if (m.far_other_edges >= 200) {
+    EXPECT_GE(m.other_edge_recall, 0.35) << what << ": strong lines traced (" << m.far_other_edges << " px)";
+  }
   ASSERT_GT(m.far_painted, 0) << what;
   EXPECT_GE(m.paint_precision, 0.5) << what << ": paint on the photo's edges, not at random";
   // --json reports the same quantities (its own code and CIELAB conversion, the same
@@ -93,8 +98,8 @@ void expect_targets(const std::string& photo_path, const std::string& what) {
   EXPECT_NEAR(p.json.num("paint.mean_paint"), m.mean_paint, 0.01) << what;
   EXPECT_NEAR(p.json.num("paint.edge_recall"), m.edge_recall, 0.08) << what;
   EXPECT_NEAR(p.json.num("paint.paint_precision"), m.paint_precision, 0.08) << what;
-  std::printf("%s: mean paint %.3f, recall %.3f, precision %.3f\n", what.c_str(), m.mean_paint, m.edge_recall,
-              m.paint_precision);
+  std::printf("%s: mean paint %.3f, recall %.3f (strong lines %.3f of %lld px), precision %.3f\n", what.c_str(),
+              m.mean_paint, m.edge_recall, m.other_edge_recall, m.far_other_edges, m.paint_precision);
 }
 
 class DefaultPaint : public ::testing::TestWithParam<const char*> {};
@@ -104,7 +109,7 @@ INSTANTIATE_TEST_SUITE_P(Shipped, DefaultPaint,
 
 // A drawing no test has seen: large soft fields of colour with thin dark strokes inside them
 // (curves, eyes, a mouth), detail too fine to be cut in lead, which the paint must trace.
-TEST(DefaultPaint, MeetsItsTargetsOnAnUnseenSketch) {
+TEST(DefaultPaint, MeetsItsTargetsOnASyntheticSketch) {
   test::TempDir dir;
   Photo photo = test::blob_photo(47, 480, 320);
   cv::Mat img(photo.height, photo.width, CV_8UC3, photo.rgb.data());

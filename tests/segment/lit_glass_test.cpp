@@ -1,7 +1,7 @@
 // Glass chosen by its lit appearance (issue 11, docs/map-source.md): relit at relight's
 // defaults each piece shows the colour the preview shows; a dark coloured region gets deep
 // glass of its hue and only a neutral one neutral glass; and the default render is as
-// luminous as the photo, on shipped and on unseen photos.
+// luminous as the photo, on shipped and on synthetic photos.
 #include "backend/backend.hpp"
 #include "params/param_table.hpp"
 #include "relight/model_frame.hpp"
@@ -155,7 +155,7 @@ TEST_P(DefaultRender, IsAsLuminousAsThePhoto) {
 INSTANTIATE_TEST_SUITE_P(Shipped, DefaultRender,
                          ::testing::Values("astronaut.png", "chelsea.png", "coffee.png", "rocket.jpg"));
 
-TEST(DefaultRender, IsAsLuminousAsUnseenPhotos) {
+TEST(DefaultRender, IsAsLuminousAsSyntheticPhotos) {
   test::TempDir dir;
   test::write_photo_png(test::blob_photo(31, 420, 300), dir.file("blobs.png"));
   expect_luminous(dir.file("blobs.png"), "synthetic blobs");

@@ -177,28 +177,28 @@ TEST(ChangedPieces, FlagsExactlyThePiecesWhosePixelsChanged) {
 // through pixel centres, and leaves it off): the deep, narrow bay
 // between tower and peak is then, to the hull, one shallow bay with the wide one beyond the
 // peak (depth about 0.37 of a mouth of 89 pixels).  The faired cut line puts the tip on its
-// hull and the cartoon sees the deep bay; the nested search sees it too.
-TEST(ReliefCuts, ABayBesideAHornWhoseTipFallsJustInsideTheHullIsFoundByTheNestedSearch) {
+// hull and the cartoon sees the deep bay; so does a bay measured from where it opens (bay.hpp).
+TEST(ReliefCuts, ABayBesideAHornWhoseTipFallsJustInsideTheHullIsMeasuredFromWhereItOpens) {
   cv::Mat1i l(80, 120, 1);
   l(cv::Rect(10, 40, 101, 36)).setTo(2); // body
   l(cv::Rect(10, 5, 16, 36)).setTo(2);   // tower, top at y = 5, right side x = 25
   l(cv::Rect(100, 30, 11, 11)).setTo(2); // bump, top at y = 30
   // The hull's line from (25, 5) to (110, 30) is at y = 11.8 over x = 48: the peak stops at 13.
   l(cv::Rect(45, 13, 8, 28)).setTo(2);
-  cv::Mat1i plain = l.clone();
-  ReliefRule rule = rule_of(150, 0);
-  relief_cuts(plain, rule); // (piece 1, round the island, is cut through its hole)
-  const std::set<int> kept = labels_of(l, plain, 2);
-  ASSERT_EQ(kept.size(), 1u) << "to the hull alone, no bay is deeper than 0.45 of its mouth";
-  EXPECT_TRUE(only_from(l, plain, *kept.begin(), 2));
-  rule.nested = true;
-  cv::Mat1i nested = l.clone();
-  EXPECT_GE(relief_cuts(nested, rule), 1);
-  const std::set<int> now = labels_of(l, nested, 2);
-  ASSERT_EQ(now.size(), 2u) << "the piece is cut in two at the bay";
-  for (int k : now) {
-    EXPECT_TRUE(only_from(l, nested, k, 2));
-    EXPECT_GE(cv::countNonZero(nested == k), 150);
+  // Measured against the hull's chord, the bay was one shallow bay 0.37 of a mouth of 89
+  // pixels, and only the nested search found it.  From where it opens, between the tower and
+  // the peak's tip on the chord, it is 27 deep across 20: both rules cut the piece at it.
+  for (const bool nested : {false, true}) {
+    ReliefRule rule = rule_of(150, 0);
+    rule.nested = nested;
+    cv::Mat1i cut = l.clone();
+    EXPECT_GE(relief_cuts(cut, rule), 1) << nested; // (piece 1, round the island, is cut through its hole)
+    const std::set<int> now = labels_of(l, cut, 2);
+    ASSERT_EQ(now.size(), 2u) << "the piece is cut in two at the bay (nested " << nested << ")";
+    for (int k : now) {
+      EXPECT_TRUE(only_from(l, cut, k, 2));
+      EXPECT_GE(cv::countNonZero(cut == k), 150);
+    }
   }
 }
 

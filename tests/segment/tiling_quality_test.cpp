@@ -1,4 +1,4 @@
-// The tiling's contract on the shipped photos and on synthetic photos never seen before,
+// The tiling's contract on the shipped photos and on synthetic photos made for the test,
 // measured against the photo with the tests' own code (support/window_measures): every pixel
 // is lead or in exactly one connected piece, no piece under the minimum area, 40-3000 pieces,
 // 5th-percentile solidity >= 0.6, lead <= 15%, >= 60% of the photo's strong edges within 1.5
@@ -71,8 +71,12 @@ void expect_pixel_contract(const MapSource& m, double min_area, const std::strin
       stack.pop_back();
       area[t] += 1;
       const int x = i % W, y = i / W;
-      for (int j : {x + 1 < W ? i + 1 : -1, x > 0 ? i - 1 : -1, y + 1 < H ? i + W : -1, y > 0 ? i - W : -1})
-        if (j >= 0 && !comp[j] && tile[j] == tile[i]) comp[j] = next, stack.push_back(j);
+      // 8-connected: a thin tip of glass crossing the pixel grid diagonally is still one piece.
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          const int nx = x + dx, ny = y + dy, j = ny * W + nx;
+          if (nx >= 0 && ny >= 0 && nx < W && ny < H && !comp[j] && tile[j] == tile[i]) comp[j] = next, stack.push_back(j);
+        }
     }
   }
   for (int t = 1; t <= max_tile; ++t) {
@@ -80,7 +84,8 @@ void expect_pixel_contract(const MapSource& m, double min_area, const std::strin
       EXPECT_GE(area[t], min_area) << what << ": tile " << t << " is too small";
     }
   }
-  // No pinholes (issue 13, item 8): no speck of solid glass on the far side of a came.
+  // No pinholes (issue 13, item 8): no speck of glass on the far side of a came (the map is
+  // drawn from the curves with nothing after it: issue 17, item 1).
   EXPECT_EQ(test::glass_specks(m), 0) << what << ": specks of glass cut off from their piece by lead";
   // Lead round the frame.
   for (int x = 0; x < W; ++x) EXPECT_EQ(a[x], 0.0f) << what << ": no lead on the top frame";
@@ -107,16 +112,21 @@ void expect_quality(const SegmentResult& r, const test::RgbImage& photo_any_size
   const double rho = test::detail_correlation(photo, r.map);
   EXPECT_GE(rho, 0.5) << what;
   EXPECT_NEAR(json_number(s, "detail_rho"), rho, 0.12) << what; // --json measures the working copy
+  // And by another rule than the one that placed them (issue 17, item 5).
+  const double contour_rho = test::contour_correlation(photo, r.map);
+  EXPECT_GE(contour_rho, 0.5) << what << ": pieces per block against the density of the photo's contours";
   std::printf("%s: %d pieces, solidity p05 %.3f, lead %.3f, strong edges %lld px, on lead %.3f, piece dE %.2f, "
-              "detail rho %.3f\n",
+              "detail rho %.3f (contours %.3f)\n",
               what.c_str(), m.pieces, m.solidity_p05, m.lead_fraction, m.strong_edge_px, m.edge_on_lead,
-              m.piece_delta_e, rho);
+              m.piece_delta_e, rho, contour_rho);
   // What --json says is what is measured here.
   EXPECT_EQ(json_number(s, "tile_count"), m.pieces) << what;
   EXPECT_NEAR(json_number(s, "p05"), m.solidity_p05, 0.03) << what;
   EXPECT_NEAR(json_number(s, "lead_fraction"), m.lead_fraction, 1e-4) << what;
   EXPECT_EQ(json_number(s, "disconnected_tiles"), 0) << what;
   EXPECT_EQ(json_number(s, "glass_specks"), 0) << what;
+  EXPECT_EQ(json_number(s, "pinched_pieces"), 0) << what;
+  EXPECT_EQ(json_number(s, "threaded_pieces"), 0) << what;
   EXPECT_GE(json_number(s, "min"), r.targets.min_area) << what; // tile_area_px.min comes first
   expect_pixel_contract(r.map, r.targets.min_area, what);
   // Issue 12: a glazier can cut every piece as drawn (no narrow strip, neck, deep inside curve
@@ -150,7 +160,7 @@ TEST_P(ShippedPhoto, TilingMeetsTheQualityContract) {
 INSTANTIATE_TEST_SUITE_P(Segment, ShippedPhoto,
                          ::testing::Values("astronaut.png", "chelsea.png", "coffee.png", "rocket.jpg"));
 
-TEST(Segment, GeneralisesToUnseenPhotos) {
+TEST(Segment, MeetsTheContractOnSyntheticPhotos) {
   const int sizes[][2] = {{700, 380}, {333, 500}, {420, 420}};
   for (unsigned seed = 1; seed <= 3; ++seed) {
     const Photo photo = test::blob_photo(seed, sizes[seed - 1][0], sizes[seed - 1][1]);

@@ -1,7 +1,7 @@
 // A photo rendered at vitrail's defaults, as a new user would (`render PHOTO -o lit.png
 // --preview flat.png --save-map map.exr --json`), with what the window is judged by: the map,
 // the photo at the map's size, the preview, the lit window and --json's report.  And issue
-// 11's judgement of items 2 and 3 on it, shared by the shipped photos' tests and the unseen
+// 11's judgement of items 2 and 3 on it, shared by the shipped photos' tests and the sample
 // ones'.
 #pragma once
 

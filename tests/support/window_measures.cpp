@@ -90,6 +90,48 @@ double pearson(const std::vector<double>& a, const std::vector<double>& b) {
 
 } // namespace
 
+namespace {
+
+// Pieces per block (by centroid) against `detail` per block (its mean over the block's pixels):
+// Spearman's rho.
+double pieces_against(const cv::Mat1f& detail_px, const MapSource& map, int blocks) {
+  const int W = map.width(), H = map.height();
+  const std::size_t nb = static_cast<std::size_t>(blocks) * blocks;
+  std::vector<double> detail(nb, 0), px(nb, 0), pieces(nb, 0);
+  const float* tile = map.planes.plane(ch_tile);
+  int n = 0;
+  for (std::size_t i = 0; i < map.planes.pixels(); ++i) n = std::max(n, static_cast<int>(tile[i]));
+  std::vector<double> sx(n + 1, 0), sy(n + 1, 0), area(n + 1, 0);
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x) {
+      const std::size_t b = static_cast<std::size_t>(y * blocks / H) * blocks + x * blocks / W;
+      detail[b] += detail_px(y, x), px[b] += 1;
+      const int t = static_cast<int>(tile[static_cast<std::size_t>(y) * W + x]);
+      if (t > 0) sx[t] += x + 0.5, sy[t] += y + 0.5, area[t] += 1;
+    }
+  for (int t = 1; t <= n; ++t) {
+    if (area[t] <= 0) continue;
+    const int bx = std::min(blocks - 1, static_cast<int>(sx[t] / area[t] * blocks / W));
+    const int by = std::min(blocks - 1, static_cast<int>(sy[t] / area[t] * blocks / H));
+    pieces[static_cast<std::size_t>(by) * blocks + bx] += 1;
+  }
+  for (std::size_t b = 0; b < nb; ++b) detail[b] /= std::max(1.0, px[b]);
+  return pearson(ranks(pieces), ranks(detail));
+}
+
+// The photo's luma Y' (Rec. 601, 8-bit scale), as float: another signal than CIELAB L*.
+cv::Mat1f luma(const RgbImage& photo) {
+  cv::Mat1f y(photo.height, photo.width);
+  for (int r = 0; r < photo.height; ++r)
+    for (int c = 0; c < photo.width; ++c) {
+      const std::size_t i = (static_cast<std::size_t>(r) * photo.width + c) * 3;
+      y(r, c) = 0.299f * photo.rgb[i] + 0.587f * photo.rgb[i + 1] + 0.114f * photo.rgb[i + 2];
+    }
+  return y;
+}
+
+} // namespace
+
 double detail_correlation(const RgbImage& photo, const MapSource& map, int blocks) {
   const int W = map.width(), H = map.height();
   cv::Mat1f L(H, W);
@@ -103,27 +145,60 @@ double detail_correlation(const RgbImage& photo, const MapSource& map, int block
   cv::Sobel(L, gx, CV_32F, 1, 0, 3, 1.0 / 8.0);
   cv::Sobel(L, gy, CV_32F, 0, 1, 3, 1.0 / 8.0);
   cv::magnitude(gx, gy, mag);
-  const std::size_t nb = static_cast<std::size_t>(blocks) * blocks;
-  std::vector<double> detail(nb, 0), px(nb, 0), pieces(nb, 0);
-  const float* tile = map.planes.plane(ch_tile);
-  int n = 0;
-  for (std::size_t i = 0; i < map.planes.pixels(); ++i) n = std::max(n, static_cast<int>(tile[i]));
-  std::vector<double> sx(n + 1, 0), sy(n + 1, 0), area(n + 1, 0);
+  return pieces_against(mag, map, blocks);
+}
+
+double contour_correlation(const RgbImage& photo, const MapSource& map, int blocks) {
+  const int W = map.width(), H = map.height();
+  cv::Mat1f L(H, W);
   for (int y = 0; y < H; ++y)
     for (int x = 0; x < W; ++x) {
-      const std::size_t b = static_cast<std::size_t>(y * blocks / H) * blocks + x * blocks / W;
-      detail[b] += mag(y, x), px[b] += 1;
-      const int t = static_cast<int>(tile[static_cast<std::size_t>(y) * W + x]);
-      if (t > 0) sx[t] += x + 0.5, sy[t] += y + 0.5, area[t] += 1;
+      const std::size_t i = static_cast<std::size_t>(y) * W + x;
+      L(y, x) = static_cast<float>(srgb8_to_lab(photo.rgb[3 * i], photo.rgb[3 * i + 1], photo.rgb[3 * i + 2])[0]);
     }
-  for (int t = 1; t <= n; ++t) {
-    if (area[t] <= 0) continue;
-    const int bx = std::min(blocks - 1, static_cast<int>(sx[t] / area[t] * blocks / W));
-    const int by = std::min(blocks - 1, static_cast<int>(sy[t] / area[t] * blocks / H));
-    pieces[static_cast<std::size_t>(by) * blocks + bx] += 1;
-  }
-  for (std::size_t b = 0; b < nb; ++b) detail[b] /= std::max(1.0, px[b]);
-  return pearson(ranks(pieces), ranks(detail));
+  const cv::Mat edges = lightness_edges(L, 0.0025 * std::hypot(W, H)); // measure_window's strong edges
+  cv::Mat1f density;
+  edges.convertTo(density, CV_32F, 1.0 / 255.0);
+  return pieces_against(density, map, blocks);
+}
+
+cv::Mat long_lines(const cv::Mat& edges, double min_extent) {
+  cv::Mat labels, stats, centroids;
+  const int n = cv::connectedComponentsWithStats(edges, labels, stats, centroids, 8, CV_32S);
+  std::vector<char> keep(static_cast<std::size_t>(n), 0);
+  for (int k = 1; k < n; ++k)
+    keep[static_cast<std::size_t>(k)] =
+        std::max(stats.at<int>(k, cv::CC_STAT_WIDTH), stats.at<int>(k, cv::CC_STAT_HEIGHT)) >= min_extent;
+  cv::Mat1b out(edges.size(), static_cast<unsigned char>(0));
+  for (int y = 0; y < edges.rows; ++y)
+    for (int x = 0; x < edges.cols; ++x)
+      if (keep[static_cast<std::size_t>(labels.at<int>(y, x))] && labels.at<int>(y, x) > 0) out(y, x) = 255;
+  return out;
+}
+
+cv::Mat marr_hildreth_edges(const RgbImage& photo, double sigma, double min_slope) {
+  cv::Mat1f y = luma(photo);
+  cv::GaussianBlur(y, y, cv::Size(0, 0), sigma);
+  cv::Mat1f lap, gx, gy;
+  cv::Laplacian(y, lap, CV_32F, 3);
+  cv::Sobel(y, gx, CV_32F, 1, 0, 3, 1.0 / 8.0);
+  cv::Sobel(y, gy, CV_32F, 0, 1, 3, 1.0 / 8.0);
+  cv::Mat1b edges(y.size(), static_cast<unsigned char>(0));
+  for (int r = 0; r < y.rows; ++r)
+    for (int c = 0; c < y.cols; ++c) {
+      if (std::hypot(gx(r, c), gy(r, c)) < min_slope) continue;
+      // A sign change to the right or below: the pixel of the two nearer to zero is the edge.
+      const float v = lap(r, c);
+      for (const auto& [nr, nc] : {std::pair<int, int>{r, c + 1}, std::pair<int, int>{r + 1, c}}) {
+        if (nr >= y.rows || nc >= y.cols) continue;
+        const float w = lap(nr, nc);
+        if ((v < 0) != (w < 0) && v != w) {
+          if (std::fabs(v) <= std::fabs(w)) edges(r, c) = 255;
+          else if (std::hypot(gx(nr, nc), gy(nr, nc)) >= min_slope) edges(nr, nc) = 255;
+        }
+      }
+    }
+  return edges;
 }
 
 double outline_roughness(const MapSource& map, double sigma) {
@@ -326,16 +401,59 @@ BlockDeltaE block_delta_e(const RgbImage& a, const RgbImage& b, const std::vecto
   return r;
 }
 
-GlassClipping glass_clipping(const MapSource& map, const RgbImage& lit) {
+GlassClipping glass_clipping(const MapSource& map, const RgbImage& lit, int clip_level) {
   GlassClipping g;
   g.glass.resize(map.planes.pixels());
   for (std::size_t i = 0; i < g.glass.size(); ++i) {
     g.glass[i] = map.planes.plane(ch_a)[i] >= 0.999f;
     if (!g.glass[i]) continue;
     ++g.glass_px;
-    g.clipped += lit.rgb[3 * i] == 255 || lit.rgb[3 * i + 1] == 255 || lit.rgb[3 * i + 2] == 255;
+    g.clipped += lit.rgb[3 * i] >= clip_level || lit.rgb[3 * i + 1] >= clip_level || lit.rgb[3 * i + 2] >= clip_level;
   }
   return g;
+}
+
+SeenWindow seen_as_a_whole(const RgbImage& photo, const RgbImage& window, int blocks) {
+  // Linear light, averaged: what the eye takes in where it no longer tells lead from glass.
+  auto linear = [](std::uint8_t v) {
+    const double c = v / 255.0;
+    return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
+  };
+  auto lab_of = [](const std::array<double, 3>& rgb) { // linear sRGB to CIELAB (D65)
+    const double X = 0.4124 * rgb[0] + 0.3576 * rgb[1] + 0.1805 * rgb[2];
+    const double Y = 0.2126 * rgb[0] + 0.7152 * rgb[1] + 0.0722 * rgb[2];
+    const double Z = 0.0193 * rgb[0] + 0.1192 * rgb[1] + 0.9505 * rgb[2];
+    auto f = [](double t) { return t > 216.0 / 24389 ? std::cbrt(t) : (24389.0 / 27 * t + 16) / 116; };
+    const double fx = f(X / 0.95047), fy = f(Y), fz = f(Z / 1.08883);
+    return std::array<double, 3>{116 * fy - 16, 500 * (fx - fy), 200 * (fy - fz)};
+  };
+  const int W = photo.width, H = photo.height;
+  std::vector<std::array<double, 7>> acc(static_cast<std::size_t>(blocks) * blocks, {0, 0, 0, 0, 0, 0, 0});
+  std::array<double, 3> whole_a{0, 0, 0}, whole_b{0, 0, 0};
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x) {
+      const std::size_t i = static_cast<std::size_t>(y) * W + x;
+      auto& s = acc[static_cast<std::size_t>(y * blocks / H) * blocks + x * blocks / W];
+      for (int c = 0; c < 3; ++c) {
+        const double a = linear(photo.rgb[3 * i + c]), b = linear(window.rgb[3 * i + c]);
+        s[c] += a, s[3 + c] += b, whole_a[c] += a, whole_b[c] += b;
+      }
+      s[6] += 1;
+    }
+  SeenWindow r;
+  std::vector<double> de;
+  for (const auto& s : acc) {
+    if (s[6] < 1) continue;
+    const auto a = lab_of({s[0] / s[6], s[1] / s[6], s[2] / s[6]}), b = lab_of({s[3] / s[6], s[4] / s[6], s[5] / s[6]});
+    de.push_back(std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2])));
+  }
+  if (de.empty()) return r;
+  std::sort(de.begin(), de.end());
+  r.block_median_delta_e = de[de.size() / 2];
+  const double n = static_cast<double>(W) * H;
+  r.lightness_photo = lab_of({whole_a[0] / n, whole_a[1] / n, whole_a[2] / n})[0];
+  r.lightness_window = lab_of({whole_b[0] / n, whole_b[1] / n, whole_b[2] / n})[0];
+  return r;
 }
 
 PaintMeasures measure_paint(const RgbImage& photo, const MapSource& map, double lead_width) {
@@ -350,6 +468,11 @@ PaintMeasures measure_paint(const RgbImage& photo, const MapSource& map, double 
       L(y, x) = static_cast<float>(srgb8_to_lab(photo.rgb[3 * i], photo.rgb[3 * i + 1], photo.rgb[3 * i + 2])[0]);
     }
   const cv::Mat edges = lightness_edges(L, 2.0);
+  // The other rule's lines (issue 17, item 5): zero crossings of the luma's Laplacian of a
+  // Gaussian (sigma 2 px) where it rises at least 8 levels a pixel, in chains at least 2% of
+  // the diagonal long: the strong lines a painter traces, not texture, which he leaves to the
+  // matt (glazier-notes.md).
+  const cv::Mat other = long_lines(marr_hildreth_edges(photo, 2.0, 8.0), 0.02 * std::hypot(W, H));
 
   // Distances (px) to lead, to paint >= 0.25 and to an edge.
   cv::Mat1b not_lead(H, W), not_painted(H, W), not_edge(H, W);
@@ -383,6 +506,12 @@ PaintMeasures measure_paint(const RgbImage& photo, const MapSource& map, double 
       }
     }
   m.edge_recall = m.far_edges ? static_cast<double>(recalled) / static_cast<double>(m.far_edges) : NAN;
+  long long other_recalled = 0;
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x)
+      if (to_lead(y, x) > far && other.at<std::uint8_t>(y, x)) ++m.far_other_edges, other_recalled += to_paint(y, x) <= 2.0f;
+  m.other_edge_recall =
+      m.far_other_edges ? static_cast<double>(other_recalled) / static_cast<double>(m.far_other_edges) : NAN;
   m.paint_precision = m.far_painted ? static_cast<double>(precise) / static_cast<double>(m.far_painted) : NAN;
   return m;
 }
@@ -391,13 +520,13 @@ int glass_specks(const MapSource& map) {
   const int W = map.width(), H = map.height();
   const float* tile = map.planes.plane(ch_tile);
   const float* a = map.planes.plane(ch_a);
-  auto solid = [&](int i) { return tile[i] != 0 && a[i] >= 0.5f; };
+  auto glass = [&](int i) { return tile[i] != 0 && a[i] > 0.0f; };
   std::vector<char> seen(map.planes.pixels(), 0);
   std::vector<char> has_part(static_cast<std::size_t>(*std::max_element(tile, tile + map.planes.pixels())) + 1, 0);
   int specks = 0;
   std::vector<int> stack;
   for (int start = 0; start < W * H; ++start) {
-    if (!solid(start) || seen[start]) continue;
+    if (!glass(start) || seen[start]) continue;
     char& part = has_part[static_cast<std::size_t>(tile[start])];
     if (part) ++specks;
     part = 1;
@@ -407,8 +536,13 @@ int glass_specks(const MapSource& map) {
       const int i = stack.back();
       stack.pop_back();
       const int x = i % W, y = i / W;
-      for (int j : {x + 1 < W ? i + 1 : -1, x > 0 ? i - 1 : -1, y + 1 < H ? i + W : -1, y > 0 ? i - W : -1})
-        if (j >= 0 && !seen[j] && solid(j) && tile[j] == tile[i]) seen[j] = 1, stack.push_back(j);
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          const int nx = x + dx, ny = y + dy;
+          if (nx < 0 || ny < 0 || nx >= W || ny >= H) continue;
+          const int j = ny * W + nx;
+          if (!seen[j] && glass(j) && tile[j] == tile[i]) seen[j] = 1, stack.push_back(j);
+        }
     }
   }
   return specks;

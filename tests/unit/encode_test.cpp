@@ -53,9 +53,9 @@ TEST(Encode, ToneMapsStayWhiteAtAnyBrightness) {
       EXPECT_GE(y, t == Tonemap::reinhard && x < 1e3f ? 0.8f : 0.99f) << static_cast<int>(t) << " at " << x;
       EXPECT_LE(y, 1.0f);
     }
-  // And the soft shoulder is continuous and rising through its clamp at 32.
+  // And the soft shoulder is continuous and rising through its clamp at 64.
   float last = 0;
-  for (float x = 0.85f; x < 40.0f; x *= 1.01f) {
+  for (float x = 0.75f; x < 80.0f; x *= 1.01f) {
     const float y = apply_tonemap(Tonemap::soft, x);
     EXPECT_GE(y, last) << x;
     last = y;

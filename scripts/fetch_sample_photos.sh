@@ -7,15 +7,15 @@
 # licences are the packages' own (their copyright files are kept beside the photos); they are
 # test inputs here and are not redistributed with vitrail.  Idempotent: a DIR that holds every
 # photo, each with its checksum, is left as it is.
-#   scripts/fetch_unseen_photos.sh DIR
-# tests/segment/unseen_photos_test.cpp reads DIR (its ctest fixture runs this script).
+#   scripts/fetch_sample_photos.sh DIR
+# tests/segment/sample_photos_test.cpp reads DIR (its ctest fixture runs this script).
 set -euo pipefail
 if [ $# -ne 1 ]; then
-  echo "usage: scripts/fetch_unseen_photos.sh DIR" >&2
+  echo "usage: scripts/fetch_sample_photos.sh DIR" >&2
   exit 2
 fi
 dir=$1
-# package, folder in it, photos (keep in step with unseen_photos_test.cpp)
+# package, folder in it, photos (keep in step with sample_photos_test.cpp)
 opencv=(opencv-doc usr/share/doc/opencv-doc/examples/data
         messi5.jpg HappyFish.jpg baboon.jpg squirrel_cls.jpg starry_night.jpg fruits.jpg butterfly.jpg
         building.jpg home.jpg)
@@ -55,25 +55,25 @@ fetch() {
   if ! download "$package"; then
     # A machine whose packages were installed from an image may have no package lists yet.
     if ! { [ "$(id -u)" = 0 ] && apt-get update -qq >/dev/null 2>&1 && download "$package"; }; then
-      echo "fetch_unseen_photos: apt-get download $package failed (is Debian's archive reachable?):" >&2
+      echo "fetch_sample_photos: apt-get download $package failed (is Debian's archive reachable?):" >&2
       tail -3 "$work/$package.log" >&2
       exit 1
     fi
   fi
   local debs=("$work/${package}"_*.deb)
   if [ ${#debs[@]} -ne 1 ] || [ ! -f "${debs[0]}" ]; then
-    echo "fetch_unseen_photos: apt-get download $package gave no single .deb in $work" >&2
+    echo "fetch_sample_photos: apt-get download $package gave no single .deb in $work" >&2
     exit 1
   fi
   local members=()
   for p in "$@"; do members+=("./$folder/$p"); done
   if ! dpkg-deb --fsys-tarfile "${debs[0]}" | tar -x -C "$work" "${members[@]}"; then
-    echo "fetch_unseen_photos: ${debs[0]##*/} does not hold the photos under /$folder" >&2
+    echo "fetch_sample_photos: ${debs[0]##*/} does not hold the photos under /$folder" >&2
     exit 1
   fi
   for p in "$@"; do
     if ! matches "$work/$folder/$p"; then
-      echo "fetch_unseen_photos: $p from ${debs[0]##*/} is not the photo the tests were written for" \
+      echo "fetch_sample_photos: $p from ${debs[0]##*/} is not the photo the tests were written for" \
            "(SHA-256 $(sha256sum "$work/$folder/$p" | cut -d' ' -f1))" >&2
       exit 1
     fi
@@ -90,4 +90,4 @@ fetch() {
 }
 fetch "${opencv[@]}"
 fetch "${skimage[@]}"
-echo "fetch_unseen_photos: $(( ${#opencv[@]} + ${#skimage[@]} - 4 )) photos in $dir" >&2
+echo "fetch_sample_photos: $(( ${#opencv[@]} + ${#skimage[@]} - 4 )) photos in $dir" >&2
