@@ -17,6 +17,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cstdio>
+#include <functional>
 #include <iostream>
 #include <unistd.h>
 #include <map>
@@ -129,7 +130,12 @@ struct TableOptions {
       const std::string path = values.at("config");
       auto file = read_config_file(path, command, command_name(command));
       if (!file) return file.error();
-      for (const ConfigValue& v : *file) VT_TRY(set_param(p, *v.def, v.text));
+      for (const ConfigValue& v : *file) {
+        VT_TRY(set_param(p, *v.def, v.text));
+        if (options.at(v.def->name)->count() == 0 &&
+            std::find(p.run.from_config.begin(), p.run.from_config.end(), v.def->name) == p.run.from_config.end())
+          p.run.from_config.emplace_back(v.def->name);
+      }
     }
     for (const ParamDef& def : param_table()) {
       if (!(def.commands & command)) continue;
@@ -218,37 +224,77 @@ void add_file_command(CLI::App& parent, FileCommand& c, unsigned command,
   c.run = run;
 }
 
+// Runs `job` with `params`; a usage error that names an option only a --config file gave is
+// no error of the command line's (issue 22, item 3): one shared file serves several commands
+// and outputs, and its time of day for sequences is no fault of a PNG's render.  The option
+// is put back to its default and the job run again (usage errors come before any work).
+Result<Json> ignoring_inapplicable_config(Params params, const std::function<Result<Json>(const Params&)>& job) {
+  for (;;) {
+    Result<Json> r = job(params);
+    if (r || r.error().kind != ErrorKind::usage) return r;
+    const std::string& subject = r.error().subject;
+    if (subject.rfind("--", 0) != 0) return r;
+    const std::string name = subject.substr(2);
+    auto& configured = params.run.from_config;
+    const auto it = std::find(configured.begin(), configured.end(), name);
+    const ParamDef* def = find_param(name);
+    if (it == configured.end() || !def) return r;
+    configured.erase(it);
+    reset_param(params, *def);
+  }
+}
+
+// The log of one input of a batch: every line names the input (issue 22, item 5), so that
+// messages from inputs run side by side (--jobs) can be told apart.
+Log log_for_input(const Log& log, const std::string& input) {
+  Log l = log;
+  const std::string name = input == "-" ? "standard input" : input;
+  if (log.info) l.info = [info = log.info, name](const std::string& m) { info(name + ": " + m); };
+  if (log.warning) l.warning = [warning = log.warning, name](const std::string& m) { warning(name + ": " + m); };
+  return l;
+}
+
+// An error line in a batch names its input, unless it does already.
+std::string error_for_input(const Error& e, const std::string& input, bool single) {
+  const std::string what = e.what();
+  const std::string name = input == "-" ? "standard input" : input;
+  if (single || what.find(name) != std::string::npos) return what;
+  return name + ": " + what;
+}
+
 int run_file_command(const FileCommand& c) {
   auto params = c.options.params();
   if (!params) {
     print_error(params.error().what());
     return exit_code_for(params.error());
   }
-  auto items = plan_batch(c.inputs, c.output, params->sequence.shard);
+  // Every output of every input is checked before any work (lib/batch/batch.hpp).
+  auto items = plan_batch(c.inputs, c.output, params->sequence.shard, *params);
   if (!items) {
     print_error(items.error().what());
     return exit_code_for(items.error());
   }
-  if (Status s = check_side_outputs(*params, c.inputs.size()); !s.ok()) {
-    print_error(s.error().what());
-    return exit_code_for(s.error());
-  }
   const Log log = make_log(*params);
   const bool single = c.inputs.size() == 1;
+  if (items->empty())
+    log.note("--shard " + params->sequence.shard + ": none of the " + std::to_string(c.inputs.size()) +
+             " input(s) falls to this shard; nothing to do");
   int last_code = exit_ok;
   const int failed = run_batch(
       *items, *params, static_cast<int>(params->sequence.jobs),
       [&](const BatchItem& item, const Params& shared) -> Result<Json> {
         const Params p = side_outputs_for(shared, item);
+        const Log item_log = single ? log : log_for_input(log, item.input);
         // A template's folders ('out/{stem}/lit.png') are made for the item, and go again if
         // it fails.
         TemplateFolders folders;
         VT_TRY(folders.make(shared, c.output, item));
         auto run_item = [&]() -> Result<Json> {
-          if (item.input != "-") return c.run(item.input, item.output, p, log);
+          if (item.input != "-")
+            return ignoring_inapplicable_config(p, [&](const Params& q) { return c.run(item.input, item.output, q, item_log); });
           auto in = StdinFile::read_all(std::size_t(4) << 30);
           if (!in) return in.error();
-          auto r = c.run(in->path(), item.output, p, log);
+          auto r = ignoring_inapplicable_config(p, [&](const Params& q) { return c.run(in->path(), item.output, q, item_log); });
           if (!r) return in->rename(r.error());
           r->set("input", "-");
           return r;
@@ -258,8 +304,9 @@ int run_file_command(const FileCommand& c) {
         return r;
       },
       [&](const BatchItem& item, const Result<Json>& r) {
+        const Log item_log = single ? log : log_for_input(log, item.input);
         if (!r) {
-          print_error(r.error().what());
+          print_error(error_for_input(r.error(), item.input, single));
           last_code = exit_code_for(r.error());
           if (params->run.json && item.output != "-") { // stdout is the image's when -o -
             Json j = Json::object();
@@ -277,10 +324,9 @@ int run_file_command(const FileCommand& c) {
           j.set("input_index", item.index);
           emit_json(*params, j);
         }
-        if (item.output != "-") log.note("wrote " + item.output);
-        const Params side = side_outputs_for(*params, item);
-        if (!side.room.floor.empty()) log.note("wrote the floor's light pool " + side.room.floor);
-        if (!side.room.scene.empty()) log.note("wrote the scene " + side.room.scene);
+        if (item.output != "-") item_log.note("wrote " + item.output);
+        for (const auto& [what, path] : written_side_outputs(side_outputs_for(*params, item)))
+          item_log.note("wrote " + what + " " + path);
       });
   if (failed == 0) return exit_ok;
   if (!single) log.note(std::to_string(failed) + " of " + std::to_string(items->size()) + " inputs failed");
@@ -454,11 +500,15 @@ int run(int argc, char** argv) {
       if (!in) {
         result = in.error();
       } else {
-        result = sequence_file(in->path(), sequence_out, p, log, [&](const Json& frame) { emit_json(p, with_input_index(frame)); });
+        result = ignoring_inapplicable_config(p, [&](const Params& q) {
+          return sequence_file(in->path(), sequence_out, q, log, [&](const Json& frame) { emit_json(q, with_input_index(frame)); });
+        });
         if (!result) result = in->rename(result.error());
       }
     } else {
-      result = sequence_file(sequence_in, sequence_out, p, log, [&](const Json& frame) { emit_json(p, with_input_index(frame)); });
+      result = ignoring_inapplicable_config(p, [&](const Params& q) {
+        return sequence_file(sequence_in, sequence_out, q, log, [&](const Json& frame) { emit_json(q, with_input_index(frame)); });
+      });
     }
     if (!result) {
       print_error(result.error().what());

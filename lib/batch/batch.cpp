@@ -53,30 +53,50 @@ std::string expand_output_template(const std::string& pattern, const std::string
 }
 
 namespace {
-std::string* side_output(Params& p, int k) {
-  std::string* outs[] = {&p.room.floor, &p.room.scene, &p.segment.preview, &p.segment.save_map};
-  return outs[k];
-}
-constexpr const char* side_output_names[] = {"--floor", "--scene", "--preview", "--save-map"};
+
+// Every output of a command but -o: each takes -o's placeholders, and with several inputs must
+// hold one (issue 22, item 1).
+struct SideOutput {
+  const char* option;
+  std::string& (*at)(Params&);
+  const char* what; // for "wrote ...": what the file holds
+};
+const SideOutput side_outputs[] = {
+    {"--floor", +[](Params& p) -> std::string& { return p.room.floor; }, "the floor's light pool"},
+    {"--scene", +[](Params& p) -> std::string& { return p.room.scene; }, "the scene"},
+    {"--preview", +[](Params& p) -> std::string& { return p.segment.preview; }, "the flat window"},
+    {"--save-map", +[](Params& p) -> std::string& { return p.segment.save_map; }, "the map"},
+    {"--pattern", +[](Params& p) -> std::string& { return p.segment.pattern; }, "the cartoon"},
+    {"--cut-list", +[](Params& p) -> std::string& { return p.segment.cut_list; }, "the cut list"},
+};
+
 } // namespace
 
 Status check_side_outputs(const Params& params, std::size_t inputs) {
   Params p = params;
-  for (int k = 0; k < 4; ++k) {
-    const std::string& t = *side_output(p, k);
+  for (const SideOutput& o : side_outputs) {
+    const std::string& t = o.at(p);
     if (inputs > 1 && !t.empty() && !has_placeholder(t))
-      return Error::usage(side_output_names[k], "with several inputs, it must hold {stem}, {name} or {index} like -o "
-                                                "(got '" + t + "')");
+      return Error::usage(o.option, "with several inputs, it must hold {stem}, {name} or {index} like -o, or every "
+                                    "input would write it (got '" + t + "')");
   }
   return {};
+}
+
+std::vector<std::pair<std::string, std::string>> written_side_outputs(const Params& expanded) {
+  Params p = expanded;
+  std::vector<std::pair<std::string, std::string>> out;
+  for (const SideOutput& o : side_outputs)
+    if (!o.at(p).empty()) out.emplace_back(o.what, o.at(p));
+  return out;
 }
 
 Status TemplateFolders::make(const Params& params, const std::string& out_template, const BatchItem& item) {
   std::vector<std::string> paths;
   if (has_placeholder(out_template) && item.output != "-") paths.push_back(item.output);
   Params templates = params, expanded = side_outputs_for(params, item);
-  for (int k = 0; k < 4; ++k)
-    if (has_placeholder(*side_output(templates, k))) paths.push_back(*side_output(expanded, k));
+  for (const SideOutput& o : side_outputs)
+    if (has_placeholder(o.at(templates))) paths.push_back(o.at(expanded));
   auto parent = [](const std::string& p) {
     const auto slash = p.find_last_of('/');
     return slash == std::string::npos ? std::string() : p.substr(0, slash);
@@ -101,15 +121,15 @@ void TemplateFolders::remove_if_empty() {
 
 Params side_outputs_for(const Params& params, const BatchItem& item) {
   Params p = params;
-  for (int k = 0; k < 4; ++k) {
-    std::string& t = *side_output(p, k);
+  for (const SideOutput& o : side_outputs) {
+    std::string& t = o.at(p);
     if (!t.empty()) t = expand_output_template(t, item.input, item.index);
   }
   return p;
 }
 
 Result<std::vector<BatchItem>> plan_batch(const std::vector<std::string>& inputs, const std::string& out_template,
-                                          const std::string& shard_text) {
+                                          const std::string& shard_text, const Params& params) {
   if (inputs.empty()) return Error::usage("INPUT", "no input given");
   if (inputs.size() > 1 && !has_placeholder(out_template))
     return Error::usage("-o", "with several inputs, -o must hold {stem}, {name} or {index} to tell their outputs "
@@ -118,17 +138,37 @@ Result<std::vector<BatchItem>> plan_batch(const std::vector<std::string>& inputs
     return Error::usage("INPUT", "standard input ('-') can be read only once");
   if (inputs.size() > 1 && out_template == "-")
     return Error::usage("-o", "several inputs cannot all be written to standard output");
+  VT_TRY(check_side_outputs(params, inputs.size()));
   auto shard = parse_shard(shard_text);
   if (!shard) return shard.error();
+  // Every output of every input, before any work (and of every shard's, so that machines
+  // sharing a folder cannot write over each other): two that name one file are refused.
+  // Files are compared as check_distinct_outputs compares them ('.', '..' and links resolved).
   std::vector<BatchItem> items;
-  std::map<std::string, std::string> owner;
+  std::map<std::string, std::pair<std::string, std::string>> owner; // file -> (input, option)
+  auto file_key = [](const std::string& path) {
+    std::error_code ec;
+    const std::filesystem::path c = std::filesystem::weakly_canonical(path, ec);
+    return ec ? std::filesystem::path(path).lexically_normal().string() : c.string();
+  };
   for (std::size_t k = 0; k < inputs.size(); ++k) {
     BatchItem it{static_cast<int>(k), inputs[k], expand_output_template(out_template, inputs[k], static_cast<int>(k))};
-    if (it.output != "-") {
-      auto [pos, fresh] = owner.emplace(it.output, it.input);
-      if (!fresh)
-        return Error::usage("-o", "inputs '" + pos->second + "' and '" + it.input + "' would both write '" +
-                                      it.output + "' (use {index} or {name})");
+    std::vector<std::pair<std::string, std::string>> outputs; // (option, path)
+    if (it.output != "-") outputs.emplace_back("-o", it.output);
+    Params expanded = side_outputs_for(params, it);
+    for (const SideOutput& o : side_outputs)
+      if (!o.at(expanded).empty() && o.at(expanded) != "-") outputs.emplace_back(o.option, o.at(expanded));
+    for (const auto& [option, path] : outputs) {
+      const std::string key = file_key(path);
+      if (key == "/dev/null") continue; // a sink takes any number of outputs
+      const auto [pos, fresh] = owner.emplace(key, std::make_pair(it.input, option));
+      if (fresh) continue;
+      const auto& [other_input, other_option] = pos->second;
+      if (other_input == it.input && inputs.size() == 1)
+        return Error::usage(option, "names the same file as " + other_option + " ('" + path + "'): one would replace "
+                                    "the other");
+      return Error::usage(option, "inputs '" + other_input + "' (" + other_option + ") and '" + it.input + "' (" +
+                                      option + ") would both write '" + path + "' (use {stem}, {name} or {index})");
     }
     if (static_cast<int>(k) % shard->n == shard->k) items.push_back(std::move(it));
   }

@@ -24,16 +24,20 @@ struct BatchItem {
 };
 
 // Expands the template: {stem} (file name without extension), {name} (file name), {index}.
-// With several inputs the template must tell them apart; two inputs may not share an output.
-// Errors name -o or --shard.
-// The other outputs of a command (--floor, --scene, --preview, --save-map) take the same
-// placeholders as -o; with several inputs each must hold one, or they would overwrite each
-// other (a usage error naming the option).  side_outputs_for() expands them for one item.
+// With several inputs the template must tell them apart.  Errors name -o or --shard.
+// The other outputs of a command (--floor, --scene, --preview, --save-map, --pattern,
+// --cut-list) take the same placeholders as -o; with several inputs each must hold one, or
+// they would overwrite each other (a usage error naming the option).  side_outputs_for()
+// expands them for one item.
 Status check_side_outputs(const Params& params, std::size_t inputs);
 Params side_outputs_for(const Params& params, const BatchItem& item);
+// The side outputs `expanded` (side_outputs_for's) will write: (what the file holds, path).
+std::vector<std::pair<std::string, std::string>> written_side_outputs(const Params& expanded);
 
+// The items of this shard (--shard K/N), after checking every output of every input, -o's and
+// the side outputs': no two name one file (errors name the option and both inputs).
 Result<std::vector<BatchItem>> plan_batch(const std::vector<std::string>& inputs, const std::string& out_template,
-                                          const std::string& shard);
+                                          const std::string& shard, const Params& params);
 
 std::string expand_output_template(const std::string& pattern, const std::string& input, int index);
 

@@ -34,6 +34,11 @@ Json param_json(const Params& params, const ParamDef& def) {
       def.at);
 }
 
+void reset_param(Params& params, const ParamDef& def) {
+  Params defaults = default_params();
+  std::visit([&](auto f) { f(params) = f(defaults); }, def.at);
+}
+
 std::string help_text(const ParamDef& def) {
   std::string h = def.help;
   if (def.type == ParamType::choice) {

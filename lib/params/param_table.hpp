@@ -75,6 +75,9 @@ const ParamDef* find_param(std::string_view name);
 // Params with every default of the table applied (optional parameters stay unset).
 Params default_params();
 
+// Puts the parameter back to the table's default (unset, for an optional one).
+void reset_param(Params& params, const ParamDef& def);
+
 // Parses `text` as the parameter's value, validates it against the table and stores it.
 // Errors are usage errors naming the option ('--ior: ...').  (lib/params/param_values.cpp)
 Status set_param(Params& params, const ParamDef& def, std::string_view text);

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "params/room_params.hpp"
 #include "params/segment_params.hpp"
@@ -58,6 +59,9 @@ struct RunParams {
   bool json = false;        // --json
   bool quiet = false;       // --quiet
   std::string config;       // --config FILE (TOML), applied under the command line
+  // The options a --config file set and the command line did not: where one cannot apply to
+  // a command's output, it is ignored, not refused (issue 22, item 3; apps/vitrail/cli.cpp).
+  std::vector<std::string> from_config; // names without dashes
 };
 
 struct Params {

@@ -121,8 +121,9 @@ void add_segment_params(std::vector<ParamDef>& t) {
        "narrowest piece a glazier can cut and groze, in mm: a narrower piece, or one with a neck "
        "narrower than this, is listed in --json's pattern.warnings",
        0.5, 100, nullptr, nullptr, +[](Params& p) -> double& { return p.segment.min_width_mm; }});
-  add({"page", ParamType::choice, cmd_cartoon, "Cartoon", "a4",
-       "paper that a PDF --pattern is tiled over", unbounded_lo, unbounded_hi, "a4|letter", nullptr,
+  add({"page", ParamType::choice, cmd_cartoon, "Cartoon", nullptr,
+       "paper that a PDF --pattern is tiled over (a4 when not given; only with --pattern FILE.pdf)", unbounded_lo,
+       unbounded_hi, "a4|letter", nullptr,
        +[](Params& p) -> std::string& { return p.segment.page; }});
 }
 

@@ -74,6 +74,11 @@ Status check_cartoon_outputs(const SegmentParams& sp) {
     auto f = cartoon::pattern_format(sp.pattern);
     if (!f) return f.error();
     VT_TRY(check_optional_destination("--pattern", sp.pattern));
+    if (!sp.page.empty() && *f != "pdf")
+      return Error::usage("--page", "sets the paper of a PDF cartoon, and --pattern '" + sp.pattern + "' is " + *f +
+                                        " (at full size, on one sheet)");
+  } else if (!sp.page.empty()) {
+    return Error::usage("--page", "sets the paper of the cartoon's PDF, and there is none: give --pattern FILE.pdf");
   }
   return check_optional_destination("--cut-list", sp.cut_list);
 }
@@ -537,10 +542,9 @@ Result<PlannedWindow> plan_window(const Photo& photo, const Params& params, cons
   out.glass.pieces = lit->pieces;
   out.glass.unreachable = lit->unreachable;
   out.glass.worst_delta_e = lit->worst_delta_e;
-  if (lit->unreachable > 0)
-    log.note(std::to_string(lit->unreachable) + " of " + std::to_string(lit->pieces) +
-             " pieces are brighter than clear glass shows them in the default light: they are clear there, "
-             "a little darker than chosen");
+  // Pieces brighter than clear glass shows them (clear there, a little darker than chosen) are
+  // in --json's glass.unreachable_pieces only: nearly every photo has a few, and there is
+  // nothing to do about them (issue 22, item 5).
   out.shown.assign(plan.pieces.size(), {1.0f, 1.0f, 1.0f});
   for (std::size_t l = 1; l < plan.pieces.size(); ++l)
     for (int c = 0; c < 3; ++c) out.shown[l][c] = plan.pieces[l].shown[c];

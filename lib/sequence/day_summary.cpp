@@ -1,6 +1,7 @@
 #include "sequence/day_summary.hpp"
 
 #include "core/atomic_file.hpp"
+#include "core/parallel.hpp"
 #include "core/quiet_stderr.hpp"
 #include "core/srgb.hpp"
 #include "output/encode.hpp"
@@ -14,6 +15,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <future>
+#include <optional>
 
 namespace vitrail {
 namespace {
@@ -36,6 +39,13 @@ Result<cv::Mat> read_frame_rgb8(const std::string& path) {
   if (!in) return Error::input(path, "frame is missing or unreadable (render every frame, all shards, first): " +
                                          OIIO::geterror());
   const OIIO::ImageSpec spec = in->spec();
+  if (spec.format.basetype == OIIO::TypeDesc::UINT8 && spec.nchannels >= 3) {
+    // An 8-bit frame (the PNG and JPEG of most days) is taken as it is: no float and back.
+    cv::Mat out(spec.height, spec.width, CV_8UC3);
+    if (!in->read_image(0, 0, 0, 3, OIIO::TypeUInt8, out.data, 3) || in->has_error())
+      return Error::input(path, "cannot read frame: " + in->geterror());
+    return out;
+  }
   const bool linear = spec.format.basetype == OIIO::TypeDesc::FLOAT || spec.format.basetype == OIIO::TypeDesc::HALF;
   std::vector<float> px(static_cast<std::size_t>(spec.width) * spec.height * 3);
   if (!in->read_image(0, 0, 0, std::min(3, spec.nchannels), OIIO::TypeFloat, px.data(), 3 * sizeof(float)) ||
@@ -139,11 +149,23 @@ Status contact_sheet(const std::vector<PlannedFrame>& frames, const std::string&
                 params.sequence.lat.value_or(0), params.sequence.lon.value_or(0), params.sequence.facing.value_or(180),
                 zone.c_str());
   cv::putText(sheet, title, {gap, 21}, cv::FONT_HERSHEY_SIMPLEX, 0.55, cv::Scalar(230, 230, 230), 1, cv::LINE_AA);
+  // The frames are read back and shrunk on every thread (reading them is most of the cost).
+  std::vector<cv::Mat> thumbs(static_cast<std::size_t>(n));
+  std::vector<std::optional<Error>> failed(static_cast<std::size_t>(n));
+  parallel_rows(n, static_cast<int>(params.run.threads), [&](int k0, int k1) {
+    for (int k = k0; k < k1; ++k) {
+      auto img = k == 0 ? std::move(first) : read_frame_rgb8(frames[static_cast<std::size_t>(k)].path);
+      if (!img) {
+        failed[static_cast<std::size_t>(k)] = img.error();
+        continue;
+      }
+      cv::resize(*img, thumbs[static_cast<std::size_t>(k)], {tw, th}, 0, 0, cv::INTER_AREA);
+    }
+  }, 1);
+  for (const auto& e : failed)
+    if (e) return *e;
   for (int k = 0; k < n; ++k) {
-    auto img = k == 0 ? std::move(first) : read_frame_rgb8(frames[k].path);
-    if (!img) return img.error();
-    cv::Mat thumb;
-    cv::resize(*img, thumb, {tw, th}, 0, 0, cv::INTER_AREA);
+    const cv::Mat& thumb = thumbs[static_cast<std::size_t>(k)];
     const int x = gap + (k % cols) * (tw + gap), y = title_h + (k / cols) * (th + label_h + gap);
     thumb.copyTo(sheet(cv::Rect(x, y, tw, th)));
     const cv::Scalar colour = frames[k].lit ? cv::Scalar(235, 215, 150) : cv::Scalar(140, 140, 140);
@@ -175,14 +197,30 @@ Status video(const std::vector<PlannedFrame>& frames, const std::string& path, d
     std::vector<OIIO::ImageSpec> specs(frames.size(), spec);
     if (!out->open(file.temp_path(), static_cast<int>(specs.size()), specs.data()))
       return Error::output(path, "cannot write: " + out->geterror());
-    for (std::size_t k = 0; k < frames.size(); ++k) {
-      auto img = k == 0 ? std::move(first) : read_frame_rgb8(frames[k].path);
+    // OpenImageIO's GIF writer chooses a palette for each frame and dithers it, about a tenth
+    // of a second a frame on these machines (most of a GIF's time: docs/command-line.md): the
+    // next frame is read back and shrunk meanwhile.
+    auto shrunk = [&](Result<cv::Mat> img) -> Result<cv::Mat> {
       if (!img) return img.error();
       cv::Mat small;
       cv::resize(*img, small, {w, h}, 0, 0, cv::INTER_AREA);
+      return small;
+    };
+    std::future<Result<cv::Mat>> next = std::async(std::launch::deferred, shrunk, std::move(first));
+    for (std::size_t k = 0; k < frames.size(); ++k) {
+      auto small = next.get();
+      if (k + 1 < frames.size())
+        next = std::async(std::launch::async, [&shrunk, &frames, k] { return shrunk(read_frame_rgb8(frames[k + 1].path)); });
+      if (!small) {
+        if (next.valid()) next.wait();
+        return small.error();
+      }
       if (k > 0 && !out->open(file.temp_path(), spec, OIIO::ImageOutput::AppendSubimage))
         return Error::output(path, "cannot write: " + out->geterror());
-      if (!out->write_image(OIIO::TypeUInt8, small.data)) return Error::output(path, "cannot write: " + out->geterror());
+      if (!out->write_image(OIIO::TypeUInt8, small->data)) {
+        if (next.valid()) next.wait();
+        return Error::output(path, "cannot write: " + out->geterror());
+      }
     }
     if (!out->close()) return Error::output(path, "cannot write: " + out->geterror());
     out.reset();

@@ -95,7 +95,9 @@ Result<std::vector<PlannedFrame>> plan_frames(const Params& params, const std::s
   if (!to) return to.error();
   auto every = parse_duration_minutes(q.every, "--every");
   if (!every) return every.error();
-  if (*to < *from) return Error::usage("--to", "is before --from (" + q.to + " < " + q.from + ")");
+  // A --to before --from is the next morning: a night, 20:00 to 06:00, runs across midnight
+  // (issue 22, item 6).
+  const double to_minutes = *to < *from ? *to + 24 * 60.0 : *to;
   // The frames are --every apart in real time, from the instant of --from to that of --to:
   // on the day the clocks change, 06:00 to 21:00 is 14 or 16 hours, and the sun does not
   // jump.
@@ -103,7 +105,7 @@ Result<std::vector<PlannedFrame>> plan_frames(const Params& params, const std::s
   midnight.hour = midnight.minute = 0;
   midnight.second = 0;
   const long long first_ms = utc_ms(local_from_wall_clock(*zone, add_minutes(midnight, *from)));
-  const long long last_ms = utc_ms(local_from_wall_clock(*zone, add_minutes(midnight, *to)));
+  const long long last_ms = utc_ms(local_from_wall_clock(*zone, add_minutes(midnight, to_minutes)));
   const long long step_ms = std::max(1LL, static_cast<long long>(std::llround(*every * 60000.0)));
   const double span = static_cast<double>(last_ms - first_ms) / 60000.0;
   const long count = static_cast<long>(std::floor(span / *every + 1e-9)) + 1;

@@ -34,13 +34,18 @@ std::string hex(std::uint64_t h) {
 
 } // namespace
 
-std::string sequence_base_key(const Params& params, const MapSource& map) {
+std::string sequence_base_key(const Params& params, const MapSource& map, const OutputFormat& format) {
   // Options that choose which frames exist or what else is written, not what a frame holds.
   static const std::set<std::string> not_in_key = {"from", "to", "every", "max-frames", "contact-sheet", "video", "fps"};
+  // And those the frames' format ignores (issue 22, item 6): --quality is JPEG's and WebP's,
+  // the tone map an integer format's; a float frame holds the radiance itself.
+  const bool lossy = format.name == "jpg" || format.name == "webp";
+  const bool integer = !format.is_float();
   Json p = Json::object();
   for (const auto& def : param_table()) {
     if (!(def.commands & cmd_sequence) || def.type == ParamType::flag || !def.recorded) continue;
     if (not_in_key.count(def.name)) continue;
+    if ((def.name == std::string("quality") && !lossy) || (def.name == std::string("tonemap") && !integer)) continue;
     Json v = param_json(params, def);
     if (v.type() != Json::Type::null) p.set(def.name, std::move(v));
   }

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "mapsource/map_source.hpp"
+#include "output/output_format.hpp"
 #include "params/params.hpp"
 #include "sequence/frame_plan.hpp"
 
@@ -13,8 +14,9 @@ namespace vitrail {
 
 // Everything but the frame's time that decides a frame's pixels and encoding: the map's
 // content, the parameters (not those that only choose which frames exist, like --to, nor
-// those that only steer the run), the program's version.
-std::string sequence_base_key(const Params& params, const MapSource& map);
+// those that only steer the run, nor those the frames' `format` ignores: --quality but for
+// JPEG and WebP, --tonemap for float frames), the program's version.
+std::string sequence_base_key(const Params& params, const MapSource& map, const OutputFormat& format);
 
 // 16 hex digits (FNV-1a 64) of the base key and the frame's time and sun.
 std::string frame_key(const std::string& base_key, const PlannedFrame& frame);

@@ -85,7 +85,8 @@ struct SequenceSetup {
   double setup_ms = 0;
 };
 
-Result<SequenceSetup> set_up(const MapSource& map, const Params& params, const Log& log) {
+Result<SequenceSetup> set_up(const MapSource& map, const Params& params, const OutputFormat& frames_format,
+                             const Log& log) {
   const auto t0 = Clock::now();
   SequenceSetup s;
   const int threads = static_cast<int>(params.run.threads);
@@ -112,7 +113,7 @@ Result<SequenceSetup> set_up(const MapSource& map, const Params& params, const L
   if (!choice) return choice.error();
   s.choice = std::move(*choice);
   VT_TRY(s.choice.backend->load(*s.prepared));
-  s.base_key = sequence_base_key(params, map);
+  s.base_key = sequence_base_key(params, map, frames_format);
   s.setup_ms = ms_since(t0);
   return s;
 }
@@ -222,7 +223,7 @@ Result<Json> run_planned(SequencePlan& plan, const MapSource& map, const std::st
                          const Params& params, const Log& log, const std::function<void(const Json&)>& emit) {
   const auto t_start = Clock::now();
   select_shard(plan);
-  auto setup = set_up(map, params, log);
+  auto setup = set_up(map, params, plan.write.format, log);
   if (!setup) return setup.error();
   SequenceSetup& s = *setup;
   s.segmented = plan.segmented;
@@ -248,6 +249,9 @@ Result<Json> run_planned(SequencePlan& plan, const MapSource& map, const std::st
     for (const PlannedFrame* f : plan.mine)
       if (frame_is_complete(f->path, frame_key(s.base_key, *f))) skip[f->index] = true, ++skipped;
   const int to_render = static_cast<int>(plan.mine.size()) - skipped;
+  if (plan.mine.empty())
+    log.note("sequence: --shard " + params.sequence.shard + ": none of the " + std::to_string(plan.frames.size()) +
+             " frames falls to this shard; nothing to do");
   log.note("sequence: " + std::to_string(plan.frames.size()) + " frames" +
            (plan.shard.n > 1 ? ", shard " + params.sequence.shard + " has " + std::to_string(plan.mine.size()) : "") +
            (skipped ? ", " + std::to_string(skipped) + " already complete" : "") + ", rendering " +
@@ -304,17 +308,24 @@ Result<Json> run_planned(SequencePlan& plan, const MapSource& map, const std::st
   Json timings = Json::object();
   timings.set("setup_ms", s.setup_ms);
   timings.set("render_ms", render_ms);
-  timings.set("total_ms", ms_since(t_start));
-  timings.set("per_frame_ms", to_render ? ms_since(t_start) / to_render : 0.0);
-  summary.set("timings", timings);
+  const double frames_ms = ms_since(t_start);
+  timings.set("frames_ms", frames_ms);
+  timings.set("per_frame_ms", to_render ? frames_ms / to_render : 0.0);
+  // The day's summaries are timed too (issue 22, item 6): they read every frame back.
   if (!params.sequence.contact_sheet.empty()) {
+    const auto t0 = Clock::now();
     VT_TRY(write_contact_sheet(plan.frames, params.sequence.contact_sheet, params, log));
+    timings.set("contact_sheet_ms", ms_since(t0));
     summary.set("contact_sheet", params.sequence.contact_sheet);
   }
   if (!params.sequence.video.empty()) {
+    const auto t0 = Clock::now();
     VT_TRY(write_video(plan.frames, params.sequence.video, params.sequence.fps, log));
+    timings.set("video_ms", ms_since(t0));
     summary.set("video", params.sequence.video);
   }
+  timings.set("total_ms", ms_since(t_start));
+  summary.set("timings", timings);
   summary.set("params", params_json(params, cmd_sequence, plan.segmented));
   return summary;
 }

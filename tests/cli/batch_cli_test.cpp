@@ -1,10 +1,13 @@
 // Many inputs in one call, standard input, and photos as sequence inputs: what scripts and
 // batch jobs rely on.
+#include "support/json_reader.hpp"
+#include "support/synthetic_photos.hpp"
 #include "support/test_support.hpp"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <sstream>
 
 namespace vitrail {
@@ -43,6 +46,24 @@ TEST(BatchCli, OneBadInputIsReportedAndTheOthersComplete) {
     }
   EXPECT_EQ(error_lines, 1) << r.err;
   EXPECT_NE(r.out.find("\"error\":"), std::string::npos) << "the failure is in --json too";
+  // Its keys are those docs/command-line.md gives a failed input (issue 22, item 7).
+  const std::string doc = test::read_file(std::string(VITRAIL_SOURCE_DIR) + "/docs/command-line.md");
+  const auto doc_at = doc.find("input gives `{");
+  ASSERT_NE(doc_at, std::string::npos) << "docs/command-line.md describes a failed input's object";
+  std::string keys;
+  for (const char c : doc.substr(doc_at + 14, doc.find('}', doc_at) - doc_at - 14))
+    if (c != '"' && c != ' ') keys += c;
+  const auto objects = test::parse_json_lines(r.out);
+  ASSERT_TRUE(objects) << r.out;
+  int failures = 0;
+  for (const test::JsonValue& o : *objects) {
+    if (!o.at("error")) continue;
+    ++failures;
+    std::string got;
+    for (const auto& [key, value] : o.members) got += (got.empty() ? "" : ",") + key;
+    EXPECT_EQ(got, keys) << "the failed input's object, as docs/command-line.md gives it";
+  }
+  EXPECT_EQ(failures, 1);
   EXPECT_EQ(lines(r.out), 3);
   // Each line, whatever order the inputs finished in, names its input by index: the failure
   // is input 1, and each success's output is the one its index made.
@@ -91,6 +112,122 @@ TEST(BatchCli, TemplatesMustTellOutputsApart) {
   EXPECT_EQ(clash.exit_code, 2);
   EXPECT_NE(clash.err.find("would both write"), std::string::npos) << clash.err;
   EXPECT_TRUE(dir.entries().empty());
+}
+
+// Issue 22, item 1: every side output takes the placeholders, is checked as -o is, and makes
+// its folders; two outputs of one run never name the same file, refused before any work.
+TEST(BatchCli, EverySideOutputTakesThePlaceholdersAndNoTwoOutputsShareAFile) {
+  test::TempDir dir;
+  // Small photos, so that three renders stay quick: a and b, and a copy of a in a folder.
+  const Photo small = test::blob_photo(5, 200, 140);
+  test::write_photo_png(small, dir.file("a.png"));
+  test::write_photo_png(test::blob_photo(6, 200, 140), dir.file("b.png"));
+  std::vector<std::string> both = {"render", dir.file("a.png"), dir.file("b.png"), "-o", dir.file("out/{stem}.png")};
+  auto with = [&](std::vector<std::string> extra) {
+    std::vector<std::string> args = both;
+    args.insert(args.end(), extra.begin(), extra.end());
+    args.insert(args.end(), {"--backend", "cpu"});
+    return run_vitrail(args);
+  };
+  // One cartoon for two photos: the second would replace the first.
+  const auto one = with({"--pattern", dir.file("out/cartoon.svg")});
+  EXPECT_EQ(one.exit_code, 2) << one.err;
+  EXPECT_NE(one.err.find("--pattern: with several inputs"), std::string::npos) << one.err;
+  EXPECT_FALSE(test::file_exists(dir.file("out"))) << "refused before any work";
+  // Two side outputs of one input on one file, and two inputs' on one file.
+  const auto same = with({"--preview", dir.file("out/{stem}.png")});
+  EXPECT_EQ(same.exit_code, 2) << same.err;
+  EXPECT_NE(same.err.find("--preview"), std::string::npos) << same.err;
+  EXPECT_NE(same.err.find("out/a.png"), std::string::npos) << same.err;
+  std::filesystem::create_directories(dir.file("y"));
+  test::write_photo_png(small, dir.file("y/a.png"));
+  const auto across = run_vitrail({"segment", dir.file("a.png"), dir.file("y/a.png"), "-o", dir.file("m/{index}.exr"),
+                                   "--cut-list", dir.file("m/{stem}.csv")});
+  EXPECT_EQ(across.exit_code, 2) << across.err;
+  EXPECT_NE(across.err.find("would both write"), std::string::npos) << across.err;
+  EXPECT_FALSE(test::file_exists(dir.file("m")));
+  // Each placeholder expanded, the folders made, and every output reported as written, on
+  // lines that name their input.
+  const auto ok = with({"--cut-list", dir.file("out/{stem}.csv"), "--pattern", dir.file("out/{stem}/cartoon.svg"),
+                        "--save-map", dir.file("maps/{index}.exr"), "--preview", dir.file("out/{name}.flat.png")});
+  ASSERT_EQ(ok.exit_code, 0) << ok.err;
+  EXPECT_EQ(test::list_folder(dir.file("out")),
+            (std::vector<std::string>{"a", "a.csv", "a.png", "a.png.flat.png", "b", "b.csv", "b.png", "b.png.flat.png"}));
+  EXPECT_TRUE(test::file_exists(dir.file("out/a/cartoon.svg")));
+  EXPECT_TRUE(test::file_exists(dir.file("out/b/cartoon.svg")));
+  EXPECT_EQ(test::list_folder(dir.file("maps")), (std::vector<std::string>{"0.exr", "1.exr"}));
+  int wrote = 0;
+  for (const auto& line : ok.err_lines()) {
+    const bool a = line.find(dir.file("a.png") + ":") != std::string::npos;
+    const bool b = line.find(dir.file("b.png") + ":") != std::string::npos;
+    EXPECT_TRUE(a || b) << "a line of a batch that names no input: " << line;
+    wrote += line.find(": wrote ") != std::string::npos;
+  }
+  EXPECT_EQ(wrote, 2 * 5) << "-o and the four side outputs, for each input:\n" << ok.err;
+  EXPECT_NE(ok.err.find("wrote the cartoon " + dir.file("out/a/cartoon.svg")), std::string::npos) << ok.err;
+}
+
+TEST(BatchCli, AShardWithNothingToDoSaysSo) {
+  const auto r = run_vitrail({"relight", test::data_path("rose_window.exr"), "-o", "/dev/null", "--format", "png",
+                              "--shard", "1/2", "--backend", "cpu"});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("--shard 1/2: none of the 1 input(s) falls to this shard; nothing to do"), std::string::npos)
+      << r.err;
+}
+
+// Issue 22, item 3: a shared --config's top-level keys apply where they can and are ignored,
+// not refused, where they cannot; the command line still refuses.
+TEST(BatchCli, ASharedConfigServesEveryCommandAndOnlyTheCommandLineRefuses) {
+  test::TempDir dir;
+  test::write_file(dir.file("shared.toml"), "lat = 48.85\nlon = 2.35\nfacing = 110\nutc-offset = \"+02:00\"\n"
+                                            "date = 2024-06-21\npage = \"letter\"\n");
+  const std::string map = test::data_path("rose_window.exr");
+  // An image has no time of day, and a segment without a PDF cartoon no paper.
+  const auto lit = run_vitrail({"relight", map, "-o", dir.file("lit.png"), "--config", dir.file("shared.toml"),
+                                "--backend", "cpu", "--quiet"});
+  EXPECT_EQ(lit.exit_code, 0) << lit.err;
+  EXPECT_TRUE(test::file_exists(dir.file("lit.png")));
+  const Photo small = test::blob_photo(9, 160, 120);
+  test::write_photo_png(small, dir.file("p.png"));
+  const auto seg = run_vitrail({"segment", dir.file("p.png"), "-o", dir.file("m.exr"), "--config", dir.file("shared.toml"),
+                                "--quiet"});
+  EXPECT_EQ(seg.exit_code, 0) << seg.err;
+  // Where they apply, they apply: the sequence takes the day from the file.
+  const auto day = run_vitrail({"sequence", map, "-o", dir.file("d_%02d.png"), "--config", dir.file("shared.toml"),
+                                "--from", "12:00", "--to", "12:00", "--json", "--quiet", "--backend", "cpu"});
+  ASSERT_EQ(day.exit_code, 0) << day.err;
+  EXPECT_NE(day.out.find("\"time\":\"2024-06-21T12:00:00+02:00\""), std::string::npos) << day.out;
+  // The same option on the command line is refused, with the one line that names it.
+  const auto cli = run_vitrail({"relight", map, "-o", dir.file("lit2.png"), "--lat", "48", "--backend", "cpu"});
+  EXPECT_EQ(cli.exit_code, 2);
+  EXPECT_NE(cli.err.find("--lat: sets the time of day"), std::string::npos) << cli.err;
+  EXPECT_FALSE(test::file_exists(dir.file("lit2.png")));
+}
+
+// Issue 22, item 7: --page sets a PDF cartoon's paper, and without one it is a usage error.
+TEST(BatchCli, PageWithoutAPdfCartoonIsAUsageError) {
+  test::TempDir dir;
+  test::write_photo_png(test::blob_photo(9, 160, 120), dir.file("p.png"));
+  for (const std::vector<std::string>& extra :
+       {std::vector<std::string>{"--page", "a4"}, std::vector<std::string>{"--page", "letter", "--pattern", dir.file("c.svg")}}) {
+    std::vector<std::string> args = {"segment", dir.file("p.png"), "-o", dir.file("m.exr")};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const auto r = run_vitrail(args);
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_EQ(r.err.rfind("vitrail: error: --page: ", 0), 0u) << r.err;
+    EXPECT_FALSE(test::file_exists(dir.file("m.exr")));
+  }
+}
+
+// Issue 22, item 5: what nearly every photo has, and nobody can act on, is in --json only.
+TEST(BatchCli, PiecesBrighterThanClearGlassAreReportedInJsonOnly) {
+  test::TempDir dir;
+  const auto r = run_vitrail({"segment", photo("coffee.png"), "-o", dir.file("m.exr"), "--json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.err.find("brighter than clear glass"), std::string::npos) << r.err;
+  const auto j = test::parse_json(r.out);
+  ASSERT_TRUE(j) << r.out;
+  EXPECT_GT(j->num("glass.unreachable_pieces"), 0) << "the coffee's white cup is brighter than clear glass shows it";
 }
 
 TEST(BatchCli, ShardsSplitTheInputs) {

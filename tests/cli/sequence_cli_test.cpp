@@ -1,5 +1,6 @@
 // `vitrail sequence` and `vitrail sun` as a user runs them: frames of a day, their times and
 // sun angles, resume after an interrupt, shards, the contact sheet and the animation.
+#include "support/json_reader.hpp"
 #include "support/test_support.hpp"
 
 #include <gtest/gtest.h>
@@ -266,6 +267,64 @@ TEST(SequenceCli, ContactSheetAndAnimations) {
   for (const auto& f : dir.entries()) EXPECT_EQ(f.find(".tmp"), std::string::npos) << f;
 }
 
+// Issue 22, item 6: the day's summaries are timed, --resume keeps frames whose format ignores
+// what changed, a shard with nothing to do says so, and a night runs across midnight.
+TEST(SequenceCli, SummariesAreTimedAndResumeKeepsFramesTheirFormatCannotShow) {
+  test::TempDir dir;
+  auto args = day_args(dir.file("d_%02d.png"));
+  args.insert(args.end(), {"--from", "07:00", "--to", "17:00", "--every", "2h", "--contact-sheet", dir.file("sheet.png"),
+                           "--video", dir.file("day.gif"), "--json"});
+  const auto first = run_vitrail(args);
+  ASSERT_EQ(first.exit_code, 0) << first.err;
+  const auto summary = test::parse_json(lines_of(first.out).back());
+  ASSERT_TRUE(summary) << first.out;
+  const double frames = summary->num("timings.frames_ms"), sheet = summary->num("timings.contact_sheet_ms");
+  const double video = summary->num("timings.video_ms"), total = summary->num("timings.total_ms");
+  EXPECT_GT(sheet, 0);
+  EXPECT_GT(video, 0);
+  EXPECT_GE(total, frames + sheet + video) << "the total counts the summaries";
+  // --quality is JPEG's and WebP's: PNG frames are complete as they are.
+  auto again = day_args(dir.file("d_%02d.png"));
+  again.insert(again.end(), {"--from", "07:00", "--to", "17:00", "--every", "2h", "--resume", "--quality", "40", "--json"});
+  const auto png = test::parse_json(lines_of(run_vitrail(again).out).back());
+  ASSERT_TRUE(png);
+  EXPECT_EQ(png->num("rendered"), 0);
+  EXPECT_EQ(png->num("skipped"), 6);
+  // For JPEG frames it is part of what they hold.
+  auto jpg = day_args(dir.file("j_%02d.jpg"));
+  jpg.insert(jpg.end(), {"--from", "07:00", "--to", "17:00", "--every", "2h", "--resume", "--json"});
+  ASSERT_EQ(run_vitrail(jpg).exit_code, 0);
+  jpg.insert(jpg.end(), {"--quality", "40"});
+  const auto redone = test::parse_json(lines_of(run_vitrail(jpg).out).back());
+  ASSERT_TRUE(redone);
+  EXPECT_EQ(redone->num("rendered"), 6);
+}
+
+TEST(SequenceCli, AShardWithNothingToDoSaysSo) {
+  test::TempDir dir;
+  auto args = day_args(dir.file("d_%02d.png"));
+  args.pop_back(); // --quiet
+  args.insert(args.end(), {"--from", "12:00", "--to", "13:00", "--every", "30m", "--shard", "5/8"});
+  const auto r = run_vitrail(args);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("--shard 5/8: none of the 3 frames falls to this shard; nothing to do"), std::string::npos) << r.err;
+  EXPECT_TRUE(dir.entries().empty());
+}
+
+TEST(SequenceCli, ANightRunsAcrossMidnight) {
+  test::TempDir dir;
+  auto args = day_args(dir.file("n_%02d.png"));
+  args.insert(args.end(), {"--from", "20:00", "--to", "06:00", "--every", "2h", "--json"});
+  const auto r = run_vitrail(args);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto lines = lines_of(r.out);
+  ASSERT_EQ(lines.size(), 7u) << "20, 22, 0, 2, 4 and 6 o'clock, and the summary:\n" << r.out;
+  const auto last = test::parse_json(lines[5]);
+  ASSERT_TRUE(last);
+  EXPECT_EQ(last->str("time").substr(0, 16), "2024-03-21T06:00") << "the next morning";
+  EXPECT_EQ(test::parse_json(lines[0])->str("time").substr(0, 16), "2024-03-20T20:00");
+}
+
 TEST(SequenceCli, BadOptionsNameThemselvesAndWriteNothing) {
   test::TempDir dir;
   const std::string ok_pattern = dir.file("x_%04d.png");
@@ -284,7 +343,6 @@ TEST(SequenceCli, BadOptionsNameThemselvesAndWriteNothing) {
       {{"--lat", "91"}, 2, "--lat"},
       {{"--facing", "400"}, 2, "--facing"},
       {{"--shard", "3/3"}, 2, "--shard"},
-      {{"--from", "18:00", "--to", "06:00"}, 2, "--to"},
       {{"--video", dir.file("day.avi")}, 2, "--video"},
       {{"--contact-sheet", dir.file("sheet.xyz")}, 2, "--contact-sheet"},
       // (a template's missing folder is made: ATemplatesFoldersAreMadeButNotForABadDay)
