@@ -51,6 +51,7 @@ void choose_glass(WindowPlan& plan, const WorkingCopy& wc, const Palette& palett
       const double e = g.thickness_mm / plan.ref_thickness_mm;
       for (int c = 0; c < 3; ++c)
         g.shown[c] = static_cast<float>(std::pow(static_cast<double>(palette.glasses[g.glass].linear[c]), e));
+      g.palette_delta_e = delta_e(g.mean, linear_rgb_to_lab(sheet.shown[0], sheet.shown[1], sheet.shown[2]));
     }
     const double angle = 2.5 * deg * variation * 0.5 * (1.0 + uniform(seed, l, 2));
     const double dir = 3.14159265358979323846 * uniform(seed, l, 3);

@@ -200,6 +200,7 @@ double match_distance(const Lab& region, const Lab& glass) {
 }
 
 constexpr double neutral_region_chroma = 5, neutral_glass_chroma = 6;
+constexpr double lightness_gap = 20; // L*: no sheet nearer than this, and lightness decides
 
 } // namespace
 
@@ -221,12 +222,20 @@ SheetTable sheet_table(const Palette& palette, double ref_thickness_mm) {
 }
 
 GlassChoice choose_sheet(const Palette& palette, const SheetTable& table, const Lab& lab) {
+  // A palette with no glass of the region's lightness (no dark glass for a black ground) is
+  // matched by lightness first (issue 22, item 4): among the sheets within 5 L* of the
+  // nearest lightness there is; otherwise the chroma and hue terms could make clear glass,
+  // the brightest there is, the nearest to black.
+  double nearest_L = 1e300;
+  for (const Lab& l : table.lab) nearest_L = std::min(nearest_L, std::fabs(l.L - lab.L));
+  const bool by_lightness = nearest_L > lightness_gap;
   GlassChoice best;
   double best_d = 1e300;
   const bool coloured = chroma(lab) >= neutral_region_chroma;
   for (int pass = 0; pass < 2 && best_d == 1e300; ++pass) {
     for (std::size_t i = 0; i < table.sheets.size(); ++i) {
       const GlassChoice& c = table.sheets[i];
+      if (by_lightness && std::fabs(table.lab[i].L - lab.L) > nearest_L + 5) continue;
       // First pass: a coloured region considers coloured glass only (unless there is none).
       if (pass == 0 && coloured && chroma(palette.glasses[c.glass].lab) < neutral_glass_chroma) continue;
       const double dist = match_distance(lab, table.lab[i]);

@@ -38,7 +38,9 @@ Result<Palette> parse_palette(const std::string& text, const std::string& source
 // reference thickness d_ref shows P^(d/d_ref) at d (Bouguer-Lambert).  Colours are
 // compared in CIELAB with the hue weighted up and a glass richer than the region forgiven
 // more than a duller one (a shadow of a coloured thing is deep glass of its hue), and a
-// region with any real colour (chroma >= 5) never gets a neutral glass (chroma < 6).
+// region with any real colour (chroma >= 5) never gets a neutral glass (chroma < 6).  Where
+// no sheet comes within 20 L* of the region's lightness (a palette without dark glass, for
+// a black ground), the sheets nearest in lightness are the only ones considered.
 struct GlassChoice {
   std::size_t glass = 0;
   double thickness_mm = 3;
@@ -56,6 +58,10 @@ struct SheetTable {
 SheetTable sheet_table(const Palette& palette, double ref_thickness_mm);
 // The same choice as choose_sheet, from the table.
 GlassChoice choose_sheet(const Palette& palette, const SheetTable& table, const Lab& lab);
+
+// A region farther than this (CIE76 Delta E) from the sheet it is given is one the palette
+// cannot show: segment warns of such pieces (issue 22, item 4).
+constexpr double far_from_palette_delta_e = 25;
 
 // The glass of choose_sheet (what a piece of colour `lab` is made of).
 std::size_t nearest_glass(const Palette& palette, const Lab& lab);

@@ -142,6 +142,8 @@ Json glass_json(const GlassReport& g) {
   j.set("pieces", g.pieces);
   j.set("unreachable_pieces", g.unreachable);
   j.set("worst_delta_e", g.worst_delta_e);
+  j.set("far_from_palette_pieces", g.far_from_palette);
+  j.set("farthest_from_palette_delta_e", g.farthest_delta_e);
   return j;
 }
 
@@ -542,6 +544,17 @@ Result<PlannedWindow> plan_window(const Photo& photo, const Params& params, cons
   out.glass.pieces = lit->pieces;
   out.glass.unreachable = lit->unreachable;
   out.glass.worst_delta_e = lit->worst_delta_e;
+  for (std::size_t l = 1; l < plan.pieces.size(); ++l) {
+    const double de = plan.pieces[l].palette_delta_e;
+    out.glass.farthest_delta_e = std::max(out.glass.farthest_delta_e, de);
+    out.glass.far_from_palette += de > seg::far_from_palette_delta_e;
+  }
+  if (out.glass.far_from_palette > 0)
+    log.warn(std::to_string(out.glass.far_from_palette) + " of " + std::to_string(plan.pieces.size() - 1) +
+             " pieces are farther than Delta E " + format_for_people(seg::far_from_palette_delta_e, 0) +
+             " from every glass of --palette " + sp.palette + " (the farthest " +
+             format_for_people(out.glass.farthest_delta_e, 0) +
+             "): the palette cannot show them; they get the glass nearest in lightness (add glass of their colour)");
   // Pieces brighter than clear glass shows them (clear there, a little darker than chosen) are
   // in --json's glass.unreachable_pieces only: nearly every photo has a few, and there is
   // nothing to do about them (issue 22, item 5).

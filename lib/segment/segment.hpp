@@ -40,6 +40,8 @@ struct GlassReport {
   std::string model = "paper"; // whose lit appearance chose the glass (vitrail:glass_for)
   int pieces = 0, unreachable = 0;
   double worst_delta_e = 0;
+  int far_from_palette = 0;      // pieces farther than far_from_palette_delta_e from every glass
+  double farthest_delta_e = 0;   // the farthest piece's Delta E from its glass
 };
 
 struct SegmentResult {

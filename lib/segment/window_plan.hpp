@@ -22,6 +22,7 @@ struct PieceGlass {
   float tilt_x = 0, tilt_y = 0; // slope of the piece's outer face (a wedge of blown glass)
   int glass = -1;           // palette index, -1 for 'photo'
   Lab mean;                 // CIELAB mean of the photo over the piece
+  double palette_delta_e = 0; // CIE76 from `mean` to the sheet chosen for it (0 for 'photo')
 };
 
 struct WindowPlan {

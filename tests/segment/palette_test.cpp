@@ -47,3 +47,19 @@ TEST(Palette, NearestGlassMatchesHue) {
   EXPECT_EQ(p->glasses[nearest_glass(*p, red)].name, "gules");
   EXPECT_EQ(p->glasses[nearest_glass(*p, blue)].name, "azure");
 }
+
+// Issue 22, item 4: a palette without dark glass shows a black ground in its darkest sheet,
+// not in clear glass (whose lack of colour once made it the nearest to black).
+TEST(Palette, WithoutDarkGlassBlackGetsTheDarkestSheetNotClear) {
+  auto p = parse_palette("#ffffff clear\n#f0d040 yellow\n", "light.txt");
+  ASSERT_TRUE(p.ok()) << p.error().what();
+  const GlassChoice black = choose_sheet(*p, linear_rgb_to_lab(0.0, 0.0, 0.0), 3.0);
+  EXPECT_EQ(p->glasses[black.glass].name, "yellow");
+  EXPECT_NEAR(black.thickness_mm, max_sheet_mm, 1e-9) << "its thickest, darkest sheet";
+  const GlassChoice white = choose_sheet(*p, linear_rgb_to_lab(1.0, 1.0, 1.0), 3.0);
+  EXPECT_EQ(p->glasses[white.glass].name, "clear");
+  // A palette that has glass near the region's lightness matches as before, by hue too.
+  auto dark = parse_palette("#ffffff clear\n#f0d040 yellow\n#202020 black\n", "dark.txt");
+  ASSERT_TRUE(dark.ok());
+  EXPECT_EQ(dark->glasses[choose_sheet(*dark, linear_rgb_to_lab(0.0, 0.0, 0.0), 3.0).glass].name, "black");
+}

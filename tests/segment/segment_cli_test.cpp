@@ -1,6 +1,7 @@
 // `vitrail segment` and `vitrail render` as a user runs them: exit codes, one-line messages
 // that name the file or option, nothing written on failure, odd inputs that must work.
 #include "mapsource/map_source.hpp"
+#include "support/json_reader.hpp"
 #include "support/test_support.hpp"
 
 #include <OpenImageIO/imageio.h>
@@ -255,4 +256,39 @@ TEST(SegmentCli, WindowWidthAndLeadInMillimetres) {
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("under the 1 px a came needs"), std::string::npos) << r.err;
   EXPECT_FALSE(file_exists(d.file("x.exr")));
+}
+
+// Issue 22, item 4: a palette that cannot show the photo says so, on stderr and in --json,
+// and its black ground is its darkest glass, not clear.
+TEST(SegmentCli, APaletteThatCannotShowThePhotoWarnsAndKeepsTheDarkDark) {
+  TempDir d;
+  write_file(d.file("light.txt"), "#ffffff clear\n#f0d040 yellow\n");
+  // A black ground with a golden square.
+  OIIO::ImageSpec spec(300, 200, 3, OIIO::TypeUInt8);
+  std::vector<unsigned char> px(300 * 200 * 3, 0);
+  for (int y = 60; y < 140; ++y)
+    for (int x = 100; x < 200; ++x) px[(y * 300 + x) * 3] = 230, px[(y * 300 + x) * 3 + 1] = 200, px[(y * 300 + x) * 3 + 2] = 50;
+  auto out = OIIO::ImageOutput::create(d.file("black.png"));
+  ASSERT_TRUE(out && out->open(d.file("black.png"), spec));
+  ASSERT_TRUE(out->write_image(OIIO::TypeUInt8, px.data()));
+  out->close();
+  const auto r = run_vitrail({"segment", d.file("black.png"), "-o", d.file("m.exr"), "--palette", d.file("light.txt"),
+                              "--preview", d.file("flat.png"), "--json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = parse_json(r.out);
+  ASSERT_TRUE(j) << r.out;
+  EXPECT_GT(j->num("glass.far_from_palette_pieces"), 0);
+  EXPECT_GT(j->num("glass.farthest_from_palette_delta_e"), 25);
+  EXPECT_NE(r.err.find("vitrail: warning: "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("--palette " + d.file("light.txt")), std::string::npos) << r.err;
+  // The ground's corner, in the flat window: the darkest glass there is, far below clear.
+  const Image flat = read_image(d.file("flat.png"));
+  ASSERT_EQ(flat.width, 300);
+  double sum = 0;
+  for (int y = 20; y < 40; ++y)
+    for (int x = 20; x < 60; ++x) sum += (flat.at(x, y, 0) + flat.at(x, y, 1) + flat.at(x, y, 2)) / 3;
+  EXPECT_LT(sum / (20 * 40), 0.75) << "the black ground is shown in clear glass";
+  // The shipped palette can show a shipped photo: no such warning at the defaults.
+  const auto ok = run_vitrail({"segment", photo("chelsea.png"), "-o", d.file("c.exr")});
+  EXPECT_EQ(ok.err.find("warning"), std::string::npos) << ok.err;
 }
