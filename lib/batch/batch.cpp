@@ -62,12 +62,13 @@ struct SideOutput {
   const char* what; // for "wrote ...": what the file holds
 };
 const SideOutput side_outputs[] = {
-    {"--floor", +[](Params& p) -> std::string& { return p.room.floor; }, "the floor's light pool"},
-    {"--scene", +[](Params& p) -> std::string& { return p.room.scene; }, "the scene"},
-    {"--preview", +[](Params& p) -> std::string& { return p.segment.preview; }, "the flat window"},
+    // In the order segment and render check their outputs' clashes (check_distinct_outputs).
     {"--save-map", +[](Params& p) -> std::string& { return p.segment.save_map; }, "the map"},
+    {"--preview", +[](Params& p) -> std::string& { return p.segment.preview; }, "the flat window"},
     {"--pattern", +[](Params& p) -> std::string& { return p.segment.pattern; }, "the cartoon"},
     {"--cut-list", +[](Params& p) -> std::string& { return p.segment.cut_list; }, "the cut list"},
+    {"--floor", +[](Params& p) -> std::string& { return p.room.floor; }, "the floor's light pool"},
+    {"--scene", +[](Params& p) -> std::string& { return p.room.scene; }, "the scene"},
 };
 
 } // namespace

@@ -4,6 +4,7 @@
 // param_values.cpp; help text and JSON: param_report.cpp.
 #include "params/param_table.hpp"
 
+#include <cstdio>
 #include <variant>
 
 namespace vitrail {
@@ -28,6 +29,16 @@ const char* off_window_plane(const Vec3& v) {
 const char* colour(const Vec3& v) {
   if (v.x < 0 || v.y < 0 || v.z < 0) return "colour components must be >= 0";
   return nullptr;
+}
+
+// A window width out of its range is most often centimetres or millimetres typed for metres.
+std::string window_width_hint(double v) {
+  if (!(v > 20)) return v < 0.05 && v > 0 ? "is in metres: a window " + format_for_people(v * 1000, 1) +
+                                              " mm wide holds no piece of glass" : "";
+  const double metres = v <= 200 ? v / 100 : v / 1000; // centimetres up to 2 m, else millimetres
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.2f", metres);
+  return "is in metres, and no window is " + format_for_people(v, 0) + " m wide: did you mean " + buf + "?";
 }
 
 // The lighting, output and run sections of the table.  Order is the order of --help and of
@@ -105,9 +116,11 @@ void add_relight_params(std::vector<ParamDef>& t) {
   // ---- map source ----------------------------------------------------------------------
   add({"window-width", ParamType::real, cmd_lighting | cmd_segment, "Map", nullptr,
        "window width w in metres (height follows the image's aspect); segment and render write it "
-       "into the map (vitrail:window_width_m); default the map's, else 1",
-       1e-4, 1e4, nullptr, nullptr,
-       +[](Params& p) -> std::optional<double>& { return p.map.window_width_m; }});
+       "into the map (vitrail:window_width_m) and make the window physical: its came is real "
+       "(4.8 mm unless --lead-mm says), and the pieces it holds follow from its size; default the "
+       "map's, else 1",
+       0.05, 20, nullptr, nullptr, +[](Params& p) -> std::optional<double>& { return p.map.window_width_m; },
+       true, nullptr, window_width_hint});
   add({"lead-threshold", ParamType::real, cmd_relight | cmd_sequence, "Map", nullptr,
        "for a painted map without alpha: pixels with max(R,G,B) <= t (encoded 0..1) are lead",
        0, 1, nullptr, nullptr,

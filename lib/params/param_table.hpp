@@ -41,6 +41,9 @@ using Accessor = std::variant<double& (*)(Params&), std::optional<double>& (*)(P
 using VecCheck = const char* (*)(const Vec3&);
 // Extra check on a text value (a date, a duration): returns an error message, "" when fine.
 using TextCheck = std::string (*)(const std::string&);
+// Extra check on a number, before its range: a message with a hint for a value that cannot
+// be meant ("" when fine).
+using RealCheck = std::string (*)(double);
 
 constexpr double unbounded_lo = 1, unbounded_hi = 0; // lo > hi: no range
 
@@ -59,6 +62,7 @@ struct ParamDef {
   // so that outputs are byte-identical whatever their value.
   bool recorded = true;
   TextCheck text_check = nullptr; // text: syntax check, so that errors come at parse time
+  RealCheck real_check = nullptr; // real: a hint for a value out of its range
 
   bool bounded() const { return lo <= hi; }
   std::vector<std::string> choice_list() const;

@@ -113,6 +113,10 @@ Status set_param(Params& params, const ParamDef& def, std::string_view text) {
     return Error::usage(opt, why + " (got '" + std::string(text) + "')");
   };
   auto check_range = [&](double v) -> std::optional<Error> {
+    if (def.real_check) {
+      const std::string why = def.real_check(v);
+      if (!why.empty()) return bad("must be in " + range_text(def) + ": it " + why);
+    }
     if (def.bounded() && (v < def.lo || v > def.hi))
       return bad("must be in " + range_text(def));
     return std::nullopt;

@@ -147,20 +147,61 @@ Json glass_json(const GlassReport& g) {
   return j;
 }
 
-TilingTargets tiling_targets(const SegmentParams& p, int width, int height, double window_width_m) {
+TilingTargets tiling_targets(const SegmentParams& p, int width, int height, std::optional<double> window_width_m) {
   TilingTargets t;
-  t.lead_width = p.lead_width_px.value_or(default_lead_width(width, height));
-  if (p.lead_mm) t.lead_width = *p.lead_mm / (1000.0 * window_width_m) * width;
+  t.physical = window_width_m.has_value() || p.lead_mm.has_value();
+  const double window_m = window_width_m.value_or(1.0);
+  const double mm_per_px = window_m * 1000.0 / width;
+  if (p.lead_width_px) t.lead_width = *p.lead_width_px;
+  else if (p.lead_mm) t.lead_width = *p.lead_mm / mm_per_px;
+  else if (t.physical) t.lead_width = physical_came_mm / mm_per_px;
+  else t.lead_width = default_lead_width(width, height);
   t.outline_width = p.outline_lead * t.lead_width;
+  const double area = static_cast<double>(width) * height;
+  // The border came's share of the window: a strip of its face along the four sides.
+  auto frame_share = [&](double fw) { return std::min(1.0, (2.0 * (width + height) * fw - 4.0 * fw * fw) / area); };
   t.frame_width = p.frame_lead * t.lead_width;
+  if (t.physical && frame_share(t.frame_width) > frame_budget) {
+    // A small window's border at 1.6 cames would be most of its lead: drawn narrower, as small
+    // panels are leaded, but never narrower than the came inside.
+    const double fits = frame_budget * area / (2.0 * (width + height));
+    t.frame_width = std::clamp(fits, t.lead_width, t.frame_width);
+  }
+  const double mm = mm_per_px;
+  const std::string window = format_for_people(window_m, 2) + " m window";
   const double inner_w = std::max(1.0, width - 2 * t.frame_width);
   const double inner_h = std::max(1.0, height - 2 * t.frame_width);
   const double interior = inner_w * inner_h;
   // Automatic count: 150 pieces, fewer when a piece would be under ~300 lead widths squared
   // (then the came alone would cover more than about an eighth of the window).
-  double tiles = p.tiles > 0 ? static_cast<double>(p.tiles)
-                             : std::min(150.0, interior / (300.0 * t.lead_width * t.lead_width));
-  if (p.tile_size_px) tiles = static_cast<double>(width) * height / (*p.tile_size_px * *p.tile_size_px);
+  double automatic = std::min(150.0, interior / (300.0 * t.lead_width * t.lead_width));
+  if (t.physical) {
+    // The came between n pieces of a window covers about k w sqrt(n A_in) of it (w the came, A_in
+    // the area inside the border; k = 2.2 with the wider outlines, measured 2026-12-21 on the
+    // shipped photos at 0.3 to 2 m): at most lead_budget with the border.
+    constexpr double k = 2.2;
+    t.frame_share = frame_share(t.frame_width);
+    const double inner_budget = std::max(0.0, lead_budget - t.frame_share);
+    const double n = std::pow(inner_budget * area / (k * t.lead_width), 2) / interior;
+    t.max_tiles = static_cast<int>(std::clamp(std::floor(n), 1.0, 100000.0));
+    automatic = std::min(automatic, static_cast<double>(t.max_tiles));
+    if (t.frame_share >= lead_budget)
+      t.notes.push_back("a border came " + format_for_people(t.frame_width * mm, 1) + " mm wide covers " +
+                        format_for_people(100 * t.frame_share, 0) + "% of a " + window + " by itself, more than the " +
+                        format_for_people(100 * lead_budget, 0) + "% a window's lead should: one piece is cut (a narrower "
+                        "--lead-mm, or a wider --window-width, holds more)");
+  }
+  double tiles = automatic;
+  if (p.tiles > 0) tiles = static_cast<double>(p.tiles);
+  if (p.tile_size_px) tiles = area / (*p.tile_size_px * *p.tile_size_px);
+  if (p.tiles > 0 || p.tile_size_px) t.asked_tiles = static_cast<int>(std::clamp(std::lround(tiles), 1L, 100000L));
+  if (t.physical && t.asked_tiles > t.max_tiles) {
+    t.notes.push_back(std::string(p.tiles > 0 ? "--tiles " + std::to_string(p.tiles) : "--tile-size") + ": a " + window +
+                      " with " + format_for_people(t.lead_width * mm, 1) + " mm came holds about " +
+                      std::to_string(t.max_tiles) + " pieces with its lead at " + format_for_people(100 * lead_budget, 0) +
+                      "% of the window; cutting " + std::to_string(t.max_tiles) + " (a narrower --lead-mm holds more)");
+    tiles = t.max_tiles;
+  }
   t.tiles = static_cast<int>(std::clamp(std::lround(tiles), 1L, 100000L));
   const double mean = interior / t.tiles;
   // A twelfth of the mean piece: the subject's pieces are smaller than the mean (--focus).
@@ -169,6 +210,24 @@ TilingTargets tiling_targets(const SegmentParams& p, int width, int height, doub
   const double side = std::max({16.0, 3.0 * t.lead_width + 2 * t.frame_width, std::sqrt(t.min_area) + 2 * t.frame_width});
   t.min_side = static_cast<int>(std::ceil(side));
   return t;
+}
+
+Json targets_json(const TilingTargets& t, int width, double window_width_m) {
+  const double mm = window_width_m * 1000.0 / std::max(1, width);
+  Json j = Json::object();
+  j.set("physical", t.physical);
+  j.set("pieces", t.tiles);
+  j.set("pieces_asked", t.asked_tiles > 0 ? Json(t.asked_tiles) : Json());
+  j.set("pieces_max", t.physical ? Json(t.max_tiles) : Json());
+  j.set("came_mm", t.lead_width * mm);
+  j.set("outline_came_mm", t.outline_width * mm);
+  j.set("border_came_mm", t.frame_width * mm);
+  j.set("border_share", t.physical ? Json(t.frame_share) : Json());
+  j.set("lead_budget", t.physical ? Json(lead_budget) : Json());
+  Json notes = Json::array();
+  for (const std::string& n : t.notes) notes.push(Json(n));
+  j.set("notes", std::move(notes));
+  return j;
 }
 
 namespace {
@@ -266,7 +325,7 @@ Result<PlannedWindow> plan_window(const Photo& photo, const Params& params, cons
   cv::setNumThreads(threads); // OpenCV's own loops; all of them are row-partitioned
 
   SegmentResult out;
-  out.targets = tiling_targets(sp, photo.width, photo.height, window_width_m(params));
+  out.targets = tiling_targets(sp, photo.width, photo.height, params.map.window_width_m);
   const TilingTargets& t = out.targets;
   out.timings = Json::object();
 
@@ -286,9 +345,14 @@ Result<PlannedWindow> plan_window(const Photo& photo, const Params& params, cons
   const double interior = (wc.rgb8.cols - 2 * frame) * (wc.rgb8.rows - 2 * frame);
   const double mean_area = std::max(1.0, interior / t.tiles);
   const double min_area = t.min_area / s2;
+  const double mm_per_px = window_width_m(params) * 1000.0 / photo.width;
   log.note("segmenting " + std::to_string(photo.width) + "x" + std::to_string(photo.height) +
            " (working copy " + std::to_string(wc.rgb8.cols) + "x" + std::to_string(wc.rgb8.rows) +
-           ") into about " + std::to_string(t.tiles) + " pieces, lead " + format_for_people(t.lead_width) + " px");
+           ") into about " + std::to_string(t.tiles) + " pieces, lead " +
+           (t.physical ? format_for_people(t.lead_width * mm_per_px, 1) + " mm (" + format_for_people(t.lead_width) + " px)"
+                       : format_for_people(t.lead_width) + " px"));
+  // A request the window's size cannot meet is met as closely as it can be, and said so.
+  for (const std::string& n : t.notes) log.warn(n);
 
   seg::FaceSearch faces;
   if (want_faces) {
@@ -554,7 +618,7 @@ Result<PlannedWindow> plan_window(const Photo& photo, const Params& params, cons
              " pieces are farther than Delta E " + format_for_people(seg::far_from_palette_delta_e, 0) +
              " from every glass of --palette " + sp.palette + " (the farthest " +
              format_for_people(out.glass.farthest_delta_e, 0) +
-             "): the palette cannot show them; they get the glass nearest in lightness (add glass of their colour)");
+             "): the palette cannot show them (add glass of their colour, or use --palette photo)");
   // Pieces brighter than clear glass shows them (clear there, a little darker than chosen) are
   // in --json's glass.unreachable_pieces only: nearly every photo has a few, and there is
   // nothing to do about them (issue 22, item 5).
@@ -608,6 +672,7 @@ Result<SegmentResult> segment_photo_unguarded(const Photo& photo, const Params& 
     view.coverage.assign(cov, cov + n);
     out.stats = tiling_metrics(wc, view, t.lead_width);
     out.stats.set("target_tiles", t.tiles);
+    out.stats.set("targets", targets_json(t, photo.width, window_width_m(params)));
     out.stats.set("min_tile_area_px", t.min_area);
     // Pieces whose glass the cames still part, or thin to a thread (0 unless three mendings
     // were not enough): the map is drawn from the curves with no fill after it, so they show
@@ -663,7 +728,7 @@ Result<ReadPhoto> read_segment_photo(const std::string& photo_path, const Params
   auto size = photo_size(photo_path);
   if (!size) return size.error();
   const double window_m = window_width_m(params);
-  const TilingTargets t = tiling_targets(params.segment, size->first, size->second, window_m);
+  const TilingTargets t = tiling_targets(params.segment, size->first, size->second, params.map.window_width_m);
   if (params.segment.lead_mm && t.lead_width < 1.0)
     return Error::usage("--lead-mm", format_for_people(*params.segment.lead_mm) + " mm of a " +
                                          format_for_people(window_m, 3) + " m window is " +

@@ -32,9 +32,25 @@ struct TilingTargets {
   double frame_width = 2;  // px: the border came (--frame-lead)
   double min_area = 0;     // px, glass only
   int min_side = 16;       // smallest photo side that holds one piece inside the frame
+  // A window of a physical size (issue 22, item 2): its came is real, and the pieces it holds
+  // follow from its area and the came, the lead at most about lead_budget of it.
+  bool physical = false;
+  int asked_tiles = 0;    // --tiles (or --tile-size's count) when given, else 0
+  int max_tiles = 0;      // physical: the most pieces the lead budget allows
+  double frame_share = 0; // physical: the border came's share of the window
+  std::vector<std::string> notes; // requests met only as closely as they can be (stderr, --json)
 };
-// `window_width_m` turns --lead-mm into pixels of the photo.
-TilingTargets tiling_targets(const SegmentParams& p, int width, int height, double window_width_m = 1.0);
+// The came a window of a physical size gets unless --lead-mm or --lead-width says otherwise:
+// 3/16 inch, the commonest lead came for panels (4.8 mm across its face).
+constexpr double physical_came_mm = 4.8;
+// The lead's share of a window that a glazier would draw at most (issue 22, item 2), and the
+// part of it the border may take before it is drawn narrower (never below the inner came).
+constexpr double lead_budget = 0.15, frame_budget = 0.075;
+// `window_width_m`, when given (--window-width), makes the window physical, as --lead-mm does
+// (on a window 1 m wide by default); it turns millimetres into pixels of the photo.
+TilingTargets tiling_targets(const SegmentParams& p, int width, int height, std::optional<double> window_width_m);
+// The targets as --json reports them (tiling.targets).
+Json targets_json(const TilingTargets& t, int width, double window_width_m);
 
 struct GlassReport {
   std::string model = "paper"; // whose lit appearance chose the glass (vitrail:glass_for)

@@ -55,7 +55,8 @@ TEST(Faults, FullDiskMidwayThroughABatch) {
     EXPECT_EQ(r.exit_code, 1) << r.err;
     const auto lines = r.err_lines();
     ASSERT_EQ(lines.size(), 1u) << r.err;
-    EXPECT_EQ(lines[0].rfind("vitrail: error: " + out + "/big." + ext + ": cannot write: ", 0), 0u) << lines[0];
+    // In a batch the line names its input first (issue 22, item 5), then the file it concerns.
+    EXPECT_EQ(lines[0].rfind("vitrail: error: " + big + ": " + out + "/big." + ext + ": cannot write: ", 0), 0u) << lines[0];
     // TIFF is written by libtiff itself (see write_output.cpp), which reports "Write error".
     EXPECT_NE(lines[0].find(std::string(ext) == "tif" ? "Write error" : "File too large"), std::string::npos) << lines[0];
     const std::vector<std::string> want = {std::string("a.") + ext, std::string("c.") + ext};
@@ -124,7 +125,7 @@ TEST(Faults, UnwritableFolderMidwayThroughABatch) {
   EXPECT_EQ(r.exit_code, 1) << r.err;
   const auto lines = r.err_lines();
   ASSERT_EQ(lines.size(), 1u) << r.err;
-  EXPECT_EQ(lines[0].rfind("vitrail: error: " + out + "/b/lit.png: ", 0), 0u) << lines[0];
+  EXPECT_EQ(lines[0].rfind("vitrail: error: " + b + ": " + out + "/b/lit.png: ", 0), 0u) << lines[0];
   EXPECT_NE(lines[0].find("is not a folder"), std::string::npos) << lines[0];
   EXPECT_TRUE(image_is_readable(out + "/a/lit.png"));
   EXPECT_TRUE(image_is_readable(out + "/c/lit.png"));

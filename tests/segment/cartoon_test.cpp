@@ -301,10 +301,11 @@ TEST(CartoonPdf, PopplerReadsThePagesAtTheirSize) {
 // and a piece's cut line on the page lies where the SVG's path for it says, within 0.5 mm.
 TEST(CartoonPdf, TheCheckSquareAndAPiecesCutLineAreTrueToSizeOnThePrintedPage) {
   TempDir d;
-  // 150 mm wide: the whole window on the first A4 page, its top left at the 12 mm margins.
+  // 150 mm wide: the whole window on the first A4 page, its top left at the 12 mm margins; a
+  // fine came (1.2 mm) keeps pieces enough for a long cut line.
   for (const char* file : {"c.pdf", "c.svg"}) {
-    auto r = run_vitrail({"segment", shipped("chelsea.png"), "-o", d.file("m.exr"), "--window-width", "0.15", "--pattern",
-                          d.file(file), "--quiet"});
+    auto r = run_vitrail({"segment", shipped("chelsea.png"), "-o", d.file("m.exr"), "--window-width", "0.15", "--lead-mm",
+                          "1.2", "--pattern", d.file(file), "--quiet"});
     ASSERT_EQ(r.exit_code, 0) << r.err;
   }
   int status = 0;

@@ -7,6 +7,7 @@
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 using namespace vitrail::test;
@@ -291,4 +292,68 @@ TEST(SegmentCli, APaletteThatCannotShowThePhotoWarnsAndKeepsTheDarkDark) {
   // The shipped palette can show a shipped photo: no such warning at the defaults.
   const auto ok = run_vitrail({"segment", photo("chelsea.png"), "-o", d.file("c.exr")});
   EXPECT_EQ(ok.err.find("warning"), std::string::npos) << ok.err;
+}
+
+// Issue 22, item 2: a window of a physical size is buildable at its defaults: a real came,
+// the pieces its area and that came allow, the lead about 15% of it at most; what cannot be
+// met is met as closely as it can be and said so.  Without a size, today's look.
+TEST(SegmentCli, AWindowOfAPhysicalSizeIsBuildableAtItsDefaults) {
+  TempDir d;
+  const std::string p = photo("chelsea.png");
+  auto segment = [&](std::vector<std::string> extra) {
+    std::vector<std::string> args = {"segment", p, "-o", d.file("m.exr"), "--json"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    return run_vitrail(args);
+  };
+  for (const char* width : {"0.4", "0.6", "1.0"}) {
+    const auto r = segment({"--window-width", width});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const auto j = parse_json(r.out);
+    ASSERT_TRUE(j) << r.out;
+    EXPECT_NEAR(j->num("pattern.face_mm"), 4.8, 1e-6) << width << " m: a 3/16 inch came";
+    EXPECT_LE(j->num("tiling.lead_fraction"), 0.155) << width << " m";
+    EXPECT_TRUE(j->at("tiling.targets.physical")->boolean);
+    EXPECT_LE(j->num("tiling.targets.border_share"), 0.075 + 1e-9) << width;
+    const test::JsonValue* warnings = j->at("pattern.warnings");
+    ASSERT_TRUE(warnings);
+    EXPECT_TRUE(warnings->items.empty()) << width << " m: the cartoon warns";
+    // What stderr announces is what is cut for.
+    EXPECT_NE(r.err.find("into about " + std::to_string(static_cast<int>(j->num("tiling.targets.pieces"))) + " pieces"),
+              std::string::npos)
+        << r.err;
+  }
+  // A real came asked for: the design follows it instead of collapsing under it.
+  const auto six = segment({"--window-width", "0.4", "--lead-mm", "6"});
+  ASSERT_EQ(six.exit_code, 0) << six.err;
+  const auto six_j = parse_json(six.out);
+  EXPECT_LE(six_j->num("tiling.lead_fraction"), 0.155);
+  // Too many pieces for the size: as many as it holds, said on stderr and in --json.
+  const auto many = segment({"--window-width", "0.4", "--tiles", "150"});
+  ASSERT_EQ(many.exit_code, 0) << many.err;
+  const auto many_j = parse_json(many.out);
+  const double most = many_j->num("tiling.targets.pieces_max");
+  EXPECT_LT(most, 150);
+  EXPECT_EQ(many_j->num("tiling.targets.pieces"), most);
+  EXPECT_EQ(many_j->num("tiling.targets.pieces_asked"), 150);
+  EXPECT_NE(many.err.find("vitrail: warning: --tiles 150: a 0.4 m window with 4.8 mm came holds about"),
+            std::string::npos) << many.err;
+  ASSERT_EQ(many_j->at("tiling.targets.notes")->items.size(), 1u);
+  // A came too wide for the window: one piece, and why.
+  const auto wide = segment({"--window-width", "0.3", "--lead-mm", "25"});
+  ASSERT_EQ(wide.exit_code, 0) << wide.err;
+  EXPECT_NE(wide.err.find("by itself, more than the 15%"), std::string::npos) << wide.err;
+  // Without a size, the photo's look: the came in pixels of the photo, about 150 pieces.
+  const auto plain = segment({});
+  ASSERT_EQ(plain.exit_code, 0) << plain.err;
+  const auto plain_j = parse_json(plain.out);
+  EXPECT_FALSE(plain_j->at("tiling.targets.physical")->boolean);
+  EXPECT_NEAR(plain_j->num("tiling.lead_width_px"), std::max(1.5, 0.004 * std::sqrt(451.0 * 300.0)), 1e-9);
+  EXPECT_EQ(plain_j->num("tiling.targets.pieces"), 150);
+  // A size that cannot be meant is refused, with what was meant.
+  const auto cm = segment({"--window-width", "60"});
+  EXPECT_EQ(cm.exit_code, 2);
+  EXPECT_NE(cm.err.find("--window-width: must be in [0.05, 20]: it is in metres, and no window is 60 m wide: did you mean 0.60?"),
+            std::string::npos) << cm.err;
+  const auto mm = segment({"--window-width", "600"});
+  EXPECT_NE(mm.err.find("did you mean 0.60?"), std::string::npos) << mm.err;
 }
