@@ -1,8 +1,8 @@
 #include "cartoon/cuttability.hpp"
 
 #include "segment/bay.hpp"
+#include "segment/clipper_paths.hpp"
 
-#include <polyclipping/clipper.hpp>
 
 #include <opencv2/imgproc.hpp>
 
@@ -14,18 +14,6 @@ namespace vitrail::cartoon {
 namespace {
 
 constexpr double um = 1000.0; // Clipper works in integers: micrometres
-
-ClipperLib::Paths to_clipper(const std::vector<std::vector<seg::Pt>>& cut) {
-  ClipperLib::Paths out;
-  for (const auto& path : cut) {
-    ClipperLib::Path q;
-    q.reserve(path.size());
-    for (const seg::Pt& p : path)
-      q.emplace_back(static_cast<ClipperLib::cInt>(std::llround(p.x * um)), static_cast<ClipperLib::cInt>(std::llround(p.y * um)));
-    out.push_back(std::move(q));
-  }
-  return out;
-}
 
 double area_of(const ClipperLib::Paths& paths) { // mm², the holes (wound the other way) taken out
   double a = 0;
@@ -116,7 +104,7 @@ Cuttability measure_cuttability(const std::vector<std::vector<seg::Pt>>& cut, do
   // Vertices a hundredth of a millimetre off the line through their neighbours go first: a
   // dense outline moved in by nearly its inner radius crosses itself at every vertex, which
   // Clipper sorts out in quadratic time (a disc of 720 vertices took seconds).
-  ClipperLib::Paths piece = to_clipper(cut);
+  ClipperLib::Paths piece = seg::to_clipper(cut, um);
   ClipperLib::CleanPolygons(piece, 0.01 * um);
   const double area = area_of(piece);
   if (cut.front().empty() || area <= 0) {

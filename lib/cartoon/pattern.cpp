@@ -4,7 +4,7 @@
 #include "core/parallel.hpp"
 #include "core/srgb.hpp"
 
-#include <polyclipping/clipper.hpp>
+#include "segment/clipper_paths.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -17,26 +17,10 @@ namespace {
 
 constexpr double um_per_mm = 1000.0; // Clipper works in integers: micrometres
 
-ClipperLib::Path to_clipper(const std::vector<Pt>& poly) {
-  ClipperLib::Path p;
-  p.reserve(poly.size());
-  for (const Pt& q : poly)
-    p.emplace_back(static_cast<ClipperLib::cInt>(std::llround(q.x * um_per_mm)),
-                   static_cast<ClipperLib::cInt>(std::llround(q.y * um_per_mm)));
-  return p;
-}
-
-std::vector<Pt> from_clipper(const ClipperLib::Path& p) {
-  std::vector<Pt> out;
-  out.reserve(p.size());
-  for (const auto& q : p) out.push_back({static_cast<double>(q.X) / um_per_mm, static_cast<double>(q.Y) / um_per_mm});
-  return out;
-}
-
 // The outlines moved inward by `inset` mm (mitred corners, as a came's heart follows them).
 ClipperLib::Paths inset_paths(const std::vector<std::vector<Pt>>& outlines, double inset) {
   ClipperLib::ClipperOffset off(3.0, 0.25 * um_per_mm / 100);
-  for (const auto& o : outlines) off.AddPath(to_clipper(o), ClipperLib::jtMiter, ClipperLib::etClosedPolygon);
+  for (const auto& o : outlines) off.AddPath(seg::to_clipper(o, um_per_mm), ClipperLib::jtMiter, ClipperLib::etClosedPolygon);
   ClipperLib::Paths out;
   off.Execute(out, -inset * um_per_mm);
   return out;
@@ -118,7 +102,7 @@ Pattern make_pattern(const seg::PlanarTiling& t, const std::vector<PieceGlass>& 
       piece.area_mm2 = area_mm2(cut);
       double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
       for (const auto& path : cut) {
-        std::vector<Pt> q = from_clipper(path);
+        std::vector<Pt> q = seg::from_clipper(path, um_per_mm);
         for (std::size_t k = 0; k < q.size(); ++k) {
           piece.perimeter_mm += std::hypot(q[(k + 1) % q.size()].x - q[k].x, q[(k + 1) % q.size()].y - q[k].y);
           x0 = std::min(x0, q[k].x), x1 = std::max(x1, q[k].x), y0 = std::min(y0, q[k].y), y1 = std::max(y1, q[k].y);

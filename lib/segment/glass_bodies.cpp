@@ -1,6 +1,6 @@
 #include "segment/glass_bodies.hpp"
 
-#include <polyclipping/clipper.hpp>
+#include "segment/clipper_paths.hpp"
 
 #include <opencv2/imgproc.hpp>
 
@@ -17,23 +17,9 @@ constexpr double units = 256.0; // Clipper's integers: 1/256 of a full pixel
 // further than it shrank, so that the chords' differences along a curved edge are no thread.
 constexpr double slack = 0.05;
 
-ClipperLib::IntPoint to_units(const Pt& p) {
-  return {static_cast<ClipperLib::cInt>(std::llround(p.x * units)), static_cast<ClipperLib::cInt>(std::llround(p.y * units))};
-}
-
-ClipperLib::Path to_path(const std::vector<Pt>& pts) {
-  ClipperLib::Path out;
-  out.reserve(pts.size());
-  for (const Pt& p : pts) out.push_back(to_units(p));
-  return out;
-}
-
-std::vector<Pt> from_path(const ClipperLib::Path& p) {
-  std::vector<Pt> out;
-  out.reserve(p.size());
-  for (const auto& q : p) out.push_back({static_cast<double>(q.X) / units, static_cast<double>(q.Y) / units});
-  return out;
-}
+ClipperLib::IntPoint to_units(const Pt& p) { return to_clipper(p, units); }
+ClipperLib::Path to_path(const std::vector<Pt>& pts) { return to_clipper(pts, units); }
+std::vector<Pt> from_path(const ClipperLib::Path& p) { return from_clipper(p, units); }
 
 struct Box {
   double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;

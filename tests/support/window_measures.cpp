@@ -119,6 +119,17 @@ double pieces_against(const cv::Mat1f& detail_px, const MapSource& map, int bloc
   return pearson(ranks(pieces), ranks(detail));
 }
 
+// The photo's CIELAB lightness L*, per pixel.
+cv::Mat1f lightness_of(const RgbImage& photo) {
+  cv::Mat1f L(photo.height, photo.width);
+  for (int y = 0; y < photo.height; ++y)
+    for (int x = 0; x < photo.width; ++x) {
+      const std::size_t i = static_cast<std::size_t>(y) * photo.width + x;
+      L(y, x) = static_cast<float>(srgb8_to_lab(photo.rgb[3 * i], photo.rgb[3 * i + 1], photo.rgb[3 * i + 2])[0]);
+    }
+  return L;
+}
+
 // The photo's luma Y' (Rec. 601, 8-bit scale), as float: another signal than CIELAB L*.
 cv::Mat1f luma(const RgbImage& photo) {
   cv::Mat1f y(photo.height, photo.width);
@@ -134,12 +145,7 @@ cv::Mat1f luma(const RgbImage& photo) {
 
 double detail_correlation(const RgbImage& photo, const MapSource& map, int blocks) {
   const int W = map.width(), H = map.height();
-  cv::Mat1f L(H, W);
-  for (int y = 0; y < H; ++y)
-    for (int x = 0; x < W; ++x) {
-      const std::size_t i = static_cast<std::size_t>(y) * W + x;
-      L(y, x) = static_cast<float>(srgb8_to_lab(photo.rgb[3 * i], photo.rgb[3 * i + 1], photo.rgb[3 * i + 2])[0]);
-    }
+  cv::Mat1f L = lightness_of(photo);
   cv::GaussianBlur(L, L, cv::Size(0, 0), 0.01 * std::max(W, H));
   cv::Mat1f gx, gy, mag;
   cv::Sobel(L, gx, CV_32F, 1, 0, 3, 1.0 / 8.0);
@@ -150,12 +156,7 @@ double detail_correlation(const RgbImage& photo, const MapSource& map, int block
 
 double contour_correlation(const RgbImage& photo, const MapSource& map, int blocks) {
   const int W = map.width(), H = map.height();
-  cv::Mat1f L(H, W);
-  for (int y = 0; y < H; ++y)
-    for (int x = 0; x < W; ++x) {
-      const std::size_t i = static_cast<std::size_t>(y) * W + x;
-      L(y, x) = static_cast<float>(srgb8_to_lab(photo.rgb[3 * i], photo.rgb[3 * i + 1], photo.rgb[3 * i + 2])[0]);
-    }
+  cv::Mat1f L = lightness_of(photo);
   const cv::Mat edges = lightness_edges(L, 0.0025 * std::hypot(W, H)); // measure_window's strong edges
   cv::Mat1f density;
   edges.convertTo(density, CV_32F, 1.0 / 255.0);
@@ -252,7 +253,10 @@ double outline_roughness(const MapSource& map, double sigma) {
 }
 
 std::array<double, 3> srgb8_to_lab(std::uint8_t r8, std::uint8_t g8, std::uint8_t b8) {
-  const double r = srgb_to_linear(r8 / 255.0), g = srgb_to_linear(g8 / 255.0), b = srgb_to_linear(b8 / 255.0);
+  return linear_rgb_to_lab(srgb_to_linear(r8 / 255.0), srgb_to_linear(g8 / 255.0), srgb_to_linear(b8 / 255.0));
+}
+
+std::array<double, 3> linear_rgb_to_lab(double r, double g, double b) {
   // IEC 61966-2-1 (sRGB, D65) to XYZ, then CIELAB against D65's white.
   const double X = 0.4124564 * r + 0.3575761 * g + 0.1804375 * b;
   const double Y = 0.2126729 * r + 0.7151522 * g + 0.0721750 * b;
@@ -415,18 +419,8 @@ GlassClipping glass_clipping(const MapSource& map, const RgbImage& lit, int clip
 
 SeenWindow seen_as_a_whole(const RgbImage& photo, const RgbImage& window, int blocks) {
   // Linear light, averaged: what the eye takes in where it no longer tells lead from glass.
-  auto linear = [](std::uint8_t v) {
-    const double c = v / 255.0;
-    return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
-  };
-  auto lab_of = [](const std::array<double, 3>& rgb) { // linear sRGB to CIELAB (D65)
-    const double X = 0.4124 * rgb[0] + 0.3576 * rgb[1] + 0.1805 * rgb[2];
-    const double Y = 0.2126 * rgb[0] + 0.7152 * rgb[1] + 0.0722 * rgb[2];
-    const double Z = 0.0193 * rgb[0] + 0.1192 * rgb[1] + 0.9505 * rgb[2];
-    auto f = [](double t) { return t > 216.0 / 24389 ? std::cbrt(t) : (24389.0 / 27 * t + 16) / 116; };
-    const double fx = f(X / 0.95047), fy = f(Y), fz = f(Z / 1.08883);
-    return std::array<double, 3>{116 * fy - 16, 500 * (fx - fy), 200 * (fy - fz)};
-  };
+  auto lab_of = [](const std::array<double, 3>& rgb) { return linear_rgb_to_lab(rgb[0], rgb[1], rgb[2]); };
+  auto linear = [](std::uint8_t v) { return srgb_to_linear(v / 255.0); };
   const int W = photo.width, H = photo.height;
   std::vector<std::array<double, 7>> acc(static_cast<std::size_t>(blocks) * blocks, {0, 0, 0, 0, 0, 0, 0});
   std::array<double, 3> whole_a{0, 0, 0}, whole_b{0, 0, 0};
@@ -461,12 +455,7 @@ PaintMeasures measure_paint(const RgbImage& photo, const MapSource& map, double 
   const int W = map.width(), H = map.height();
   const float* cov = map.planes.plane(ch_a);
   const float* paint = map.planes.plane(ch_paint);
-  cv::Mat1f L(H, W);
-  for (int y = 0; y < H; ++y)
-    for (int x = 0; x < W; ++x) {
-      const std::size_t i = static_cast<std::size_t>(y) * W + x;
-      L(y, x) = static_cast<float>(srgb8_to_lab(photo.rgb[3 * i], photo.rgb[3 * i + 1], photo.rgb[3 * i + 2])[0]);
-    }
+  cv::Mat1f L = lightness_of(photo);
   const cv::Mat edges = lightness_edges(L, 2.0);
   // The other rule's lines (issue 17, item 5): zero crossings of the luma's Laplacian of a
   // Gaussian (sigma 2 px) where it rises at least 8 levels a pixel, in chains at least 2% of

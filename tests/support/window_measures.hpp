@@ -124,8 +124,9 @@ double outline_roughness(const MapSource& map, double sigma);
 // pixel centres, its last pixel reaches 0.5 beside pixels of 0.4, and is not cut off.)
 int glass_specks(const MapSource& map);
 
-// CIELAB of an sRGB-encoded colour (D65 white).
+// CIELAB of an sRGB-encoded colour (D65 white), and of a linear sRGB one.
 std::array<double, 3> srgb8_to_lab(std::uint8_t r, std::uint8_t g, std::uint8_t b);
+std::array<double, 3> linear_rgb_to_lab(double r, double g, double b);
 
 struct BlockDeltaE {
   double median = 0, mean = 0;
