@@ -30,6 +30,36 @@ const SniffedFormat* sniff_image_format(const unsigned char* head, std::size_t n
 
 namespace {
 
+std::uint32_t dpx_u32(const unsigned char* b, bool little) {
+  return little ? std::uint32_t(b[0]) | std::uint32_t(b[1]) << 8 | std::uint32_t(b[2]) << 16 | std::uint32_t(b[3]) << 24
+                : std::uint32_t(b[3]) | std::uint32_t(b[2]) << 8 | std::uint32_t(b[1]) << 16 | std::uint32_t(b[0]) << 24;
+}
+
+} // namespace
+
+std::string dpx_header_fault(const unsigned char* head, std::size_t n, std::uint64_t file_size) {
+  if (n < 36) return "";
+  const bool big = std::memcmp(head, "SDPX", 4) == 0, little = std::memcmp(head, "XPDS", 4) == 0;
+  if (!big && !little) return "";
+  // SMPTE 268M: the image data's offset at byte 4; the generic, industry and user headers'
+  // sizes at 24, 28 and 32 (0xffffffff: undefined).
+  const std::uint64_t image_at = dpx_u32(head + 4, little);
+  if (image_at > file_size)
+    return "a damaged DPX header: its image data starts at byte " + std::to_string(image_at) +
+           ", beyond the file's " + std::to_string(file_size);
+  std::uint64_t headers = 0;
+  for (std::size_t at : {24u, 28u, 32u}) {
+    const std::uint32_t size = dpx_u32(head + at, little);
+    if (size != 0xffffffffu) headers += size;
+  }
+  if (headers > file_size)
+    return "a damaged DPX header: its headers claim " + std::to_string(headers) + " bytes, more than the file's " +
+           std::to_string(file_size);
+  return "";
+}
+
+namespace {
+
 // The reader OpenImageIO names for a file's extension ("" when none does), from its
 // "extension_list": "openexr:exr,sxr,mxr;tiff:tif,tiff,...".
 std::string reader_for_extension(const std::string& path) {
@@ -67,12 +97,17 @@ std::vector<std::string> split_commas(const std::string& s) {
 
 std::unique_ptr<OIIO::ImageInput> open_image_input(const std::string& path, const OIIO::ImageSpec& config,
                                                    std::string& why) {
-  unsigned char head[16];
+  unsigned char head[64];
   std::size_t n = 0;
+  std::uint64_t file_size = 0;
   if (std::FILE* f = std::fopen(path.c_str(), "rb")) {
     n = std::fread(head, 1, sizeof head, f);
+    if (std::fseek(f, 0, SEEK_END) == 0) file_size = static_cast<std::uint64_t>(std::max(0L, std::ftell(f)));
     std::fclose(f);
   }
+  // OpenImageIO's DPX reader believes its header's sizes (a 5.6 KB file claiming 1.6 GB of
+  // headers made it allocate 1.7 GB; found by tests/fuzz): such a file is not offered to it.
+  const std::string dpx_fault = dpx_header_fault(head, n, file_size);
   std::vector<std::string> order, named; // `named`: the readers the content or the name chose
   if (const SniffedFormat* format = sniff_image_format(head, n)) named.push_back(format->oiio_name);
   if (std::string by_name = reader_for_extension(path); !by_name.empty()) named.push_back(by_name);
@@ -88,6 +123,10 @@ std::unique_ptr<OIIO::ImageInput> open_image_input(const std::string& path, cons
     if (reader == "ffmpeg" || std::find(tried.begin(), tried.end(), reader) != tried.end()) continue;
     tried.push_back(reader);
     const bool chosen = std::find(named.begin(), named.end(), reader) != named.end();
+    if (reader == "dpx" && !dpx_fault.empty()) {
+      if (why.empty()) why = dpx_fault;
+      continue;
+    }
     std::string complaint;
     try {
       auto in = OIIO::ImageInput::create(reader);

@@ -15,6 +15,7 @@
 #include <OpenImageIO/imageio.h>
 
 #include <cstddef>
+#include <cstdint>
 #include <memory>
 #include <string>
 
@@ -28,6 +29,11 @@ struct SniffedFormat {
 // The format that a file's first `n` bytes (`head`; 16 are enough) announce, or nullptr.
 // Known: PNG, JPEG, OpenEXR, TIFF (and BigTIFF), WebP, GIF, Radiance HDR, BMP, PNM.
 const SniffedFormat* sniff_image_format(const unsigned char* head, std::size_t n);
+
+// What is wrong with a DPX file's header, given its first `n` bytes (36 are enough) and its
+// length: "" when the bytes are not DPX or their sizes fit the file.  open_image_input never
+// offers a file with such a header to OpenImageIO's DPX reader, which believes the sizes.
+std::string dpx_header_fault(const unsigned char* head, std::size_t n, std::uint64_t file_size);
 
 // The file opened by the first reader that can (see above), or null with the reason in `why`:
 // the complaint of the reader that the content or the extension named, else that no reader

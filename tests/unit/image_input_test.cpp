@@ -14,6 +14,7 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -120,6 +121,49 @@ TEST(OpenImageInput, AMisnamedFileIsReadByItsContentAndAnUnknownOneIsStillRefuse
   EXPECT_FALSE(open_image_input(text, OIIO::ImageSpec(), why));
   EXPECT_EQ(why, "not an image format that OpenImageIO can read");
   EXPECT_EQ(OIIO::geterror(), "") << "a reader's error was left for someone else to report";
+}
+
+// OpenImageIO's DPX reader believes the header's sizes: a 5.6 KB file claiming 1.6 GB of
+// headers made it allocate 1.7 GB (tests/fuzz, 2026-12-22).  The real header passes; the
+// same file claiming more than it holds is not given to that reader, named or not.
+TEST(OpenImageInput, ADpxHeaderClaimingMoreThanTheFileIsNotBelieved) {
+  test::TempDir dir;
+  const std::string good = dir.file("scan.dpx");
+  OIIO::ImageSpec spec(3, 2, 3, OIIO::TypeDesc::UINT16);
+  {
+    auto out = OIIO::ImageOutput::create(good);
+    ASSERT_TRUE(out && out->open(good, spec));
+    std::vector<std::uint16_t> px(3 * 2 * 3, 30000);
+    ASSERT_TRUE(out->write_image(OIIO::TypeDesc::UINT16, px.data()));
+    out->close();
+  }
+  const std::string bytes = test::read_file(good);
+  const auto* head = reinterpret_cast<const unsigned char*>(bytes.data());
+  EXPECT_EQ(dpx_header_fault(head, bytes.size(), bytes.size()), "");
+  std::string why;
+  {
+    auto in = open_image_input(good, OIIO::ImageSpec(), why);
+    ASSERT_TRUE(in) << why;
+    EXPECT_STREQ(in->format_name(), "dpx");
+  }
+  std::string damaged = bytes;
+  const bool big = damaged.compare(0, 4, "SDPX") == 0;
+  const unsigned char claim[4] = {0x20, 0x20, 0x20, 0x60}; // 1.6 GB, either byte order
+  for (int k = 0; k < 4; ++k) damaged[32 + k] = static_cast<char>(claim[big ? 3 - k : k]);
+  const auto* bad = reinterpret_cast<const unsigned char*>(damaged.data());
+  EXPECT_NE(dpx_header_fault(bad, damaged.size(), damaged.size()).find("more than the file's"), std::string::npos);
+  for (const char* name : {"damaged.dpx", "damaged"}) {
+    const std::string path = dir.file(name);
+    test::write_file(path, damaged);
+    EXPECT_FALSE(open_image_input(path, OIIO::ImageSpec(), why)) << name;
+    EXPECT_NE(why.find("a damaged DPX header"), std::string::npos) << name << ": " << why;
+  }
+  // An image offset past the end is as damaged.
+  damaged = bytes;
+  for (int k = 0; k < 4; ++k) damaged[4 + k] = static_cast<char>(0x7f);
+  EXPECT_NE(dpx_header_fault(reinterpret_cast<const unsigned char*>(damaged.data()), damaged.size(), damaged.size())
+                .find("beyond the file's"),
+            std::string::npos);
 }
 
 // Standard input is buffered under a name that ends in its format's extension.
