@@ -11,7 +11,11 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
-option(VITRAIL_NATIVE "Optimise for this machine's CPU (-march=native)" ON)
+# Off by default: the build that the tests run is the build that ships (the Debian package),
+# for any x86-64 CPU, with the per-pixel kernels in copies for each x86-64 level that the
+# loader chooses from at start-up (lib/backend/cpu/kernel_targets.hpp).  On: everything for
+# this machine's CPU alone.
+option(VITRAIL_NATIVE "Optimise for this machine's CPU alone (-march=native)" OFF)
 option(VITRAIL_BUILD_TESTS "Build the test suite" ON)
 option(VITRAIL_BUILD_BENCH "Build the benchmarks" ON)
 option(VITRAIL_FUZZ "Build the libFuzzer targets (clang only; see tests/fuzz.cmake, scripts/fuzz.sh)" OFF)
@@ -31,6 +35,11 @@ target_compile_options(vitrail_warnings INTERFACE -Wall -Wextra -Wpedantic -Wsha
 # semantics stay intact, results stay reproducible.
 add_library(vitrail_simd INTERFACE)
 target_compile_options(vitrail_simd INTERFACE -fno-math-errno -fopenmp-simd -fno-trapping-math -ffp-contract=fast -mprefer-vector-width=512)
+if(NOT VITRAIL_NATIVE)
+  # Portable: the per-pixel loops in copies for several x86-64 levels, chosen at start-up
+  # (lib/backend/cpu/kernel_targets.hpp).
+  target_compile_definitions(vitrail_simd INTERFACE VITRAIL_KERNEL_CLONES)
+endif()
 if(VITRAIL_NATIVE)
   include(CheckCXXCompilerFlag)
   check_cxx_compiler_flag(-march=native VITRAIL_HAS_MARCH_NATIVE)

@@ -51,7 +51,11 @@ stage "build" scripts/setup.sh
 if ((${#failed[@]} == 0)); then
   stage "test suite" suite "$@"
   if ((all)); then
-    stage "Debian package" scripts/check_package.sh
+    # The package from the suite's own build when that is portable (the default), as it is
+    # tested; from a portable build of its own when it is not.
+    package_build=()
+    grep -q '^VITRAIL_NATIVE:BOOL=OFF' "$build_dir/CMakeCache.txt" 2>/dev/null && package_build=("$build_dir")
+    stage "Debian package" scripts/check_package.sh "${package_build[@]}"
     stage "test suite under ASan + UBSan" env -u BUILD_DIR scripts/test_sanitizers.sh "$@"
     stage "fuzzing" env -u BUILD_DIR scripts/fuzz.sh "${FUZZ_SECONDS:-20}"
   fi

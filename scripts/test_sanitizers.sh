@@ -25,8 +25,8 @@ if [ ! -f "$build_dir/CMakeCache.txt" ]; then
   # batch instead of once per file: a third less time for the library, as much again for the
   # tests.  The ordinary build stays one object per source (check_kernels_inline.sh reads
   # the kernels' objects by name).
-  # Asserts stay on (no NDEBUG): this is a checking build.  -march=native is kept: the
-  # sanitizers do not care, and it is the code that ships.  No benchmarks: they time, not test.
+  # Asserts stay on (no NDEBUG): this is a checking build.  It is portable, as the default
+  # build is: the kernels' copies for each x86-64 level are the code that ships.  No benchmarks: they time, not test.
   # -Wno-maybe-uninitialized: GCC warns falsely inside libstdc++ (<regex>) under ASan; GCC's
   # manual: "sanitizers tend to increase the rate of false positive warnings, most notably
   # those around -Wmaybe-uninitialized".  The normal build keeps the warning.
@@ -68,13 +68,17 @@ export MESA_SHADER_CACHE_DISABLE=true
 #  - the option sweeps (Options.*): every option's text at and beyond its range, i.e. the
 #    parameter parser, which scripts/fuzz.sh's params target drives under the same two
 #    sanitizers with far more inputs;
-#  - the determinism tests (Determinism.*): the same runs repeated and compared byte for
-#    byte, which under ASan repeat the paths that other tests already run once;
+#  - the determinism tests (Determinism.*, and the segment tests of the same kind:
+#    SegmentCli.ByteIdenticalAtAnyThreadCount, GlassCharacter.ReproducibleAtAnyThread...,
+#    Segment.SameMapAtAnyThreadCount...): the same runs repeated and compared byte for byte,
+#    which under ASan repeat the paths that other tests already run once;
 #  - the window-quality measures (DefaultRender.*, DefaultPaint.*, their Shipped/ photos, and
-#    Segment.MeetsTheContractOnSyntheticPhotos, PieceSize.*, FullSizeLead.*, and the photos fetched
-#    from Debian, SamplePhotos.Fetch and TuningSet/SamplePhoto.*): default segment and render
-#    runs, the corpus's own paths (faces and paint included), repeated on more photos to
-#    grade how the window looks;
+#    Segment.MeetsTheContractOnSyntheticPhotos, Segment/ShippedPhoto.*, Models/LitAppearance.*,
+#    PieceSize.*, FullSizeLead.*, SegmentCli.AWindowOfAPhysicalSizeIsBuildableAtItsDefaults,
+#    GlassFor.*, Paint.ZeroPaintsNothingAndTwoPaintsDarker, and the photos fetched from Debian,
+#    SamplePhotos.Fetch and TuningSet/SamplePhoto.*): default segment and render runs, the
+#    corpus's own paths (faces and paint included), repeated on more photos and settings to
+#    grade how the window looks (about 100 s of the sanitized suite's 675, 2026-12-22);
 #  - the large-photo tests (LargePhoto.*): memory measured and limited with ulimit -v, which
 #    a sanitizer's shadow memory would make meaningless;
 #  - the browser tests (Browser.*): what they check is the page in Chromium; the vitrail runs
@@ -85,6 +89,10 @@ export MESA_SHADER_CACHE_DISABLE=true
 exclude='GlFrames.MemoryIsFlatOver200Frames:GlFrames.MemoryIsFlatOverRepeatedLoads:Options.*:Determinism.*'
 exclude+=':DefaultRender.*:DefaultPaint.*:Shipped/DefaultRender.*:Shipped/DefaultPaint.*'
 exclude+=':Segment.MeetsTheContractOnSyntheticPhotos:TuningSet/SamplePhoto.*:PieceSize.*:FullSizeLead.*:LargePhoto.*:Browser.*'
+exclude+=':Segment/ShippedPhoto.*:Models/LitAppearance.*:SegmentCli.AWindowOfAPhysicalSizeIsBuildableAtItsDefaults'
+exclude+=':GlassFor.*:Paint.ZeroPaintsNothingAndTwoPaintsDarker'
+exclude+=':SegmentCli.ByteIdenticalAtAnyThreadCount:GlassCharacter.ReproducibleAtAnyThreadCountAndChangedByTheSeed'
+exclude+=':Segment.SameMapAtAnyThreadCountAndSeedChangesOnlyTheGlass'
 cd "$build_dir"
 if (($# == 0)); then
   GTEST_FILTER="-$exclude" ctest --output-on-failure -j"$(nproc)" -L '^shard$' \

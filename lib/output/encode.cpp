@@ -1,5 +1,6 @@
 #include "output/encode.hpp"
 
+#include "backend/cpu/kernel_targets.hpp"
 #include "core/parallel.hpp"
 #include "model/output_encoding.hpp"
 
@@ -41,18 +42,34 @@ VT_INLINE float srgb_of(float v) { return glsl::srgb_encode(v); }
 
 template <Tonemap T> VT_INLINE float tonemapped(float x) { return tone_of(T, x); }
 
-template <Tonemap T, class Out>
-void encode_rows(const LinearRGB& in, float gain, float scale, Out* out, int y0, int y1) {
+template <Tonemap T>
+VT_INLINE void encode_span(const float* __restrict s, float* __restrict e, int W, float gain, float scale) {
+#pragma omp simd
+  for (int x = 0; x < W; ++x) e[x] = srgb_of(tonemapped<T>(s[x] * gain)) * scale + 0.5f;
+}
+
+// One plane of one row, tone mapped and sRGB encoded to output codes (plus 0.5, for the
+// truncation that follows): the vectorised loop, one for each tone map, the choice made
+// once a row.  Compiled for several instruction sets in a portable build (kernel_targets.hpp);
+// never inlined, so that tests/bench/check_kernels_inline.sh finds it in every build.
+[[gnu::noinline]] VT_KERNEL_TARGETS void encode_plane(Tonemap t, const float* __restrict s, float* __restrict e, int W, float gain,
+                                    float scale) {
+  switch (t) {
+  case Tonemap::none: encode_span<Tonemap::none>(s, e, W, gain, scale); break;
+  case Tonemap::soft: encode_span<Tonemap::soft>(s, e, W, gain, scale); break;
+  case Tonemap::reinhard: encode_span<Tonemap::reinhard>(s, e, W, gain, scale); break;
+  case Tonemap::aces: encode_span<Tonemap::aces>(s, e, W, gain, scale); break;
+  }
+}
+
+template <class Out>
+void encode_rows(Tonemap t, const LinearRGB& in, float gain, float scale, Out* out, int y0, int y1) {
   const int W = in.width();
   std::vector<float> encoded(static_cast<std::size_t>(W) * 3);
   for (int y = y0; y < y1; ++y) {
     // Encode each plane with unit stride (vectorised), then interleave.
-    for (int c = 0; c < 3; ++c) {
-      const float* s = in.row(c, y);
-      float* e = encoded.data() + static_cast<std::size_t>(c) * W;
-#pragma omp simd
-      for (int x = 0; x < W; ++x) e[x] = srgb_of(tonemapped<T>(s[x] * gain)) * scale + 0.5f;
-    }
+    for (int c = 0; c < 3; ++c)
+      encode_plane(t, in.row(c, y), encoded.data() + static_cast<std::size_t>(c) * W, W, gain, scale);
     Out* dst = out + static_cast<std::size_t>(y) * W * 3;
     const float* e0 = encoded.data();
     const float* e1 = e0 + W;
@@ -68,14 +85,7 @@ void encode_rows(const LinearRGB& in, float gain, float scale, Out* out, int y0,
 template <class Out>
 void encode_int(const LinearRGB& in, const EncodeOptions& o, float gain, Out* out) {
   const float scale = sizeof(Out) == 1 ? 255.0f : 65535.0f;
-  parallel_rows(in.height(), o.threads, [&](int y0, int y1) {
-    switch (o.tonemap) {
-    case Tonemap::none: encode_rows<Tonemap::none>(in, gain, scale, out, y0, y1); break;
-    case Tonemap::soft: encode_rows<Tonemap::soft>(in, gain, scale, out, y0, y1); break;
-    case Tonemap::reinhard: encode_rows<Tonemap::reinhard>(in, gain, scale, out, y0, y1); break;
-    case Tonemap::aces: encode_rows<Tonemap::aces>(in, gain, scale, out, y0, y1); break;
-    }
-  });
+  parallel_rows(in.height(), o.threads, [&](int y0, int y1) { encode_rows(o.tonemap, in, gain, scale, out, y0, y1); });
 }
 
 } // namespace

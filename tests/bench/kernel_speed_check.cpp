@@ -42,7 +42,9 @@ namespace {
 // About 1.3 times the medians measured on these 2-core machines on 2026-12-21, quiet and with
 // a neighbour streaming memory (docs/performance.md): the paper kernel 0.090-0.100 of the
 // scalar model, a frame 2.24-2.35 times the kernel alone, the physical kernel 10.8-12.3 times
-// the paper kernel.
+// the paper kernel.  The portable build (the default; its kernels' x86-64-v4 copies run
+// here) measured 0.052-0.061, 2.30-2.31 and 12.8-13.2 on 2026-12-22; its kernels with no
+// copies but the SSE2 baseline's, 0.95 and 17: both guards failed on them, as they should.
 constexpr double paper_bound = 0.13, physical_bound = 16.0, frame_bound = 3.0;
 
 double seconds_of(const std::function<void()>& f) {

@@ -5,6 +5,8 @@
 #include "hardening/hardening_support.hpp"
 #include "mapsource/map_source.hpp"
 
+#include <OpenImageIO/imagebuf.h>
+#include <OpenImageIO/imagebufalgo.h>
 #include <gtest/gtest.h>
 
 #include <fcntl.h>
@@ -33,7 +35,19 @@ std::string small_map(const test::TempDir& dir) {
   return path;
 }
 
-const std::string photo = test::data_path("photos/coffee.png");
+// What is checked here is where the bytes go, not the window: a photo a ninth of coffee.png's
+// area (200x133) segments in a fraction of its time, most of all under the sanitizers.
+const std::string& small_photo() {
+  static const test::TempDir dir;
+  static const std::string path = [] {
+    const std::string out = dir.file("coffee-small.png");
+    OIIO::ImageBuf full(test::data_path("photos/coffee.png"));
+    OIIO::ImageBuf small = OIIO::ImageBufAlgo::resize(full, "", 0, OIIO::ROI(0, 200, 0, 133, 0, 1, 0, 3));
+    EXPECT_TRUE(small.write(out)) << small.geterror();
+    return out;
+  }();
+  return path;
+}
 
 struct LinkedOutput {
   const char* what;           // for the failure message
@@ -51,15 +65,15 @@ TEST(Destinations, EveryOutputIsWrittenThroughALink) {
                                         "+01:00", "--facing", "180", "--from", "11:00", "--to", "12:00", "--every", "1h"};
   const std::string frames = dir.file("frames");
   const std::vector<LinkedOutput> cases = {
-      {"segment -o", {"segment", photo, "-o", "@", "--quiet"}, "map.exr"},
-      {"segment --preview", {"segment", photo, "-o", dir.file("seg.exr"), "--preview", "@", "--quiet"}, "p.png"},
+      {"segment -o", {"segment", small_photo(), "-o", "@", "--quiet"}, "map.exr"},
+      {"segment --preview", {"segment", small_photo(), "-o", dir.file("seg.exr"), "--preview", "@", "--quiet"}, "p.png"},
       {"relight -o", {"relight", map, "-o", "@"}, "lit.png"},
       {"relight --floor", {"relight", map, "-o", dir.file("w.png"), "--floor", "@", "--floor-px", "64"}, "floor.exr"},
       {"relight --scene", {"relight", map, "-o", dir.file("w.png"), "--scene", "@", "--scene-width", "64",
                            "--scene-height", "48"}, "scene.png"},
-      {"render -o", {"render", photo, "-o", "@"}, "lit.jpg"},
-      {"render --save-map", {"render", photo, "-o", dir.file("r.png"), "--save-map", "@"}, "saved.exr"},
-      {"render --preview", {"render", photo, "-o", dir.file("r.png"), "--preview", "@"}, "flat.png"},
+      {"render -o", {"render", small_photo(), "-o", "@"}, "lit.jpg"},
+      {"render --save-map", {"render", small_photo(), "-o", dir.file("r.png"), "--save-map", "@"}, "saved.exr"},
+      {"render --preview", {"render", small_photo(), "-o", dir.file("r.png"), "--preview", "@"}, "flat.png"},
       {"sequence --contact-sheet", {"sequence", map, "-o", frames + "/f_%02d.png", "--contact-sheet", "@"}, "sheet.png"},
       {"sequence --video", {"sequence", map, "-o", frames + "/f_%02d.png", "--video", "@"}, "day.gif"},
   };
@@ -142,9 +156,9 @@ TEST(Destinations, DevNullStaysADevice) {
   test::TempDir dir;
   const std::string map = small_map(dir);
   for (const std::vector<std::string>& args :
-       {std::vector<std::string>{"segment", photo, "-o", "/dev/null", "--quiet"},
+       {std::vector<std::string>{"segment", small_photo(), "-o", "/dev/null", "--quiet"},
         std::vector<std::string>{"relight", map, "-o", "/dev/null", "--format", "png", "--backend", "cpu", "--quiet"},
-        std::vector<std::string>{"render", photo, "-o", "/dev/null", "--format", "jpg", "--save-map", "/dev/null",
+        std::vector<std::string>{"render", small_photo(), "-o", "/dev/null", "--format", "jpg", "--save-map", "/dev/null",
                                  "--backend", "cpu", "--quiet"}}) {
     const BoundedRun r = run_bounded(args);
     EXPECT_EQ(r.exit_code, 0) << args[0] << ": " << r.err;
@@ -157,7 +171,7 @@ TEST(Destinations, DevNullStaysADevice) {
 // segment -o - writes the map to standard output; --json cannot share it.
 TEST(Destinations, SegmentWritesTheMapToStandardOutput) {
   test::TempDir dir;
-  const BoundedRun r = run_bounded({"segment", photo, "-o", "-", "--quiet"});
+  const BoundedRun r = run_bounded({"segment", small_photo(), "-o", "-", "--quiet"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   ASSERT_GT(r.out.size(), 4u);
   EXPECT_EQ(r.out.substr(0, 4), std::string("\x76\x2f\x31\x01", 4)) << "not an OpenEXR file";
@@ -166,7 +180,7 @@ TEST(Destinations, SegmentWritesTheMapToStandardOutput) {
   ASSERT_TRUE(m.ok()) << m.error().what();
   EXPECT_GT(m->width(), 0);
   EXPECT_EQ(dir.entries(), std::vector<std::string>{"map.exr"});
-  const BoundedRun j = run_bounded({"segment", photo, "-o", "-", "--json"});
+  const BoundedRun j = run_bounded({"segment", small_photo(), "-o", "-", "--json"});
   EXPECT_EQ(j.exit_code, 2);
   EXPECT_NE(j.err.find("--json"), std::string::npos) << j.err;
   EXPECT_TRUE(j.out.empty());
@@ -178,17 +192,17 @@ TEST(Destinations, AnExtensionNamingAnotherFormatIsRefused) {
   test::TempDir dir;
   const std::string map = small_map(dir);
   test::TempDir out;
-  EXPECT_EQ(check_run(run_bounded({"segment", photo, "-o", out.file("map.png")}), fails(2, "always OpenEXR"), "-o",
+  EXPECT_EQ(check_run(run_bounded({"segment", small_photo(), "-o", out.file("map.png")}), fails(2, "always OpenEXR"), "-o",
                       out.path(), {}),
             "");
-  EXPECT_EQ(check_run(run_bounded({"render", photo, "-o", out.file("a.png"), "--save-map", out.file("m.jpg")}),
+  EXPECT_EQ(check_run(run_bounded({"render", small_photo(), "-o", out.file("a.png"), "--save-map", out.file("m.jpg")}),
                       fails(2, "always OpenEXR"), "--save-map", out.path(), {}),
             "");
   EXPECT_EQ(check_run(run_bounded({"relight", map, "-o", out.file("a.jpg"), "--format", "png", "--backend", "cpu"}),
                       fails(2, "names jpg"), "--format", out.path(), {}),
             "");
   // A name without a known image extension is the user's choice.
-  const BoundedRun r = run_bounded({"segment", photo, "-o", out.file("map.bin"), "--quiet"});
+  const BoundedRun r = run_bounded({"segment", small_photo(), "-o", out.file("map.bin"), "--quiet"});
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(image_is_readable(out.file("map.bin")));
 }

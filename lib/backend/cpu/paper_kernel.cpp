@@ -1,8 +1,10 @@
 #include "backend/cpu/paper_kernel.hpp"
 
+#include "backend/cpu/kernel_targets.hpp"
+
 namespace vitrail {
 
-void paper_kernel_row(const RowIn& in, const RowOut& out, int x0, int x1, int y,
+VT_KERNEL_TARGETS void paper_kernel_row(const RowIn& in, const RowOut& out, int x0, int x1, int y,
                       const FrameConstants& frame) {
   using namespace glsl;
   const FrameConstants f = frame; // a local copy: no aliasing with the outputs

@@ -1,5 +1,7 @@
 #include "backend/cpu/physical_kernel.hpp"
 
+#include "backend/cpu/kernel_targets.hpp"
+
 namespace vitrail {
 namespace {
 
@@ -7,7 +9,7 @@ constexpr int chunk = 256; // pixels per pass: the scratch arrays stay in L1/L2
 
 // Adds sum_i weight_i * band_transmittance_i to acc over the chunk, for the slab geometry in
 // (k, rs, rp).
-void accumulate_bands(const float* __restrict c0, const float* __restrict c1, const float* __restrict c2,
+VT_KERNEL_TARGETS void accumulate_bands(const float* __restrict c0, const float* __restrict c1, const float* __restrict c2,
                       const float* __restrict k, const float* __restrict rs, const float* __restrict rp, int n,
                       const glsl::vec3* weight, const float* lambda, float* __restrict acc_r,
                       float* __restrict acc_g, float* __restrict acc_b) {
@@ -27,7 +29,7 @@ void accumulate_bands(const float* __restrict c0, const float* __restrict c1, co
 
 } // namespace
 
-void physical_kernel_row(const RowIn& in, const RowOut& out, int x0, int x1, int y, const FrameConstants& frame,
+VT_KERNEL_TARGETS void physical_kernel_row(const RowIn& in, const RowOut& out, int x0, int x1, int y, const FrameConstants& frame,
                          const PhysicalConstants& constants) {
   using namespace glsl;
   const FrameConstants f = frame;
