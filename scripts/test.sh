@@ -2,7 +2,7 @@
 # The README's test command.  Every stage is timed, every stage runs even when an earlier one
 # failed, and the script fails if any did.
 #   scripts/test.sh            install what is missing, build (./build, Release), run the
-#                              test suite: about 7 minutes from a clean clone on 2 cores (.ci/run, --all: 17-20; 2026-12-21)
+#                              test suite: about 6 minutes from a clean clone on 2 cores (.ci/run, --all: 14; 2026-12-22)
 #   scripts/test.sh --all      also: the Debian package, the suite built with AddressSanitizer
 #                              and UndefinedBehaviorSanitizer (./build-asan), and each libFuzzer
 #                              target for FUZZ_SECONDS (default 20; ./build-fuzz).  CI runs
