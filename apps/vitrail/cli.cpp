@@ -244,11 +244,14 @@ Result<Json> ignoring_inapplicable_config(Params params, const std::function<Res
   }
 }
 
+// How a batch's lines name an input.
+std::string input_name(const std::string& input) { return input == "-" ? "standard input" : input; }
+
 // The log of one input of a batch: every line names the input (issue 22, item 5), so that
 // messages from inputs run side by side (--jobs) can be told apart.
 Log log_for_input(const Log& log, const std::string& input) {
   Log l = log;
-  const std::string name = input == "-" ? "standard input" : input;
+  const std::string name = input_name(input);
   if (log.info) l.info = [info = log.info, name](const std::string& m) { info(name + ": " + m); };
   if (log.warning) l.warning = [warning = log.warning, name](const std::string& m) { warning(name + ": " + m); };
   return l;
@@ -257,7 +260,7 @@ Log log_for_input(const Log& log, const std::string& input) {
 // An error line in a batch names its input, unless it does already.
 std::string error_for_input(const Error& e, const std::string& input, bool single) {
   const std::string what = e.what();
-  const std::string name = input == "-" ? "standard input" : input;
+  const std::string name = input_name(input);
   if (single || what.find(name) != std::string::npos) return what;
   return name + ": " + what;
 }

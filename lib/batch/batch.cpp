@@ -144,14 +144,9 @@ Result<std::vector<BatchItem>> plan_batch(const std::vector<std::string>& inputs
   if (!shard) return shard.error();
   // Every output of every input, before any work (and of every shard's, so that machines
   // sharing a folder cannot write over each other): two that name one file are refused.
-  // Files are compared as check_distinct_outputs compares them ('.', '..' and links resolved).
+  // Files are compared as check_distinct_outputs compares them (output_file_key).
   std::vector<BatchItem> items;
   std::map<std::string, std::pair<std::string, std::string>> owner; // file -> (input, option)
-  auto file_key = [](const std::string& path) {
-    std::error_code ec;
-    const std::filesystem::path c = std::filesystem::weakly_canonical(path, ec);
-    return ec ? std::filesystem::path(path).lexically_normal().string() : c.string();
-  };
   for (std::size_t k = 0; k < inputs.size(); ++k) {
     BatchItem it{static_cast<int>(k), inputs[k], expand_output_template(out_template, inputs[k], static_cast<int>(k))};
     std::vector<std::pair<std::string, std::string>> outputs; // (option, path)
@@ -160,7 +155,7 @@ Result<std::vector<BatchItem>> plan_batch(const std::vector<std::string>& inputs
     for (const SideOutput& o : side_outputs)
       if (!o.at(expanded).empty() && o.at(expanded) != "-") outputs.emplace_back(o.option, o.at(expanded));
     for (const auto& [option, path] : outputs) {
-      const std::string key = file_key(path);
+      const std::string key = output_file_key(path);
       if (key == "/dev/null") continue; // a sink takes any number of outputs
       const auto [pos, fresh] = owner.emplace(key, std::make_pair(it.input, option));
       if (fresh) continue;

@@ -3,7 +3,6 @@
 #include "segment/bay.hpp"
 #include "segment/clipper_paths.hpp"
 
-
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
@@ -15,11 +14,7 @@ namespace {
 
 constexpr double um = 1000.0; // Clipper works in integers: micrometres
 
-double area_of(const ClipperLib::Paths& paths) { // mm², the holes (wound the other way) taken out
-  double a = 0;
-  for (const auto& p : paths) a += ClipperLib::Area(p);
-  return std::abs(a) / (um * um);
-}
+double area_of(const ClipperLib::Paths& paths) { return seg::clipper_area(paths, um); } // mm²
 
 // The piece moved in (delta < 0) or out by |delta| mm, as a disc rolled along it moves: round
 // where it turns away from the disc.  The arcs are chords within 0.005 mm.
@@ -54,12 +49,11 @@ seg::Pt centroid(const ClipperLib::Paths& part) {
     for (std::size_t i = 0; i < p.size(); ++i) {
       const auto& u = p[i];
       const auto& v = p[(i + 1) % p.size()];
-      const double x0 = static_cast<double>(u.X) / um, y0 = static_cast<double>(u.Y) / um;
-      const double x1 = static_cast<double>(v.X) / um, y1 = static_cast<double>(v.Y) / um;
-      const double k = x0 * y1 - x1 * y0;
-      a += k, cx += (x0 + x1) * k, cy += (y0 + y1) * k;
+      const seg::Pt p0 = seg::from_clipper(u, um), p1 = seg::from_clipper(v, um);
+      const double k = p0.x * p1.y - p1.x * p0.y;
+      a += k, cx += (p0.x + p1.x) * k, cy += (p0.y + p1.y) * k;
     }
-  if (a == 0) return part.empty() || part[0].empty() ? seg::Pt{} : seg::Pt{static_cast<double>(part[0][0].X) / um, static_cast<double>(part[0][0].Y) / um};
+  if (a == 0) return part.empty() || part[0].empty() ? seg::Pt{} : seg::from_clipper(part[0][0], um);
   return {cx / (3 * a), cy / (3 * a)};
 }
 
@@ -157,13 +151,11 @@ Cuttability measure_cuttability(const std::vector<std::vector<seg::Pt>>& cut, do
   const ClipperLib::Paths* label_part = nullptr;
   double largest = -1;
   for (const ClipperLib::Paths& part : passed)
-    if (area_of(part) > largest) largest = area_of(part), label_part = &part;
+    if (const double a = area_of(part); a > largest) largest = a, label_part = &part;
   const ClipperLib::Paths& where = label_part ? *label_part : piece;
   c.label = centroid(where);
-  const ClipperLib::IntPoint at{static_cast<ClipperLib::cInt>(std::llround(c.label.x * um)),
-                                static_cast<ClipperLib::cInt>(std::llround(c.label.y * um))};
-  if (!where.empty() && !where[0].empty() && ClipperLib::PointInPolygon(at, where[0]) == 0)
-    c.label = {static_cast<double>(where[0][0].X) / um, static_cast<double>(where[0][0].Y) / um};
+  if (!where.empty() && !where[0].empty() && ClipperLib::PointInPolygon(seg::to_clipper(c.label, um), where[0]) == 0)
+    c.label = seg::from_clipper(where[0][0], um);
   // The outer cut line: the path of largest area.
   const std::vector<seg::Pt>* outer = &cut.front();
   for (const auto& path : cut)

@@ -26,11 +26,7 @@ ClipperLib::Paths inset_paths(const std::vector<std::vector<Pt>>& outlines, doub
   return out;
 }
 
-double area_mm2(const ClipperLib::Paths& paths) {
-  double a = 0;
-  for (const auto& p : paths) a += ClipperLib::Area(p);
-  return std::abs(a) / (um_per_mm * um_per_mm);
-}
+double area_mm2(const ClipperLib::Paths& paths) { return seg::clipper_area(paths, um_per_mm); }
 
 // The cut line and the width asked for, hashed (FNV-1a over their bits): the key of a
 // measurement in a CuttabilityCache.

@@ -307,15 +307,16 @@ Status commit_all(PendingFiles& files) {
   return {};
 }
 
-Status check_distinct_outputs(const std::vector<std::pair<std::string, std::string>>& outputs) {
+std::string output_file_key(const std::string& path) {
   namespace fs = std::filesystem;
-  auto key = [](const std::string& p) {
-    std::error_code ec;
-    const fs::path c = fs::weakly_canonical(fs::path(p), ec);
-    return ec ? fs::path(p).lexically_normal().string() : c.string();
-  };
+  std::error_code ec;
+  const fs::path c = fs::weakly_canonical(fs::path(path), ec);
+  return ec ? fs::path(path).lexically_normal().string() : c.string();
+}
+
+Status check_distinct_outputs(const std::vector<std::pair<std::string, std::string>>& outputs) {
   std::vector<std::string> keys;
-  for (const auto& o : outputs) keys.push_back(o.second.empty() ? "" : key(o.second));
+  for (const auto& o : outputs) keys.push_back(o.second.empty() ? "" : output_file_key(o.second));
   for (std::size_t i = 0; i < outputs.size(); ++i)
     for (std::size_t j = i + 1; j < outputs.size(); ++j) {
       if (keys[i].empty() || keys[j].empty()) continue;

@@ -79,6 +79,9 @@ Status check_destination(const std::string& path, bool folders_may_be_made = fal
 // later would replace the earlier: a usage error naming both options.  Pairs of (option,
 // path); empty paths are skipped.
 Status check_distinct_outputs(const std::vector<std::pair<std::string, std::string>>& outputs);
+// The file an output path names, as check_distinct_outputs compares them: '.', '..' and links
+// resolved (the path itself, normalised, where that fails).
+std::string output_file_key(const std::string& path);
 
 // A new, private temporary file in $TMPDIR (else /tmp), named vitrail-STEM-XXXXXX plus
 // `suffix`: its descriptor, open for writing, and its path in `path`; -1 (errno set) when it

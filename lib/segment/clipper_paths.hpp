@@ -30,10 +30,21 @@ inline ClipperLib::Paths to_clipper(const std::vector<std::vector<Pt>>& paths, d
   return out;
 }
 
+// The area of closed paths in units of the points squared, holes (wound the other way) taken out.
+inline double clipper_area(const ClipperLib::Paths& paths, double units) {
+  double a = 0;
+  for (const auto& p : paths) a += ClipperLib::Area(p);
+  return std::abs(a) / (units * units);
+}
+
+inline Pt from_clipper(const ClipperLib::IntPoint& q, double units) {
+  return {static_cast<double>(q.X) / units, static_cast<double>(q.Y) / units};
+}
+
 inline std::vector<Pt> from_clipper(const ClipperLib::Path& p, double units) {
   std::vector<Pt> out;
   out.reserve(p.size());
-  for (const auto& q : p) out.push_back({static_cast<double>(q.X) / units, static_cast<double>(q.Y) / units});
+  for (const auto& q : p) out.push_back(from_clipper(q, units));
   return out;
 }
 

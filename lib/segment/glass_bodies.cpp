@@ -120,7 +120,7 @@ GlassBodies glass_bodies(const PlanarTiling& t, double thread, double min_area, 
       outlines[static_cast<std::size_t>(p)].push_back(to_path(poly));
     }
   auto piece_of = [&](const ClipperLib::IntPoint& q) {
-    const Pt at{static_cast<double>(q.X) / units, static_cast<double>(q.Y) / units};
+    const Pt at = from_clipper(q, units);
     for (int p = 1; p <= t.pieces; ++p) {
       const Box& b = piece_box[static_cast<std::size_t>(p)];
       if (at.x < b.x0 || at.x > b.x1 || at.y < b.y0 || at.y > b.y1) continue;

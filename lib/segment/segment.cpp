@@ -151,7 +151,7 @@ TilingTargets tiling_targets(const SegmentParams& p, int width, int height, std:
   TilingTargets t;
   t.physical = window_width_m.has_value() || p.lead_mm.has_value();
   const double window_m = window_width_m.value_or(1.0);
-  const double mm_per_px = window_m * 1000.0 / width;
+  const double mm_per_px = t.mm_per_px = window_m * 1000.0 / width;
   if (p.lead_width_px) t.lead_width = *p.lead_width_px;
   else if (p.lead_mm) t.lead_width = *p.lead_mm / mm_per_px;
   else if (t.physical) t.lead_width = physical_came_mm / mm_per_px;
@@ -167,7 +167,6 @@ TilingTargets tiling_targets(const SegmentParams& p, int width, int height, std:
     const double fits = frame_budget * area / (2.0 * (width + height));
     t.frame_width = std::clamp(fits, t.lead_width, t.frame_width);
   }
-  const double mm = mm_per_px;
   const std::string window = format_for_people(window_m, 2) + " m window";
   const double inner_w = std::max(1.0, width - 2 * t.frame_width);
   const double inner_h = std::max(1.0, height - 2 * t.frame_width);
@@ -186,7 +185,7 @@ TilingTargets tiling_targets(const SegmentParams& p, int width, int height, std:
     t.max_tiles = static_cast<int>(std::clamp(std::floor(n), 1.0, 100000.0));
     automatic = std::min(automatic, static_cast<double>(t.max_tiles));
     if (t.frame_share >= lead_budget)
-      t.notes.push_back("a border came " + format_for_people(t.frame_width * mm, 1) + " mm wide covers " +
+      t.notes.push_back("a border came " + format_for_people(t.frame_width * mm_per_px, 1) + " mm wide covers " +
                         format_for_people(100 * t.frame_share, 0) + "% of a " + window + " by itself, more than the " +
                         format_for_people(100 * lead_budget, 0) + "% a window's lead should: one piece is cut (a narrower "
                         "--lead-mm, or a wider --window-width, holds more)");
@@ -197,7 +196,7 @@ TilingTargets tiling_targets(const SegmentParams& p, int width, int height, std:
   if (p.tiles > 0 || p.tile_size_px) t.asked_tiles = static_cast<int>(std::clamp(std::lround(tiles), 1L, 100000L));
   if (t.physical && t.asked_tiles > t.max_tiles) {
     t.notes.push_back(std::string(p.tiles > 0 ? "--tiles " + std::to_string(p.tiles) : "--tile-size") + ": a " + window +
-                      " with " + format_for_people(t.lead_width * mm, 1) + " mm came holds about " +
+                      " with " + format_for_people(t.lead_width * mm_per_px, 1) + " mm came holds about " +
                       std::to_string(t.max_tiles) + " pieces with its lead at " + format_for_people(100 * lead_budget, 0) +
                       "% of the window; cutting " + std::to_string(t.max_tiles) + " (a narrower --lead-mm holds more)");
     tiles = t.max_tiles;
@@ -212,8 +211,8 @@ TilingTargets tiling_targets(const SegmentParams& p, int width, int height, std:
   return t;
 }
 
-Json targets_json(const TilingTargets& t, int width, double window_width_m) {
-  const double mm = window_width_m * 1000.0 / std::max(1, width);
+Json targets_json(const TilingTargets& t) {
+  const double mm = t.mm_per_px;
   Json j = Json::object();
   j.set("physical", t.physical);
   j.set("pieces", t.tiles);
@@ -345,11 +344,10 @@ Result<PlannedWindow> plan_window(const Photo& photo, const Params& params, cons
   const double interior = (wc.rgb8.cols - 2 * frame) * (wc.rgb8.rows - 2 * frame);
   const double mean_area = std::max(1.0, interior / t.tiles);
   const double min_area = t.min_area / s2;
-  const double mm_per_px = window_width_m(params) * 1000.0 / photo.width;
   log.note("segmenting " + std::to_string(photo.width) + "x" + std::to_string(photo.height) +
            " (working copy " + std::to_string(wc.rgb8.cols) + "x" + std::to_string(wc.rgb8.rows) +
            ") into about " + std::to_string(t.tiles) + " pieces, lead " +
-           (t.physical ? format_for_people(t.lead_width * mm_per_px, 1) + " mm (" + format_for_people(t.lead_width) + " px)"
+           (t.physical ? format_for_people(t.lead_width * t.mm_per_px, 1) + " mm (" + format_for_people(t.lead_width) + " px)"
                        : format_for_people(t.lead_width) + " px"));
   // A request the window's size cannot meet is met as closely as it can be, and said so.
   for (const std::string& n : t.notes) log.warn(n);
@@ -672,9 +670,9 @@ Result<SegmentResult> segment_photo_unguarded(const Photo& photo, const Params& 
     view.coverage.assign(cov, cov + n);
     out.stats = tiling_metrics(wc, view, t.lead_width);
     out.stats.set("target_tiles", t.tiles);
-    out.stats.set("targets", targets_json(t, photo.width, window_width_m(params)));
+    out.stats.set("targets", targets_json(t));
     out.stats.set("min_tile_area_px", t.min_area);
-    // Pieces whose glass the cames still part, or thin to a thread (0 unless three mendings
+    // Pieces whose glass the cames still part, or thin to a thread (0 unless five mendings
     // were not enough): the map is drawn from the curves with no fill after it, so they show
     // as specks.
     out.stats.set("pinched_pieces", out.pinched_pieces);

@@ -38,6 +38,7 @@ struct TilingTargets {
   int asked_tiles = 0;    // --tiles (or --tile-size's count) when given, else 0
   int max_tiles = 0;      // physical: the most pieces the lead budget allows
   double frame_share = 0; // physical: the border came's share of the window
+  double mm_per_px = 1;   // millimetres of the window (1 m wide unless given) per photo pixel
   std::vector<std::string> notes; // requests met only as closely as they can be (stderr, --json)
 };
 // The came a window of a physical size gets unless --lead-mm or --lead-width says otherwise:
@@ -50,7 +51,7 @@ constexpr double lead_budget = 0.15, frame_budget = 0.075;
 // (on a window 1 m wide by default); it turns millimetres into pixels of the photo.
 TilingTargets tiling_targets(const SegmentParams& p, int width, int height, std::optional<double> window_width_m);
 // The targets as --json reports them (tiling.targets).
-Json targets_json(const TilingTargets& t, int width, double window_width_m);
+Json targets_json(const TilingTargets& t);
 
 struct GlassReport {
   std::string model = "paper"; // whose lit appearance chose the glass (vitrail:glass_for)
