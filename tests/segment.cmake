@@ -17,6 +17,7 @@ vitrail_add_test_binary(vitrail_segment_tests SHARDS 6 SOURCES
   segment/came_widths_test.cpp
   segment/glass_bodies_test.cpp
   segment/cuttability_test.cpp
+  segment/subject_test.cpp
 )
 
 # Issue 11's targets on the sample photos: photos vitrail does not ship, which chose its constants

@@ -47,6 +47,12 @@ constexpr Swatch cathedral[] = {
     {"midnight green", 20, 50, 45}, {"forest", 40, 90, 50},          {"moss", 96, 108, 58},
     {"sage", 150, 164, 120},        {"khaki", 180, 168, 110},        {"lime", 170, 210, 60},
     {"taupe", 140, 120, 100},       {"charcoal", 45, 45, 50},
+    // Bold glass, as studios stock it (issue 28, item 6): selenium reds and oranges, gold
+    // pinks and magentas, royal blue, a bright green.  Without them a saturated photo went to
+    // the nearest dull glass: a magenta fish to lilac, a red kite's panel to rose.
+    {"selenium red", 214, 24, 18},  {"selenium orange", 246, 110, 10}, {"gold pink", 224, 72, 168},
+    {"magenta", 196, 36, 150},      {"cranberry", 160, 20, 70},      {"royal blue", 30, 60, 190},
+    {"bright green", 40, 170, 50},
 };
 
 // Mould's heraldic tinctures (two metals, five colours) and the three stains.

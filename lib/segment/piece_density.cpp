@@ -31,9 +31,30 @@ cv::Mat1f form_detail(const WorkingCopy& wc) {
   return normalised(mag);
 }
 
+// Inside a subject (subject.hpp) the density is held to at most 4, pieces a quarter of the
+// mean: a piece smaller than that does not survive Mould's disc and the lead's share (the
+// smallest piece is a twelfth of the mean, and the disc takes a came's width all round).  The
+// steep field gives a small, contrasty subject on a plain photo thirty times the mean density,
+// hundreds of seeds and regions, which the disc then wiped out: a kite of four hues on 1% of a
+// sky became two pieces of sky-blue glass, where an even density kept its four panes.  (Held
+// to 4 over the whole photo, the field lost the detail correlation of busy photos, a footballer
+// before a crowd, and the contours of a painting; raised to at least four pieces per subject,
+// it gave the footballer's shirt pieces that the crowd then lacked.)  `d` has mean 1 and is
+// normalised again afterwards.
+// Only small subjects are held (at most 5% of the frame each): a larger one (a baboon's nose)
+// has pieces to spare, and holding it cost the painting-like photos their contours.
+void hold_subjects_to_piece_bounds(cv::Mat1f& d, const Subject& subject) {
+  if (subject.areas.empty()) return;
+  std::vector<char> small(subject.areas.size() + 1, 0);
+  for (std::size_t k = 0; k < subject.areas.size(); ++k) small[k + 1] = subject.areas[k] <= 0.05 * static_cast<double>(d.total());
+  for (int y = 0; y < d.rows; ++y)
+    for (int x = 0; x < d.cols; ++x)
+      if (small[static_cast<std::size_t>(subject.parts(y, x))]) d(y, x) = std::min(4.0f, d(y, x));
+}
+
 } // namespace
 
-cv::Mat1f piece_density(const WorkingCopy& wc, const std::vector<cv::Rect>& faces, double focus) {
+cv::Mat1f piece_density(const WorkingCopy& wc, const std::vector<cv::Rect>& faces, const Subject& subject, double focus) {
   const cv::Size size = wc.rgb8.size();
   if (focus <= 0) return cv::Mat1f(size, 1.0f);
   cv::Mat1f raw = form_detail(wc);
@@ -60,6 +81,8 @@ cv::Mat1f piece_density(const WorkingCopy& wc, const std::vector<cv::Rect>& face
   cv::Mat1f d(size);
   for (int y = 0; y < size.height; ++y)
     for (int x = 0; x < size.width; ++x) d(y, x) = std::pow(std::clamp(raw(y, x), lo, hi), gamma);
+  d = normalised(d);
+  hold_subjects_to_piece_bounds(d, subject);
   return normalised(d);
 }
 

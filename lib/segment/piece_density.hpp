@@ -4,6 +4,7 @@
 // region of density 2 ends in pieces of about half the mean area.
 #pragma once
 
+#include "segment/subject.hpp"
 #include "segment/tiling.hpp"
 
 #include <opencv2/core.hpp>
@@ -14,11 +15,12 @@ namespace vitrail::seg {
 
 // The detail of the photo at the scale of pieces (the gradient magnitude of its CIELAB
 // lightness, smoothed by a Gaussian of sigma 1% of the longer side: form, not texture),
-// raised round each face (hair, ears, collar: the head's silhouette).  Contrib's
+// raised round each face (hair, ears, collar: the head's silhouette), and held inside each
+// subject (subject.hpp) to pieces that survive the cutting.  Contrib's
 // spectral-residual saliency was tried as a further term and lowered the correlation of
 // pieces with detail on busy photos (a footballer before a crowd), so it is not used.
 // `focus` (--focus) is the strength: 0 gives a flat field of 1s; the contrast grows with it.
 // Deterministic, independent of the thread count.
-cv::Mat1f piece_density(const WorkingCopy& wc, const std::vector<cv::Rect>& faces, double focus);
+cv::Mat1f piece_density(const WorkingCopy& wc, const std::vector<cv::Rect>& faces, const Subject& subject, double focus);
 
 } // namespace vitrail::seg

@@ -20,6 +20,7 @@
 #include "segment/paint_metrics.hpp"
 #include "segment/palette.hpp"
 #include "segment/piece_density.hpp"
+#include "segment/subject.hpp"
 #include "segment/tiling_metrics.hpp"
 #include "segment/window_plan.hpp"
 
@@ -365,7 +366,18 @@ Result<PlannedWindow> plan_window(const Photo& photo, const Params& params, cons
   t0 = Clock::now();
   const int superpixels = static_cast<int>(std::clamp(8.0 * t.tiles, t.tiles + 1.0,
                                                       std::max(t.tiles + 1.0, static_cast<double>(wc.rgb8.total()) / 30.0)));
-  const cv::Mat1f density = seg::piece_density(wc, faces.faces, sp.focus);
+  const auto t_subject = Clock::now();
+  // A subject is what could hold a piece of its own: at least a quarter of the mean piece (the
+  // smallest that survives the cutting), and 0.2% of the frame.  A window of few pieces (a
+  // 0.4 m panel of 8) has no lead to spare for a cat's eye, and spending it there took the
+  // lead past its budget.
+  const seg::Subject subject =
+      sp.focus > 0 ? seg::find_subject(wc, std::max(0.002, 0.25 / std::max(1, t.tiles))) : seg::Subject{};
+  out.timings.set("subject_ms", ms_since(t_subject));
+  for (const cv::Rect& b : subject.boxes)
+    out.subjects.push_back({static_cast<int>(std::lround(b.x * s)), static_cast<int>(std::lround(b.y * s)),
+                            static_cast<int>(std::lround(b.width * s)), static_cast<int>(std::lround(b.height * s))});
+  const cv::Mat1f density = seg::piece_density(wc, faces.faces, subject, sp.focus);
   cv::Mat1i labels = seg::oversegment(wc, superpixels, density);
   out.timings.set("oversegment_ms", ms_since(t0));
   t0 = Clock::now();
@@ -684,6 +696,13 @@ Result<SegmentResult> segment_photo_unguarded(const Photo& photo, const Params& 
     came.set("outline_curves", out.outline_curves);
     came.set("outline_length_fraction", out.outline_length_fraction);
     out.stats.set("came", came);
+    Json subjects = Json::array();
+    for (const auto& b : out.subjects) {
+      Json box = Json::array();
+      for (int v : b) box.push(v);
+      subjects.push(box);
+    }
+    out.stats.set("subjects", subjects); // each [x, y, width, height], photo pixels
     if (character.bubbles > 0) out.stats.set("bubbles", drawn.bubbles);
     out.paint = paint_metrics(photo, out.map, t.lead_width);
     out.paint.set("strength", sp.paint);

@@ -71,6 +71,7 @@ struct SegmentResult {
   Json timings; // per stage, ms
   int work_width = 0, work_height = 0;
   int faces = 0; // faces found for the painter
+  std::vector<std::array<int, 4>> subjects; // subjects found (subject.hpp): x, y, width, height in photo pixels
   int outline_curves = 0;            // curves given the outline came
   double outline_length_fraction = 0; // their share of the lead between pieces, by length
   int pinched_pieces = 0, threaded_pieces = 0; // glass the cames still part or thin to a thread

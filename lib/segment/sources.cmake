@@ -4,6 +4,7 @@ target_sources(vitrail_lib PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/palette.cpp
   ${CMAKE_CURRENT_LIST_DIR}/working_copy.cpp
   ${CMAKE_CURRENT_LIST_DIR}/oversegment.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/subject.cpp
   ${CMAKE_CURRENT_LIST_DIR}/piece_density.cpp
   ${CMAKE_CURRENT_LIST_DIR}/region_merge.cpp
   ${CMAKE_CURRENT_LIST_DIR}/piece_shapes.cpp

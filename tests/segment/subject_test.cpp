@@ -1,0 +1,126 @@
+// Issue 28 (the subject first): a small subject on a plain ground is found, keeps pieces and
+// colours of its own, and a saturated colour keeps its chroma in the lit window.  Measured on
+// synthetic photos whose subject's true extent is known, by rules of the tests' own (block
+// CIELAB of the photo and of the lit window), not by the finder or the palette matcher.
+// Seen to fail: without the density held inside the subject, the kite became two pieces of
+// sky glass (median block Delta E 24 in its box); without the bold glasses, the fish went to
+// lilac (10 of its 30 saturated blocks kept their chroma).
+#include "segment/subject.hpp"
+#include "segment/tiling.hpp"
+#include "support/default_window.hpp"
+#include "support/synthetic_photos.hpp"
+#include "support/test_support.hpp"
+#include "support/window_measures.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+using namespace vitrail;
+
+namespace {
+
+constexpr std::int64_t work_pixels = 480000; // --work-pixels' default
+
+double overlap(const cv::Rect& found, const test::SubjectBox& truth) {
+  const cv::Rect t(truth.x0, truth.y0, truth.x1 - truth.x0, truth.y1 - truth.y0);
+  const double in = (found & t).area();
+  return in / static_cast<double>((found | t).area());
+}
+
+// The mean CIELAB of the glass pixels of `img` in [x0, x1) x [y0, y1).
+std::array<double, 3> mean_lab(const test::RgbImage& img, const std::vector<bool>& glass, int x0, int y0, int x1, int y1) {
+  std::array<double, 3> sum{0, 0, 0};
+  double n = 0;
+  for (int y = y0; y < y1; ++y)
+    for (int x = x0; x < x1; ++x) {
+      const std::size_t i = static_cast<std::size_t>(y) * img.width + x;
+      if (!glass.empty() && !glass[i]) continue;
+      const auto lab = test::srgb8_to_lab(img.rgb[3 * i], img.rgb[3 * i + 1], img.rgb[3 * i + 2]);
+      for (int c = 0; c < 3; ++c) sum[c] += lab[c];
+      n += 1;
+    }
+  if (n > 0)
+    for (double& v : sum) v /= n;
+  return sum;
+}
+
+} // namespace
+
+TEST(SubjectFinder, FindsASmallKiteOnAPlainSkyAndNothingInThePlainSky) {
+  test::SubjectBox truth{};
+  const Photo kite = test::kite_photo(1200, 800, 0.01, &truth);
+  const seg::WorkingCopy wc = seg::make_working_copy(kite, work_pixels);
+  const seg::Subject found = seg::find_subject(wc);
+  ASSERT_FALSE(found.boxes.empty()) << "the kite was not found";
+  // The kite's box, in working pixels, against the largest subject found.
+  const double s = wc.scale;
+  const test::SubjectBox t{static_cast<int>(truth.x0 / s), static_cast<int>(truth.y0 / s), static_cast<int>(truth.x1 / s),
+                           static_cast<int>(truth.y1 / s)};
+  const auto largest = std::max_element(found.boxes.begin(), found.boxes.end(),
+                                        [](const cv::Rect& a, const cv::Rect& b) { return a.area() < b.area(); });
+  EXPECT_GE(overlap(*largest, t), 0.4) << "found " << largest->x << "," << largest->y << " " << largest->width << "x"
+                                       << largest->height;
+  EXPECT_LE(found.area_fraction, 0.03);
+
+  const seg::Subject none = seg::find_subject(seg::make_working_copy(test::plain_sky_photo(1200, 800), work_pixels));
+  EXPECT_TRUE(none.boxes.empty()) << none.boxes.size() << " subjects in a plain sky";
+}
+
+TEST(SubjectFirst, ASmallKiteOnAPlainSkyKeepsItsHues) {
+  test::TempDir dir;
+  test::SubjectBox box{};
+  test::write_photo_png(test::kite_photo(1200, 800, 0.01, &box), dir.file("kite.png"));
+  const test::DefaultWindow w = test::render_at_defaults(dir.file("kite.png"), dir);
+  ASSERT_TRUE(w.ok) << w.error;
+  const test::GlassClipping g = test::glass_clipping(w.map, w.lit);
+  // Each quarter of the kite (its four triangles meet at the centre of the box's width and at a
+  // third of its height) is lit in its own hue: the block Delta E between photo and window in
+  // each of 4 x 4 blocks of the box, over the glass, at most 12 at the median.
+  std::vector<double> de;
+  const int bw = (box.x1 - box.x0) / 4, bh = (box.y1 - box.y0) / 4;
+  for (int j = 0; j < 4; ++j)
+    for (int i = 0; i < 4; ++i) {
+      const int x0 = box.x0 + i * bw, y0 = box.y0 + j * bh;
+      const auto p = mean_lab(w.photo, g.glass, x0, y0, x0 + bw, y0 + bh);
+      const auto l = mean_lab(w.lit, g.glass, x0, y0, x0 + bw, y0 + bh);
+      de.push_back(std::hypot(p[0] - l[0], p[1] - l[1], p[2] - l[2]));
+    }
+  std::nth_element(de.begin(), de.begin() + 8, de.end());
+  EXPECT_LE(de[8], 12) << "the kite's blocks against the photo (median Delta E)";
+  // And it is found and reported.
+  const test::JsonValue* subjects = w.json.at("tiling.subjects");
+  ASSERT_TRUE(subjects && subjects->kind == test::JsonValue::Kind::array);
+  EXPECT_GE(subjects->items.size(), 1u);
+}
+
+TEST(BoldGlass, ASaturatedFishKeepsItsChromaAndItsHue) {
+  test::TempDir dir;
+  test::SubjectBox box{};
+  test::write_photo_png(test::fish_photo(1200, 800, &box), dir.file("fish.png"));
+  const test::DefaultWindow w = test::render_at_defaults(dir.file("fish.png"), dir);
+  ASSERT_TRUE(w.ok) << w.error;
+  const test::GlassClipping g = test::glass_clipping(w.map, w.lit);
+  // Over the blocks (of 24 x 24 over the frame) inside the fish's box: where the photo's C* is
+  // over 40 (the fish is magenta at C* ~ 80, its water purple at ~ 42), the lit window's C* is
+  // at least 85% of it and its hue within 20 degrees.
+  const int blocks = 24, bw = w.photo.width / blocks, bh = w.photo.height / blocks;
+  int saturated = 0, kept = 0;
+  for (int j = 0; j < blocks; ++j)
+    for (int i = 0; i < blocks; ++i) {
+      const int x0 = i * bw, y0 = j * bh;
+      if (x0 < box.x0 || y0 < box.y0 || x0 + bw > box.x1 || y0 + bh > box.y1) continue;
+      const auto p = mean_lab(w.photo, g.glass, x0, y0, x0 + bw, y0 + bh);
+      const double cp = std::hypot(p[1], p[2]);
+      if (cp <= 40) continue;
+      const auto l = mean_lab(w.lit, g.glass, x0, y0, x0 + bw, y0 + bh);
+      const double cl = std::hypot(l[1], l[2]);
+      double dh = std::fabs(std::atan2(p[2], p[1]) - std::atan2(l[2], l[1])) * 180 / M_PI;
+      dh = std::min(dh, 360 - dh);
+      ++saturated;
+      kept += cl >= 0.85 * cp && dh <= 20;
+    }
+  ASSERT_GT(saturated, 10) << "the fish's blocks";
+  EXPECT_GE(kept, 0.9 * saturated) << kept << " of " << saturated << " saturated blocks keep their chroma and hue";
+}
