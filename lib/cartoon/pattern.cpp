@@ -78,7 +78,20 @@ Pattern make_pattern(const seg::PlanarTiling& t, const std::vector<PieceGlass>& 
   }
   // Inside, outline, border: narrowest first.
   std::stable_sort(p.cames.begin(), p.cames.end(), [](const Came& a, const Came& b) { return a.face_mm < b.face_mm; });
-  for (const seg::Junction& j : t.junctions) p.solder_joints += j.degree >= 3;
+  std::vector<seg::Pt> joints;
+  for (const seg::Junction& j : t.junctions)
+    if (j.degree >= 3) {
+      ++p.solder_joints;
+      p.most_cames_at_a_joint = std::max(p.most_cames_at_a_joint, j.degree);
+      joints.push_back(j.p);
+    }
+  double closest = 0;
+  for (std::size_t a = 0; a < joints.size(); ++a)
+    for (std::size_t b = a + 1; b < joints.size(); ++b) {
+      const double d = std::hypot(joints[a].x - joints[b].x, joints[a].y - joints[b].y);
+      if (closest == 0 || d < closest) closest = d;
+    }
+  p.closest_joints_mm = closest * p.mm_per_px;
 
   // Each piece's cut line and measures, in parallel (each is its own); the warnings and the
   // key after, in piece order.
@@ -170,6 +183,8 @@ Json pattern_json(const Pattern& p) {
   }
   j.set("cames", std::move(cames));
   j.set("solder_joints", p.solder_joints);
+  j.set("most_cames_at_a_joint", p.most_cames_at_a_joint);
+  j.set("closest_joints_mm", p.closest_joints_mm);
   Json glasses = Json::array();
   for (const GlassTotal& g : p.glasses) {
     Json o = Json::object();

@@ -83,6 +83,8 @@ struct Pattern {
   double lead_length_m = 0;
   std::vector<Came> cames;            // the lengths of each width of came: the glazier's order
   int solder_joints = 0;              // junctions where three or more cames meet
+  int most_cames_at_a_joint = 0;      // the most cames that meet at one joint (a glazier solders four at most)
+  double closest_joints_mm = 0;       // the least distance between two joints (0 with fewer than two)
   std::vector<GlassTotal> glasses;    // the key: each glass, most pieces first
   std::vector<Warning> warnings;
 };

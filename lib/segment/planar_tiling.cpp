@@ -143,7 +143,7 @@ void simplify_curve(std::vector<Pt>& p, double tol) {
 // piece beside it.  Such a curve goes, and its ends become one junction where the others meet
 // (at the frame's junction if one is on the frame; never at a corner of the frame, nor where
 // another curve joins the same two).  Before fairing, on the working copy's cracks.
-void merge_close_junctions(PlanarTiling& t, int w, int h, double min_length) {
+void merge_close_junctions(PlanarTiling& t, int w, int h, double min_length, int max_degree) {
   auto is_corner = [&](const Junction& jn) { return (jn.p.x == 0 || jn.p.x == w) && (jn.p.y == 0 || jn.p.y == h); };
   std::vector<int> alias(t.junctions.size());
   for (std::size_t k = 0; k < alias.size(); ++k) alias[k] = static_cast<int>(k);
@@ -163,6 +163,8 @@ void merge_close_junctions(PlanarTiling& t, int w, int h, double min_length) {
     if (joining[{std::min(c.from, c.to), std::max(c.from, c.to)}] > 1) continue;
     Junction &ja = t.junctions[static_cast<std::size_t>(a)], &jb = t.junctions[static_cast<std::size_t>(b)];
     if (is_corner(ja) || is_corner(jb) || (ja.on_frame && jb.on_frame)) continue;
+    // A glazier solders at most four cames at one joint.
+    if (ja.degree + jb.degree - 2 > max_degree) continue;
     // The survivor: the one on the frame, if either is (it must stay on it).
     Junction& keep = jb.on_frame ? jb : ja;
     if (!keep.on_frame) keep.p = {(ja.p.x + jb.p.x) / 2, (ja.p.y + jb.p.y) / 2};
@@ -400,8 +402,10 @@ PlanarTiling planar_tiling(const cv::Mat1i& labels, int width, int height, doubl
     for (int i = 0; i < w; ++i)
       if (g.exists(i, j, 0) && !g.visited(i, j, 0)) t.curves.push_back(walk(i, j, 0, -1));
 
-  // A curve shorter than the came's face joins two junctions into one joint.
-  merge_close_junctions(t, w, h, lead_width * w / width);
+  // A curve shorter than the came's face joins two junctions into one joint, where no more
+  // than four cames then meet.  (Shorter than two faces, to keep joints two came widths apart,
+  // it cut a shipped photo's piece in two: a piece in two parts and a speck of glass.)
+  merge_close_junctions(t, w, h, lead_width * w / width, 4);
 
   // Fairing: the curves are smoothed with their ends held, then each junction moves half way
   // to the mean of its curves' nearest points (a Laplacian step, whose rest is where the

@@ -61,6 +61,10 @@ TEST_P(SamplePhoto, MeetsTheWindowsTargetsAtTheDefaults) {
   // Each piece's glass one body (issue 17, item 1): by the tests' own pixel rule on the map,
   // which nothing fills after drawing, and by the segmenter's report of its geometry.
   EXPECT_EQ(test::glass_specks(map), 0) << name << ": glass cut off from its piece by lead";
+  // Issue 28, item 3: no more than four cames at a joint, by the pieces round each point of the
+  // lead (two joints closer than a came's face count as one), and by the cartoon's own count.
+  EXPECT_LE(test::most_pieces_round_a_point(map, lead_width), 4) << name << ": pieces round one joint";
+  EXPECT_LE(j.num("pattern.most_cames_at_a_joint"), 4) << name;
   EXPECT_EQ(j.num("tiling.glass_specks"), 0) << name;
   EXPECT_EQ(j.num("tiling.pinched_pieces"), 0) << name;
   EXPECT_EQ(j.num("tiling.threaded_pieces"), 0) << name;

@@ -5,6 +5,7 @@
 // Seen to fail: without the density held inside the subject, the kite became two pieces of
 // sky glass (median block Delta E 24 in its box); without the bold glasses, the fish went to
 // lilac (10 of its 30 saturated blocks kept their chroma).
+#include "mapsource/map_source.hpp"
 #include "segment/subject.hpp"
 #include "segment/tiling.hpp"
 #include "support/default_window.hpp"
@@ -13,6 +14,7 @@
 #include "support/window_measures.hpp"
 
 #include <gtest/gtest.h>
+#include <opencv2/imgproc.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -123,4 +125,55 @@ TEST(BoldGlass, ASaturatedFishKeepsItsChromaAndItsHue) {
     }
   ASSERT_GT(saturated, 10) << "the fish's blocks";
   EXPECT_GE(kept, 0.9 * saturated) << kept << " of " << saturated << " saturated blocks keep their chroma and hue";
+}
+
+// Item 2: the silhouette is drawn by lead.  Along the fish's outline in the photo (body, fin
+// and tail, told from the water by a* over 55), the glass a came's width or two inside it and
+// the glass as far outside it are different pieces: a lead runs between them, along the
+// outline.  (Lead merely near the outline, as in a ring of crumbs, does not pass.)
+TEST(SubjectFirst, TheFishsSilhouetteIsLead) {
+  test::TempDir dir;
+  test::write_photo_png(test::fish_photo(1200, 800), dir.file("fish.png"));
+  const test::DefaultWindow w = test::render_at_defaults(dir.file("fish.png"), dir);
+  ASSERT_TRUE(w.ok) << w.error;
+  const int W = w.photo.width, H = w.photo.height;
+  cv::Mat1b fish(H, W, static_cast<unsigned char>(0));
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x) {
+      const std::size_t i = static_cast<std::size_t>(y) * W + x;
+      fish(y, x) = test::srgb8_to_lab(w.photo.rgb[3 * i], w.photo.rgb[3 * i + 1], w.photo.rgb[3 * i + 2])[1] > 55 ? 255 : 0;
+    }
+  cv::morphologyEx(fish, fish, cv::MORPH_OPEN, cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(5, 5))); // noise
+  // The outline's inward normal, from the smoothed mask.
+  cv::Mat1f soft, gx, gy;
+  fish.convertTo(soft, CV_32F, 1.0 / 255.0);
+  cv::GaussianBlur(soft, soft, cv::Size(0, 0), 3.0);
+  cv::Sobel(soft, gx, CV_32F, 1, 0);
+  cv::Sobel(soft, gy, CV_32F, 0, 1);
+  const float* tile = w.map.planes.plane(ch_tile);
+  const double face = w.json.num("tiling.lead_width_px");
+  // The first piece met going from the outline along (nx, ny), from one to three came widths.
+  auto piece_along = [&](int x, int y, double nx, double ny) {
+    for (double d = face; d <= 3 * face; d += 0.5) {
+      const int u = static_cast<int>(std::lround(x + d * nx)), v = static_cast<int>(std::lround(y + d * ny));
+      if (u < 0 || v < 0 || u >= W || v >= H) return 0;
+      if (const int t = static_cast<int>(tile[static_cast<std::size_t>(v) * W + u]); t > 0) return t;
+    }
+    return 0;
+  };
+  int outline = 0, parted = 0;
+  for (int y = 1; y + 1 < H; ++y)
+    for (int x = 1; x + 1 < W; ++x) {
+      if (!fish(y, x)) continue;
+      if (fish(y - 1, x) && fish(y + 1, x) && fish(y, x - 1) && fish(y, x + 1)) continue; // inside
+      const double n = std::hypot(gx(y, x), gy(y, x));
+      if (n < 1e-3) continue;
+      const double nx = gx(y, x) / n, ny = gy(y, x) / n; // towards the fish
+      const int in = piece_along(x, y, nx, ny), out = piece_along(x, y, -nx, -ny);
+      if (in == 0 || out == 0) continue; // the tip of a fin: no glass within three cames
+      ++outline;
+      parted += in != out;
+    }
+  ASSERT_GT(outline, 500);
+  EXPECT_GE(parted, 0.95 * outline) << parted << " of " << outline << " outline points have lead between the fish and its water";
 }

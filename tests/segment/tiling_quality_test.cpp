@@ -127,6 +127,8 @@ void expect_quality(const SegmentResult& r, const test::RgbImage& photo_any_size
   EXPECT_EQ(json_number(s, "glass_specks"), 0) << what;
   EXPECT_EQ(json_number(s, "pinched_pieces"), 0) << what;
   EXPECT_EQ(json_number(s, "threaded_pieces"), 0) << what;
+  // Issue 28, item 3: four cames at a joint at most (two joints closer than a came's face are one).
+  EXPECT_LE(test::most_pieces_round_a_point(r.map, lead_width), 4) << what << ": pieces round one joint";
   EXPECT_GE(json_number(s, "min"), r.targets.min_area) << what; // tile_area_px.min comes first
   expect_pixel_contract(r.map, r.targets.min_area, what);
   // Issue 12: a glazier can cut every piece as drawn (no narrow strip, neck, deep inside curve

@@ -505,6 +505,32 @@ PaintMeasures measure_paint(const RgbImage& photo, const MapSource& map, double 
   return m;
 }
 
+int most_pieces_round_a_point(const MapSource& map, double radius) {
+  const int W = map.width(), H = map.height();
+  const float* tile = map.planes.plane(ch_tile);
+  constexpr int samples = 48;
+  std::vector<std::pair<int, int>> ring;
+  for (int k = 0; k < samples; ++k) {
+    const double a = 2 * M_PI * k / samples;
+    ring.emplace_back(static_cast<int>(std::lround(radius * std::cos(a))), static_cast<int>(std::lround(radius * std::sin(a))));
+  }
+  int most = 0;
+  std::vector<int> seen;
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x) {
+      if (tile[static_cast<std::size_t>(y) * W + x] != 0) continue; // lead only
+      seen.clear();
+      for (const auto& [dx, dy] : ring) {
+        const int u = x + dx, v = y + dy;
+        if (u < 0 || v < 0 || u >= W || v >= H) continue;
+        const int t = static_cast<int>(tile[static_cast<std::size_t>(v) * W + u]);
+        if (t > 0 && std::find(seen.begin(), seen.end(), t) == seen.end()) seen.push_back(t);
+      }
+      most = std::max(most, static_cast<int>(seen.size()));
+    }
+  return most;
+}
+
 int glass_specks(const MapSource& map) {
   const int W = map.width(), H = map.height();
   const float* tile = map.planes.plane(ch_tile);

@@ -124,6 +124,12 @@ double outline_roughness(const MapSource& map, double sigma);
 // pixel centres, its last pixel reaches 0.5 beside pixels of 0.4, and is not cut off.)
 int glass_specks(const MapSource& map);
 
+// The most pieces that meet round one point of the lead (issue 28, item 3): for every lead
+// pixel, the distinct pieces under 48 points on the circle of `radius` pixels round it.  A
+// joint where k cames meet has k pieces round it; two joints closer than about `radius` count
+// as one.  A glazier solders four cames at a joint at most.
+int most_pieces_round_a_point(const MapSource& map, double radius);
+
 // CIELAB of an sRGB-encoded colour (D65 white), and of a linear sRGB one.
 std::array<double, 3> srgb8_to_lab(std::uint8_t r, std::uint8_t g, std::uint8_t b);
 std::array<double, 3> linear_rgb_to_lab(double r, double g, double b);
