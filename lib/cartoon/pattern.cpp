@@ -85,13 +85,14 @@ Pattern make_pattern(const seg::PlanarTiling& t, const std::vector<PieceGlass>& 
       p.most_cames_at_a_joint = std::max(p.most_cames_at_a_joint, j.degree);
       joints.push_back(j.p);
     }
-  double closest = 0;
+  // Squared distances, one root at the end: the pattern is made again at each mending.
+  double closest2 = -1;
   for (std::size_t a = 0; a < joints.size(); ++a)
     for (std::size_t b = a + 1; b < joints.size(); ++b) {
-      const double d = std::hypot(joints[a].x - joints[b].x, joints[a].y - joints[b].y);
-      if (closest == 0 || d < closest) closest = d;
+      const double dx = joints[a].x - joints[b].x, dy = joints[a].y - joints[b].y;
+      if (closest2 < 0 || dx * dx + dy * dy < closest2) closest2 = dx * dx + dy * dy;
     }
-  p.closest_joints_mm = closest * p.mm_per_px;
+  p.closest_joints_mm = closest2 < 0 ? 0.0 : std::sqrt(closest2) * p.mm_per_px;
 
   // Each piece's cut line and measures, in parallel (each is its own); the warnings and the
   // key after, in piece order.

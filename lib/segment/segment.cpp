@@ -362,10 +362,6 @@ Result<PlannedWindow> plan_window(const Photo& photo, const Params& params, cons
   }
   out.faces = static_cast<int>(faces.faces.size());
 
-  // Over-segment finely (superpixels of ~30 px at least), then merge to the target count.
-  t0 = Clock::now();
-  const int superpixels = static_cast<int>(std::clamp(8.0 * t.tiles, t.tiles + 1.0,
-                                                      std::max(t.tiles + 1.0, static_cast<double>(wc.rgb8.total()) / 30.0)));
   const auto t_subject = Clock::now();
   // A subject is what could hold a piece of its own: at least a quarter of the mean piece (the
   // smallest that survives the cutting), and 0.2% of the frame.  A window of few pieces (a
@@ -377,6 +373,10 @@ Result<PlannedWindow> plan_window(const Photo& photo, const Params& params, cons
   for (const cv::Rect& b : subject.boxes)
     out.subjects.push_back({static_cast<int>(std::lround(b.x * s)), static_cast<int>(std::lround(b.y * s)),
                             static_cast<int>(std::lround(b.width * s)), static_cast<int>(std::lround(b.height * s))});
+  // Over-segment finely (superpixels of ~30 px at least), then merge to the target count.
+  t0 = Clock::now();
+  const int superpixels = static_cast<int>(std::clamp(8.0 * t.tiles, t.tiles + 1.0,
+                                                      std::max(t.tiles + 1.0, static_cast<double>(wc.rgb8.total()) / 30.0)));
   const cv::Mat1f density = seg::piece_density(wc, faces.faces, subject, sp.focus);
   cv::Mat1i labels = seg::oversegment(wc, superpixels, density);
   out.timings.set("oversegment_ms", ms_since(t0));

@@ -23,7 +23,6 @@ float dist2(const Cell& p, const Cell& q) {
 Subject find_subject(const WorkingCopy& wc, double min_fraction, double max_fraction, double min_contrast) {
   Subject out;
   const cv::Size size = wc.photo_lab.size();
-  out.mask = cv::Mat1b(size, static_cast<unsigned char>(0));
   out.parts = cv::Mat1i(size, 0);
   if (size.area() == 0) return out;
   // The grid: 48 cells along the longer side, each the photo's mean colour there (a cell is
@@ -120,7 +119,7 @@ Subject find_subject(const WorkingCopy& wc, double min_fraction, double max_frac
   }
   for (int y = 0; y < size.height; ++y)
     for (int x = 0; x < size.width; ++x)
-      if (const int k = keep[static_cast<std::size_t>(labels.at<int>(y, x))]; k > 0) out.mask(y, x) = 255, out.parts(y, x) = k;
+      if (const int k = keep[static_cast<std::size_t>(labels.at<int>(y, x))]; k > 0) out.parts(y, x) = k;
   out.area_fraction = kept / frame_area;
   return out;
 }

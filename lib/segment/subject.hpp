@@ -13,7 +13,6 @@
 namespace vitrail::seg {
 
 struct Subject {
-  cv::Mat1b mask;              // over the working copy: 255 inside a subject
   cv::Mat1i parts;             // over the working copy: k inside subject k (1..boxes.size()), else 0
   std::vector<cv::Rect> boxes; // each subject's bounding box, working pixels
   std::vector<double> areas;   // each subject's area, working pixels

@@ -23,9 +23,9 @@ struct DarkPatch {
 Photo dark_photo(int width, int height, std::vector<DarkPatch>* patches = nullptr);
 
 // A small subject on a plain ground (issue 28): a kite of four saturated hues (red, orange,
-// green, purple) on a blue sky gradient, on `subject_fraction` of the frame; or, with
-// `magenta_fish`, a magenta fish (body, fin and tail) on purple water.  `box` gets the
-// subject's bounding box.  Both have a little noise, as a photo does.
+// green, purple) on a blue sky gradient, on `subject_fraction` of the frame; or a magenta
+// fish (body, fin and tail) on purple water.  `box` gets the subject's bounding box.  Both
+// have a little noise, as a photo does.
 struct SubjectBox {
   int x0, y0, x1, y1; // pixels, x1 and y1 exclusive
 };
