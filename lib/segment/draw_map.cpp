@@ -175,7 +175,7 @@ void MapDrawing::draw_rows(int y0, int y1, const MapRows& out, int threads) cons
           // The trace lines' edges are smoothed too, near a line (a B-spline with knots one
           // working pixel apart: wider would thin the lines).
           float line_d = r.at(plan.paint.line_distance, c);
-          if (d.smooth_edges && line_d * d.s < plan.paint.line_width + 2.0 * d.s)
+          if (d.smooth_edges && line_d * d.s < max_line_weight * plan.paint.line_width + 2.0 * d.s)
             line_d = bspline_sum(d.xtaps1[x], r.ytaps1,
                                  [&](int j, int cc) { return plan.paint.line_distance(r.ytaps1.col[j], cc); });
           auto sample = [&](const cv::Mat1f& f) { return &f == &plan.paint.line_distance ? line_d : r.at(f, c); };

@@ -47,10 +47,50 @@ struct TraceStyle {
   int min_extent;    // working px
 };
 
+// A brush stroke's weight: a painter's trace line swells with the pressure on the brush and
+// comes to a point where the stroke starts and ends, so that a line reads as drawn, not
+// plotted.  Along each traced edge the weight grows from `tip` at an end to 1 at `taper`
+// working pixels from it (the geodesic distance along the edge, from every end at once; a
+// closed loop has no end and is full all round), and is scaled by the edge's strength, from
+// 0.8 at the weakest traced edge to 1.3 at three times the strong threshold.
+constexpr double tip = 0.45, weakest_weight = 0.8, strongest_weight = max_line_weight;
+
+cv::Mat1f stroke_taper(const cv::Mat1b& kept, double taper) {
+  cv::Mat1f along(kept.size(), -1.0f);
+  std::vector<cv::Point> queue;
+  auto on = [&](int x, int y) { return x >= 0 && y >= 0 && x < kept.cols && y < kept.rows && kept(y, x); };
+  for (int y = 0; y < kept.rows; ++y)
+    for (int x = 0; x < kept.cols; ++x) {
+      if (!kept(y, x)) continue;
+      int n = 0;
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) n += (dx || dy) && on(x + dx, y + dy);
+      if (n <= 1) along(y, x) = 0.0f, queue.emplace_back(x, y);
+    }
+  // Breadth first in steps of one pixel (a diagonal step counts as one: the taper is short).
+  for (std::size_t head = 0; head < queue.size(); ++head) {
+    const cv::Point p = queue[head];
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx)
+        if ((dx || dy) && on(p.x + dx, p.y + dy) && along(p.y + dy, p.x + dx) < 0) {
+          along(p.y + dy, p.x + dx) = along(p.y, p.x) + 1.0f;
+          queue.emplace_back(p.x + dx, p.y + dy);
+        }
+  }
+  cv::Mat1f weight(kept.size(), 1.0f);
+  for (int y = 0; y < kept.rows; ++y)
+    for (int x = 0; x < kept.cols; ++x)
+      if (kept(y, x) && along(y, x) >= 0)
+        weight(y, x) = static_cast<float>(tip + (1.0 - tip) * std::min(1.0, along(y, x) / taper));
+  return weight;
+}
+
 // Canny's thin, connected edges of the lightness in `roi`, with the short ones dropped; each
-// kept edge pixel gets its line's opacity (darker for stronger edges) in `opacity`.
-void trace_edges(const cv::Mat1f& L, const cv::Rect& roi, const TraceStyle& style, double strength,
-                 cv::Mat1f& opacity) {
+// kept edge pixel gets its line's opacity (darker for stronger edges) in `opacity` and its
+// stroke's weight (stroke_taper and the edge's strength) in `weight`; `taper` is the length
+// over which a stroke comes to its point, working pixels.
+void trace_edges(const cv::Mat1f& L, const cv::Rect& roi, const TraceStyle& style, double strength, double taper,
+                 cv::Mat1f& opacity, cv::Mat1f& weight) {
   cv::Mat1f smooth;
   cv::GaussianBlur(L(roi), smooth, cv::Size(), style.sigma, style.sigma, cv::BORDER_REPLICATE);
   // Canny on 16-bit derivatives: L* x 16 keeps a tenth of a unit and stays in range (a
@@ -85,22 +125,34 @@ void trace_edges(const cv::Mat1f& L, const cv::Rect& roi, const TraceStyle& styl
       keep[static_cast<std::size_t>(part)] = around - own < own;
     }
   }
+  cv::Mat1b kept(roi.size(), static_cast<unsigned char>(0));
   for (int y = 0; y < roi.height; ++y)
     for (int x = 0; x < roi.width; ++x) {
       const int part = parts(y, x);
-      if (part <= 0 || part >= n || !keep[static_cast<std::size_t>(part)]) continue;
+      kept(y, x) = part > 0 && part < n && keep[static_cast<std::size_t>(part)] ? 255 : 0;
+    }
+  const cv::Mat1f tapered = stroke_taper(kept, taper);
+  for (int y = 0; y < roi.height; ++y)
+    for (int x = 0; x < roi.width; ++x) {
+      if (!kept(y, x)) continue;
       const double gx = dx.at<short>(y, x) / unit, gy = dy.at<short>(y, x) / unit;
       const double g = std::sqrt(gx * gx + gy * gy);
       // From 0.7 at the weakest traced edge to 0.92 at three times the strong threshold:
       // trace paint is nearly opaque, and a weak edge is a lighter stroke, not a grey smear.
       const double t = std::clamp((g - style.weak) / (3.0 * style.strong - style.weak), 0.0, 1.0);
       opacity(roi.y + y, roi.x + x) = static_cast<float>(std::min(0.97, strength * (0.7 + 0.22 * t)));
+      weight(roi.y + y, roi.x + x) =
+          static_cast<float>(tapered(y, x) * (weakest_weight + (strongest_weight - weakest_weight) * t));
     }
 }
 
-cv::Mat1f trace_lines(const cv::Mat1f& L, double scale, const std::vector<cv::Rect>& faces, double strength) {
+// The trace lines' opacity (0 off a line) and, in `weight`, their strokes' weight.  `taper`:
+// working pixels over which a stroke comes to its point.
+cv::Mat1f trace_lines(const cv::Mat1f& L, double scale, const std::vector<cv::Rect>& faces, double strength,
+                      double taper, cv::Mat1f& weight) {
   const double side = std::sqrt(static_cast<double>(L.total()));
   cv::Mat1f opacity(L.size(), 0.0f);
+  weight = cv::Mat1f(L.size(), 1.0f);
   // The thresholds are per full-size pixel, as the photo's edges are judged (paint_metrics,
   // at sigma = 2 full-size pixels).  On a working copy `scale` times smaller, smoothed at
   // sigma = max(2 / scale, 1) working pixels, i.e. max(2, scale) full-size ones, a sharp
@@ -110,7 +162,7 @@ cv::Mat1f trace_lines(const cv::Mat1f& L, double scale, const std::vector<cv::Re
   const double g = std::clamp(scale, 1.0, 2.0);
   const TraceStyle everywhere{std::max(1.0, 2.0 / scale), weak_edge * g, strong_edge * g,
                               std::max(5, static_cast<int>(std::lround(min_trace_fraction * side)))};
-  trace_edges(L, cv::Rect(0, 0, L.cols, L.rows), everywhere, strength, opacity);
+  trace_edges(L, cv::Rect(0, 0, L.cols, L.rows), everywhere, strength, taper, opacity, weight);
   // A face is drawn finer: its features are small and soft-edged (an eye is a few percent of
   // the face), and they are what makes it read.  Half the smoothing, half the thresholds,
   // strokes down to a twelfth of the face.
@@ -119,8 +171,9 @@ cv::Mat1f trace_lines(const cv::Mat1f& L, double scale, const std::vector<cv::Re
     if (roi.width < 8 || roi.height < 8) continue;
     const TraceStyle fine{std::max(0.7, 1.0 / scale), 0.5 * weak_edge * g, 0.5 * strong_edge * g,
                           std::max(3, roi.width / 12)};
-    cv::Mat1f face_opacity(L.size(), 0.0f);
-    trace_edges(L, roi, fine, strength, face_opacity);
+    cv::Mat1f face_opacity(L.size(), 0.0f), face_weight(L.size(), 1.0f);
+    trace_edges(L, roi, fine, strength, taper, face_opacity, face_weight);
+    face_weight.copyTo(weight, face_opacity > opacity);
     opacity = cv::max(opacity, face_opacity);
   }
   return opacity;
@@ -136,7 +189,9 @@ Grisaille design_grisaille(const WindowPlan& plan, const WorkingCopy& wc, const 
   // Trace lines a little over half the came's width, as painters trace finer than the lead.
   g.line_width = std::max(1.5, 0.6 * plan.lead_width);
   const cv::Mat1f L = lightness(wc);
-  const cv::Mat1f edge_opacity = trace_lines(L, plan.scale, faces, strength);
+  // A stroke comes to its point over three of its widths.
+  cv::Mat1f edge_weight;
+  const cv::Mat1f edge_opacity = trace_lines(L, plan.scale, faces, strength, 3.0 * g.line_width / plan.scale, edge_weight);
 
   // Distance to the nearest traced pixel, and that pixel's opacity spread to its Voronoi
   // cell, so that the full-size drawing can find both anywhere.
@@ -145,22 +200,27 @@ Grisaille design_grisaille(const WindowPlan& plan, const WorkingCopy& wc, const 
   cv::Mat1f dist;
   cv::Mat1i nearest;
   cv::distanceTransform(not_edge, dist, nearest, cv::DIST_L2, cv::DIST_MASK_5, cv::DIST_LABEL_PIXEL);
-  std::vector<float> label_opacity(1, 0.0f);
+  std::vector<float> label_opacity(1, 0.0f), label_weight(1, 1.0f);
   bool traced = false;
   for (int y = 0; y < L.rows; ++y)
     for (int x = 0; x < L.cols; ++x)
       if (!not_edge(y, x)) {
         traced = true;
         const int label = nearest(y, x);
-        if (label >= static_cast<int>(label_opacity.size())) label_opacity.resize(label + 1, 0.0f);
+        if (label >= static_cast<int>(label_opacity.size()))
+          label_opacity.resize(label + 1, 0.0f), label_weight.resize(label + 1, 1.0f);
         label_opacity[label] = edge_opacity(y, x);
+        label_weight[label] = edge_weight(y, x);
       }
   g.line_distance = dist;
   g.line_opacity.create(L.size());
+  g.line_weight.create(L.size());
   for (int y = 0; y < L.rows; ++y)
     for (int x = 0; x < L.cols; ++x) {
       const int label = nearest(y, x);
-      g.line_opacity(y, x) = label >= 0 && label < static_cast<int>(label_opacity.size()) ? label_opacity[label] : 0.0f;
+      const bool known = label >= 0 && label < static_cast<int>(label_opacity.size());
+      g.line_opacity(y, x) = known ? label_opacity[label] : 0.0f;
+      g.line_weight(y, x) = known ? label_weight[label] : 1.0f;
     }
   if (!traced) g.line_distance.setTo(1e6f); // no line anywhere
 

@@ -3,7 +3,8 @@
 // a mouth, folds, feathers) is painted, as in Doyle and Mould's "Painted Stained Glass":
 //
 // - trace lines: thin, nearly opaque strokes along the photo's strong, connected fine edges
-//   inside the pieces (not along the lead, which already draws those);
+//   inside the pieces (not along the lead, which already draws those), with a brush's line
+//   weight: fuller where the edge is strong, tapering to a point at the stroke's ends;
 // - matting: a soft, light wash where the photo is darker than the lit part of its piece, so
 //   that a piece shows the shading of the form it covers.
 //
@@ -22,11 +23,15 @@ namespace vitrail::seg {
 
 struct WindowPlan;
 
+// The widest a trace line's stroke gets, as a multiple of Grisaille::line_width.
+constexpr double max_line_weight = 1.3;
+
 struct Grisaille {
   bool on = false;          // --paint > 0
   double line_width = 1.5;  // trace line width, full pixels
   cv::Mat1f line_distance;  // working size: distance (working px) to the nearest trace line
   cv::Mat1f line_opacity;   // working size: opacity of that nearest line, in [0, 1]
+  cv::Mat1f line_weight;    // working size: that line's width there, as a multiple of line_width
   cv::Mat1f matting;        // working size: the wash's opacity, in [0, 1]
 };
 
@@ -43,7 +48,8 @@ Grisaille design_grisaille(const WindowPlan& plan, const WorkingCopy& wc, const 
 template <class Inside, class Sample>
 float paint_at(const Grisaille& g, const Inside& inside, double lead_width, double scale, const Sample& sample) {
   const double d = sample(g.line_distance) * scale;
-  double line = std::min(1.0, std::max(0.0, g.line_width / 2 + 0.5 - d));
+  const double width = g.line_width * sample(g.line_weight);
+  double line = std::min(1.0, std::max(0.0, width / 2 + 0.5 - d));
   if (line > 0) {
     const double fade = std::min(1.0, std::max(0.0, (inside() - lead_width) / lead_width));
     line *= fade * sample(g.line_opacity);

@@ -3,6 +3,8 @@
 // (coverage, and the photo's fine edges traced, and the paint on them), measured with the
 // tests' own code; --paint 0 paints nothing; a face is one piece with its features painted.
 #include "backend/backend.hpp"
+#include "segment/grisaille.hpp"
+#include "segment/window_plan.hpp"
 #include "params/param_table.hpp"
 #include "relight/model_frame.hpp"
 #include "support/json_reader.hpp"
@@ -189,6 +191,58 @@ TEST(Paint, AFaceIsOnePieceWithItsFeaturesPainted) {
   EXPECT_GE(most_paint(203, 103, 5), 0.6f) << "the left eye is drawn";
   EXPECT_GE(most_paint(248, 103, 5), 0.6f) << "the right eye is drawn";
   EXPECT_GE(most_paint(225, 145, 8), 0.6f) << "the mouth is drawn";
+}
+
+// Issue 28, item 5: a trace line has a brush's weight.  A dark bar on a plain ground whose
+// darkness swells from nothing at its ends to a strong contrast at its middle: its long
+// edges are traced as open strokes.  Measured on the paint itself, not on the weights: the
+// stroke's width across its upper edge (the rows of a column painted at least half as dark as
+// the column's darkest, over the wash), averaged over a few columns by where the stroke ends
+// and round its middle.  By its ends the stroke is under 60% as wide as at its middle; a
+// stroke of one width is as wide at both (the opacity falls with the edge, not the width).
+TEST(Paint, ATraceLineSwellsWithItsEdgeAndComesToAPointAtItsEnds) {
+  const int W = 600, H = 240;
+  cv::Mat3b img(H, W, cv::Vec3b(200, 200, 200));
+  for (int x = 100; x < 500; ++x) {
+    const double dark = 140.0 * std::sin(M_PI * (x - 100) / 400.0);
+    for (int y = 110; y < 130; ++y) img(y, x) = cv::Vec3b::all(static_cast<unsigned char>(200 - dark));
+  }
+  const seg::WorkingCopy wc = seg::make_working_copy(cv::Mat(img), W);
+  seg::WindowPlan plan;
+  plan.width = W, plan.height = H, plan.scale = 1, plan.lead_width = 6;
+  plan.labels = cv::Mat1i(H, W, 1);
+  plan.boundary = cv::Mat1f(H, W, 1000.0f);
+  plan.pieces.resize(2);
+  const seg::Grisaille g = seg::design_grisaille(plan, wc, {}, 1.0);
+  ASSERT_TRUE(g.on);
+  auto paint = [&](int x, int y) {
+    return seg::paint_at(g, [] { return 1000.0; }, plan.lead_width, 1.0, [&](const cv::Mat1f& f) { return f(y, x); });
+  };
+  // Above the wash's own level, which lies beside the bar too.
+  auto line = [&](int x, int y) { return std::max(0.0f, paint(x, y) - paint(50, y)); };
+  auto peak = [&](int x) {
+    float p = 0;
+    for (int y = 95; y < 120; ++y) p = std::max(p, line(x, y));
+    return p;
+  };
+  auto width = [&](int x) {
+    const float half = 0.5f * peak(x);
+    int rows = 0;
+    for (int y = 95; y < 120; ++y) rows += line(x, y) >= half;
+    return rows;
+  };
+  int first = -1, last = -1;
+  for (int x = 0; x < W; ++x)
+    if (peak(x) > 0.2f) last = x, first = first < 0 ? x : first;
+  ASSERT_GT(last - first, 150) << "the upper edge is traced along most of the bar";
+  auto mean_width = [&](int x0, int x1) {
+    double sum = 0;
+    for (int x = x0; x < x1; ++x) sum += width(x);
+    return sum / (x1 - x0);
+  };
+  const double ends = 0.5 * (mean_width(first + 1, first + 6) + mean_width(last - 5, last));
+  const double middle = mean_width(W / 2 - 10, W / 2 + 10);
+  EXPECT_LT(ends, 0.6 * middle) << "the stroke's width: " << ends << " px by its ends, " << middle << " px at its middle";
 }
 
 } // namespace
