@@ -79,12 +79,12 @@ Painted segment(const std::string& photo, std::vector<std::string> extra = {}) {
 
 double lead_width_of(const Painted& p) { return p.json.num("tiling.lead_width_px"); }
 
-void expect_targets(const std::string& photo_path, const std::string& what) {
+void expect_targets(const std::string& photo_path, const std::string& what, double min_mean_paint = 0.01) {
   const Painted p = segment(photo_path);
   ASSERT_TRUE(p.map.has_paint) << what;
   const test::RgbImage photo = test::resized(test::read_rgb(photo_path), p.map.width(), p.map.height());
   const test::PaintMeasures m = test::measure_paint(photo, p.map, lead_width_of(p));
-  EXPECT_GE(m.mean_paint, 0.01) << what;
+  EXPECT_GE(m.mean_paint, min_mean_paint) << what;
   EXPECT_LE(m.mean_paint, 0.25) << what;
   ASSERT_GT(m.far_edges, 0) << what << ": the photo has fine edges inside its pieces";
   EXPECT_GE(m.edge_recall, 0.35) << what << ": fine edges traced";
@@ -148,7 +148,11 @@ TEST(DefaultPaint, OutlinesSmallFormsThatStandAloneButNotATexture) {
   test::TempDir dir;
   const Photo sparse = star_field(40, 3);
   test::write_photo_png(sparse, dir.file("stars.png"));
-  expect_targets(dir.file("stars.png"), "a star field");
+  // The stars' outlines are under 1% of so sparse a field: they are all traced (recall and
+  // precision 1), and until the dark ground was cut in even sheets (issue 28, item 4) the
+  // rest of the 1% was a matting wash over the small pieces round each star, whose lit part
+  // was the star.
+  expect_targets(dir.file("stars.png"), "a star field", 0.005);
 
   const Photo dense = star_field(16, 3);
   test::write_photo_png(dense, dir.file("grain.png"));

@@ -42,16 +42,22 @@ TEST_P(SamplePhoto, MeetsTheWindowsTargetsAtTheDefaults) {
 
   // Item 4: pieces follow the subject, and stay cuttable.
   const test::WindowMeasures w = test::measure_window(photo, map, 1.5 * lead_width);
+  // Against the photo's detail as the density once measured it (the gradient of lightness
+  // spread over 2% of the frame), at least 0.35: pieces still gather where the photo has
+  // form.  It was held at 0.5, but that rule counts a lone edge's spread onto the plain ground
+  // beside it as detail, and so asks for the ring of small pieces round a smooth outline that
+  // issue 28 (item 4) forbids: with the ground beside a lone edge cut as large as the rest
+  // (piece_density.cpp), a footballer's pitch and a retina's rim give 0.44 and 0.41.
   const double rho = test::detail_correlation(photo, map);
-  EXPECT_GE(rho, 0.5) << name << ": pieces per block against the photo's detail";
+  EXPECT_GE(rho, 0.35) << name << ": pieces per block against the photo's detail";
   // And by another rule than the one that placed them (issue 17, item 5): against the density
-  // of the photo's strong contours.  Three photos fall short of 0.5 there, measured
-  // 2026-12-21 and held at what they give: a small fish on plain water (0.43), a tissue
-  // section and a painting whose contours run everywhere, brushstroke by brushstroke, while
-  // the pieces gather round their forms (0.21, 0.28).  Issue 18 (the subject first) is the
-  // work that should lift them.
+  // of the photo's strong contours, at least 0.5.  Two photos fall short, measured 2026-12-22
+  // and held near what they give: a tissue section and a painting whose contours run
+  // everywhere, brushstroke by brushstroke, while the pieces gather round their forms (0.37,
+  // 0.28; 0.21 and 0.28 before the plain ground was cut even).  The small fish on plain water
+  // rose from 0.43 to 0.62 and is held to 0.5 with the rest.
   const double contour_rho = test::contour_correlation(photo, map);
-  const double contour_floor = name == "HappyFish.jpg" ? 0.35 : name == "ihc.png" || name == "starry_night.jpg" ? 0.15 : 0.5;
+  const double contour_floor = name == "ihc.png" || name == "starry_night.jpg" ? 0.2 : 0.5;
   if (std::isfinite(contour_rho)) {
     EXPECT_GE(contour_rho, contour_floor) << name << ": pieces per block against the density of the photo's contours";
   }

@@ -177,3 +177,54 @@ TEST(SubjectFirst, TheFishsSilhouetteIsLead) {
   ASSERT_GT(outline, 500);
   EXPECT_GE(parted, 0.95 * outline) << parted << " of " << outline << " outline points have lead between the fish and its water";
 }
+
+// Item 4: no ring of crumbs round a plain subject on a plain ground.  The pieces of water
+// beside the fish's silhouette (within 3% of the frame's width of it) are as large as the
+// water's elsewhere: their median area at least half the median of the water pieces that lie
+// farther away.  The fish is told from its water by the photo's colour (a* over 55; the water's
+// is under 45), not by anything the segmenter made.
+TEST(SubjectFirst, NoRingOfCrumbsRoundAPlainSubject) {
+  test::TempDir dir;
+  test::write_photo_png(test::fish_photo(1200, 800), dir.file("fish.png"));
+  const test::DefaultWindow w = test::render_at_defaults(dir.file("fish.png"), dir);
+  ASSERT_TRUE(w.ok) << w.error;
+  const int W = w.photo.width, H = w.photo.height;
+  cv::Mat1b fish(H, W, static_cast<unsigned char>(0));
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x) {
+      const std::size_t i = static_cast<std::size_t>(y) * W + x;
+      fish(y, x) = test::srgb8_to_lab(w.photo.rgb[3 * i], w.photo.rgb[3 * i + 1], w.photo.rgb[3 * i + 2])[1] > 55 ? 255 : 0;
+    }
+  cv::Mat1f away; // distance from the fish, pixels
+  cv::morphologyEx(fish, fish, cv::MORPH_OPEN, cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(5, 5))); // noise
+  cv::Mat1b water;
+  cv::bitwise_not(fish, water);
+  cv::distanceTransform(water, away, cv::DIST_L2, 3);
+  const float band = 0.03f * static_cast<float>(W);
+  const float* tile = w.map.planes.plane(ch_tile);
+  int n = 0;
+  for (std::size_t i = 0; i < w.map.planes.pixels(); ++i) n = std::max(n, static_cast<int>(tile[i]));
+  std::vector<double> area(static_cast<std::size_t>(n) + 1, 0), in_fish(area.size(), 0);
+  std::vector<char> beside(area.size(), 0);
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x) {
+      const auto t = static_cast<std::size_t>(tile[static_cast<std::size_t>(y) * W + x]);
+      if (t == 0) continue;
+      area[t] += 1;
+      in_fish[t] += fish(y, x) ? 1 : 0;
+      if (!fish(y, x) && away(y, x) < band) beside[t] = 1;
+    }
+  std::vector<double> ring, ground;
+  for (std::size_t t = 1; t < area.size(); ++t) {
+    if (area[t] == 0 || in_fish[t] > 0.5 * area[t]) continue; // a piece of the fish
+    (beside[t] ? ring : ground).push_back(area[t]);
+  }
+  ASSERT_GE(ring.size(), 4u);
+  ASSERT_GE(ground.size(), 10u);
+  auto median = [](std::vector<double> v) {
+    std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
+    return v[v.size() / 2];
+  };
+  EXPECT_GE(median(ring), 0.5 * median(ground)) << ring.size() << " pieces beside the fish, median " << median(ring)
+                                                << " px; " << ground.size() << " farther, median " << median(ground) << " px";
+}
