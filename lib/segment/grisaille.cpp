@@ -179,6 +179,77 @@ cv::Mat1f trace_lines(const cv::Mat1f& L, double scale, const std::vector<cv::Re
   return opacity;
 }
 
+// The traced pixels as smooth strokes.  Canny's edges lie on the pixel grid and follow the
+// photo's noise, and a line drawn through them wobbles by a fraction of a working pixel, which
+// the full-size drawing magnifies by the scale (a blind glazier: "wobbly" trace lines).  Each
+// traced line is followed as a chain of its pixels (the contour OpenCV walks round a line
+// one pixel wide passes along it and back), the chain is smoothed by a Gaussian of
+// stroke_sigma working pixels along it (a painter's hand: the stroke holds its course over a
+// few pixels), and the distance to the nearest stroke, with that stroke's opacity and weight
+// there, is measured exactly within `reach` (the widest stroke's half width) and three
+// pixels more; farther, there is no line.
+constexpr double stroke_sigma = 2.0;
+
+void draw_strokes(const cv::Mat1f& opacity, const cv::Mat1f& weight, double widest, Grisaille& g) {
+  const cv::Size size = opacity.size();
+  g.line_distance = cv::Mat1f(size, 1e6f);
+  g.line_opacity = cv::Mat1f(size, 0.0f);
+  g.line_weight = cv::Mat1f(size, 1.0f);
+  cv::Mat1b traced;
+  cv::compare(opacity, 0.0, traced, cv::CMP_GT);
+  std::vector<std::vector<cv::Point>> chains;
+  cv::findContours(traced, chains, cv::RETR_LIST, cv::CHAIN_APPROX_NONE);
+  const int band = static_cast<int>(std::ceil(widest / 2)) + 3;
+  // One segment of a stroke, from a to b, with the stroke's opacity and weight at each end.
+  auto segment = [&](cv::Point2d a, cv::Point2d b, float oa, float ob, float wa, float wb) {
+    const int x0 = std::max(0, static_cast<int>(std::floor(std::min(a.x, b.x))) - band);
+    const int x1 = std::min(size.width - 1, static_cast<int>(std::ceil(std::max(a.x, b.x))) + band);
+    const int y0 = std::max(0, static_cast<int>(std::floor(std::min(a.y, b.y))) - band);
+    const int y1 = std::min(size.height - 1, static_cast<int>(std::ceil(std::max(a.y, b.y))) + band);
+    const cv::Point2d ab = b - a;
+    const double len2 = ab.dot(ab);
+    for (int y = y0; y <= y1; ++y)
+      for (int x = x0; x <= x1; ++x) {
+        const cv::Point2d ap(x - a.x, y - a.y);
+        const double t = len2 > 0 ? std::clamp(ap.dot(ab) / len2, 0.0, 1.0) : 0.0;
+        const cv::Point2d off = ap - t * ab;
+        const auto d = static_cast<float>(std::sqrt(off.dot(off)));
+        if (d >= g.line_distance(y, x)) continue;
+        g.line_distance(y, x) = d;
+        g.line_opacity(y, x) = static_cast<float>(oa + t * (ob - oa));
+        g.line_weight(y, x) = static_cast<float>(wa + t * (wb - wa));
+      }
+  };
+  for (const std::vector<cv::Point>& chain : chains) {
+    const int n = static_cast<int>(chain.size());
+    // A closed walk round the line: smoothed as a loop, and less on a short one, so that a
+    // small ring (a pupil, a star, radius about n / 2 pi) keeps most of its size.
+    const double sigma = std::min(stroke_sigma, n / 12.0);
+    const int r = static_cast<int>(std::ceil(3 * sigma));
+    std::vector<double> kernel(static_cast<std::size_t>(2 * r + 1));
+    double total = 0;
+    for (int k = -r; k <= r; ++k) total += kernel[static_cast<std::size_t>(k + r)] = sigma > 0 ? std::exp(-0.5 * k * k / (sigma * sigma)) : 1.0;
+    std::vector<cv::Point2d> p(static_cast<std::size_t>(n));
+    std::vector<float> o(p.size()), w(p.size());
+    for (int i = 0; i < n; ++i) {
+      cv::Point2d sum(0, 0);
+      for (int k = -r; k <= r; ++k) {
+        const cv::Point& q = chain[static_cast<std::size_t>(((i + k) % n + n) % n)];
+        sum += kernel[static_cast<std::size_t>(k + r)] * cv::Point2d(q.x, q.y);
+      }
+      p[static_cast<std::size_t>(i)] = sum / total;
+      const cv::Point& at = chain[static_cast<std::size_t>(i)];
+      o[static_cast<std::size_t>(i)] = opacity(at);
+      w[static_cast<std::size_t>(i)] = weight(at);
+    }
+    if (n == 1) segment(p[0], p[0], o[0], o[0], w[0], w[0]);
+    for (int i = 0; i + 1 < n || (n > 2 && i + 1 == n); ++i) {
+      const auto a = static_cast<std::size_t>(i), b = static_cast<std::size_t>((i + 1) % n);
+      segment(p[a], p[b], o[a], o[b], w[a], w[b]);
+    }
+  }
+}
+
 } // namespace
 
 Grisaille design_grisaille(const WindowPlan& plan, const WorkingCopy& wc, const std::vector<cv::Rect>& faces,
@@ -193,36 +264,7 @@ Grisaille design_grisaille(const WindowPlan& plan, const WorkingCopy& wc, const 
   cv::Mat1f edge_weight;
   const cv::Mat1f edge_opacity = trace_lines(L, plan.scale, faces, strength, 3.0 * g.line_width / plan.scale, edge_weight);
 
-  // Distance to the nearest traced pixel, and that pixel's opacity spread to its Voronoi
-  // cell, so that the full-size drawing can find both anywhere.
-  cv::Mat1b not_edge;
-  cv::compare(edge_opacity, 0.0, not_edge, cv::CMP_LE);
-  cv::Mat1f dist;
-  cv::Mat1i nearest;
-  cv::distanceTransform(not_edge, dist, nearest, cv::DIST_L2, cv::DIST_MASK_5, cv::DIST_LABEL_PIXEL);
-  std::vector<float> label_opacity(1, 0.0f), label_weight(1, 1.0f);
-  bool traced = false;
-  for (int y = 0; y < L.rows; ++y)
-    for (int x = 0; x < L.cols; ++x)
-      if (!not_edge(y, x)) {
-        traced = true;
-        const int label = nearest(y, x);
-        if (label >= static_cast<int>(label_opacity.size()))
-          label_opacity.resize(label + 1, 0.0f), label_weight.resize(label + 1, 1.0f);
-        label_opacity[label] = edge_opacity(y, x);
-        label_weight[label] = edge_weight(y, x);
-      }
-  g.line_distance = dist;
-  g.line_opacity.create(L.size());
-  g.line_weight.create(L.size());
-  for (int y = 0; y < L.rows; ++y)
-    for (int x = 0; x < L.cols; ++x) {
-      const int label = nearest(y, x);
-      const bool known = label >= 0 && label < static_cast<int>(label_opacity.size());
-      g.line_opacity(y, x) = known ? label_opacity[label] : 0.0f;
-      g.line_weight(y, x) = known ? label_weight[label] : 1.0f;
-    }
-  if (!traced) g.line_distance.setTo(1e6f); // no line anywhere
+  draw_strokes(edge_opacity, edge_weight, max_line_weight * g.line_width / plan.scale, g);
 
   // Matting: where the photo, softly blurred, is darker than the lit part of its piece (the
   // piece's 80th percentile of lightness), a wash that lets through what the photo shows

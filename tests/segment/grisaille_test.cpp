@@ -249,5 +249,64 @@ TEST(Paint, ATraceLineSwellsWithItsEdgeAndComesToAPointAtItsEnds) {
   EXPECT_LT(ends, 0.6 * middle) << "the stroke's width: " << ends << " px by its ends, " << middle << " px at its middle";
 }
 
+// Issue 28, item 5 (and the blind glazier: "wobbly" trace lines): a trace line is as smooth
+// as the form it follows.  A soft-edged darker disc inside one plain piece is traced as a
+// circle; along 720 rays from its centre, the trace's paint-weighted radius (the wash taken
+// off, so that only the line is measured) is compared with a smooth curve through it (its
+// mean over 15 rays, a twelfth of a radian).  The rms of the difference is the wobble a
+// cutter's brush would not follow.
+TEST(Paint, ATraceLineIsAsSmoothAsTheFormItFollows) {
+  const int W = 640, H = 480;
+  const double cx = 321.3, cy = 238.6, radius = 150.0;
+  cv::Mat3b img(H, W);
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x) {
+      const double r = std::hypot(x - cx, y - cy);
+      const double inside = std::clamp(radius - r + 0.5, 0.0, 1.0);
+      img(y, x) = cv::Vec3b::all(static_cast<unsigned char>(std::lround(215.0 - 130.0 * inside)));
+    }
+  cv::GaussianBlur(img, img, cv::Size(0, 0), 1.0);
+  const seg::WorkingCopy wc = seg::make_working_copy(cv::Mat(img), W);
+  seg::WindowPlan plan;
+  plan.width = W, plan.height = H, plan.scale = 1, plan.lead_width = 6;
+  plan.labels = cv::Mat1i(H, W, 1);
+  plan.boundary = cv::Mat1f(H, W, 1000.0f);
+  plan.pieces.resize(2);
+  seg::Grisaille g = seg::design_grisaille(plan, wc, {}, 1.0);
+  ASSERT_TRUE(g.on);
+  g.matting.setTo(0.0f);
+  auto paint = [&](double x, double y) {
+    auto bilinear = [&](const cv::Mat1f& f) {
+      const int x0 = static_cast<int>(std::floor(x)), y0 = static_cast<int>(std::floor(y));
+      const double fx = x - x0, fy = y - y0;
+      return static_cast<float>((1 - fy) * ((1 - fx) * f(y0, x0) + fx * f(y0, x0 + 1)) +
+                                fy * ((1 - fx) * f(y0 + 1, x0) + fx * f(y0 + 1, x0 + 1)));
+    };
+    return seg::paint_at(g, [] { return 1000.0; }, plan.lead_width, 1.0, bilinear);
+  };
+  constexpr int rays = 720;
+  std::vector<double> at(rays);
+  for (int k = 0; k < rays; ++k) {
+    const double a = 2 * M_PI * k / rays, dx = std::cos(a), dy = std::sin(a);
+    double sum = 0, weight = 0;
+    for (double r = radius - 10; r <= radius + 10; r += 0.1) {
+      const double p = paint(cx + r * dx, cy + r * dy);
+      sum += p * r, weight += p;
+    }
+    ASSERT_GT(weight, 0) << "the circle is traced all round (ray " << k << ")";
+    at[k] = sum / weight;
+  }
+  double squares = 0;
+  for (int k = 0; k < rays; ++k) {
+    double smooth = 0;
+    for (int j = -7; j <= 7; ++j) smooth += at[(k + j + rays) % rays];
+    smooth /= 15;
+    squares += (at[k] - smooth) * (at[k] - smooth);
+  }
+  const double wobble = std::sqrt(squares / rays);
+  std::printf("trace wobble %.3f px rms\n", wobble);
+  EXPECT_LT(wobble, 0.1) << "the trace line's rms wobble about a smooth curve, px";
+}
+
 } // namespace
 } // namespace vitrail
