@@ -250,6 +250,60 @@ void draw_strokes(const cv::Mat1f& opacity, const cv::Mat1f& weight, double wide
   }
 }
 
+// A small dark form inside a piece (a pupil, a nostril, a ladybird's spot, a button), too
+// small to be cut, is filled with trace paint, as a painter fills it, not only outlined: where
+// the photo (smoothed at about a working pixel) is dark, L* under fill_dark, and at least
+// fill_contrast below the lit part of its piece, in a part of at least min_feature pixels and
+// at most a fifth of the mean piece and a third of its own piece (larger dark parts are the
+// piece's shading, for the matt, or glass of their own).  The fill is nearly opaque (0.9 per
+// unit of strength, at most 0.95), anti-aliased by a Gaussian of 0.7 working pixels.
+constexpr double fill_dark = 30.0, fill_contrast = 30.0;
+
+void fill_small_dark_forms(const WindowPlan& plan, const cv::Mat1f& L, const std::vector<float>& reference,
+                           double strength, cv::Mat1f& matting) {
+  const int n = static_cast<int>(plan.pieces.size());
+  if (n <= 1) return;
+  cv::Mat1f soft;
+  cv::GaussianBlur(L, soft, cv::Size(), 1.0, 1.0, cv::BORDER_REPLICATE);
+  cv::Mat1b dark(L.size(), static_cast<unsigned char>(0));
+  std::vector<double> piece_area(static_cast<std::size_t>(n), 0.0);
+  for (int y = 0; y < L.rows; ++y)
+    for (int x = 0; x < L.cols; ++x) {
+      const int l = plan.labels(y, x);
+      if (l <= 0 || l >= n) continue;
+      piece_area[static_cast<std::size_t>(l)] += 1;
+      dark(y, x) = soft(y, x) < fill_dark && reference[static_cast<std::size_t>(l)] - soft(y, x) >= fill_contrast ? 255 : 0;
+    }
+  const double mean_piece = static_cast<double>(L.total()) / (n - 1);
+  cv::Mat1i parts;
+  cv::Mat stats, centroids;
+  const int count = cv::connectedComponentsWithStats(dark, parts, stats, centroids, 8, CV_32S);
+  std::vector<int> piece_of(static_cast<std::size_t>(std::max(count, 1)), -1); // -1: over several pieces
+  for (int y = 0; y < L.rows; ++y)
+    for (int x = 0; x < L.cols; ++x) {
+      const int k = parts(y, x);
+      if (k <= 0) continue;
+      int& p = piece_of[static_cast<std::size_t>(k)];
+      const int l = plan.labels(y, x);
+      p = p == -1 || p == l ? l : 0;
+    }
+  cv::Mat1f fill(L.size(), 0.0f);
+  const auto opacity = static_cast<float>(std::min(0.95, 0.9 * strength));
+  bool any = false;
+  std::vector<char> filled(piece_of.size(), 0);
+  for (int k = 1; k < count; ++k) {
+    const int area = stats.at<int>(k, cv::CC_STAT_AREA), l = piece_of[static_cast<std::size_t>(k)];
+    filled[static_cast<std::size_t>(k)] = l > 0 && area >= min_feature && area <= 0.2 * mean_piece &&
+                                          area <= piece_area[static_cast<std::size_t>(l)] / 3;
+  }
+  for (int y = 0; y < L.rows; ++y)
+    for (int x = 0; x < L.cols; ++x)
+      if (filled[static_cast<std::size_t>(parts(y, x))] && parts(y, x) > 0) fill(y, x) = opacity, any = true;
+  if (!any) return;
+  cv::GaussianBlur(fill, fill, cv::Size(), 0.7, 0.7, cv::BORDER_REPLICATE);
+  matting = cv::max(matting, fill);
+}
+
 } // namespace
 
 Grisaille design_grisaille(const WindowPlan& plan, const WorkingCopy& wc, const std::vector<cv::Rect>& faces,
@@ -300,6 +354,7 @@ Grisaille design_grisaille(const WindowPlan& plan, const WorkingCopy& wc, const 
     }
   // The wash is brushed on: soft at its edges, never a hard step at a piece's boundary.
   cv::GaussianBlur(g.matting, g.matting, cv::Size(), sigma, sigma, cv::BORDER_REPLICATE);
+  fill_small_dark_forms(plan, L, reference, strength, g.matting);
   return g;
 }
 

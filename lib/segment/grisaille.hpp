@@ -5,6 +5,7 @@
 // - trace lines: thin, nearly opaque strokes along the photo's strong, connected fine edges
 //   inside the pieces (not along the lead, which already draws those), with a brush's line
 //   weight: fuller where the edge is strong, tapering to a point at the stroke's ends;
+// - filled forms: a small dark form inside a piece (a pupil, a spot) filled with trace paint;
 // - matting: a soft, light wash where the photo is darker than the lit part of its piece, so
 //   that a piece shows the shading of the form it covers.
 //

@@ -308,5 +308,39 @@ TEST(Paint, ATraceLineIsAsSmoothAsTheFormItFollows) {
   EXPECT_LT(wobble, 0.1) << "the trace line's rms wobble about a smooth curve, px";
 }
 
+// Issue 28, item 5: a small dark form inside a piece (a pupil, a spot) is filled with paint,
+// as a painter fills it, not only outlined; a large dark patch is not (it is the piece's
+// shading, or glass of its own).  A light photo cut in a grid of 48 pieces, with small dark
+// dots (radius 5, a fifth of a piece's side) and one dark patch of a third of a piece: the
+// paint at each dot's centre, the wash taken off the measure's reference, is at least 0.8;
+// at the patch's centre it stays a wash (under 0.3).
+TEST(Paint, FillsASmallDarkFormButNotALargeOne) {
+  const int W = 600, H = 400, cols = 8, rows = 6;
+  cv::Mat3b img(H, W, cv::Vec3b(210, 205, 200));
+  std::vector<cv::Point> dots;
+  for (int j = 0; j < rows; j += 2)
+    for (int i = 0; i < cols; i += 2) dots.emplace_back(i * W / cols + W / cols / 2, j * H / rows + H / rows / 2);
+  for (const cv::Point& c : dots) cv::circle(img, c, 5, cv::Scalar(20, 18, 18), cv::FILLED, cv::LINE_AA);
+  // The patch: in the piece of the second column and row, a third of its area.
+  const cv::Rect patch(W / cols + 18, H / rows + 16, 40, 36);
+  img(patch).setTo(cv::Vec3b(20, 18, 18));
+  const seg::WorkingCopy wc = seg::make_working_copy(cv::Mat(img), W);
+  seg::WindowPlan plan;
+  plan.width = W, plan.height = H, plan.scale = 1, plan.lead_width = 6;
+  plan.labels = cv::Mat1i(H, W);
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x) plan.labels(y, x) = 1 + (y * rows / H) * cols + x * cols / W;
+  plan.boundary = seg::boundary_distance(plan.labels);
+  plan.pieces.resize(cols * rows + 1);
+  const seg::Grisaille g = seg::design_grisaille(plan, wc, {}, 1.0);
+  ASSERT_TRUE(g.on);
+  auto paint = [&](cv::Point c) {
+    return seg::paint_at(g, [] { return 1000.0; }, plan.lead_width, 1.0, [&](const cv::Mat1f& f) { return f(c.y, c.x); });
+  };
+  for (const cv::Point& c : dots) EXPECT_GE(paint(c), 0.8f) << "the dot at " << c.x << "," << c.y << " is filled";
+  const cv::Point middle(patch.x + patch.width / 2, patch.y + patch.height / 2);
+  EXPECT_LT(paint(middle), 0.3f) << "the large patch is shaded, not filled";
+}
+
 } // namespace
 } // namespace vitrail
