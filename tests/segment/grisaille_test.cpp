@@ -197,6 +197,17 @@ TEST(Paint, AFaceIsOnePieceWithItsFeaturesPainted) {
   EXPECT_GE(most_paint(225, 145, 8), 0.6f) << "the mouth is drawn";
 }
 
+// A plan of one piece over a W x H working copy at full size (scale 1), far from any lead,
+// for designing the paint alone.
+seg::WindowPlan one_plain_piece(int W, int H) {
+  seg::WindowPlan plan;
+  plan.width = W, plan.height = H, plan.scale = 1, plan.lead_width = 6;
+  plan.labels = cv::Mat1i(H, W, 1);
+  plan.boundary = cv::Mat1f(H, W, 1000.0f);
+  plan.pieces.resize(2);
+  return plan;
+}
+
 // Issue 28, item 5: a trace line has a brush's weight.  A dark bar on a plain ground whose
 // darkness swells from nothing at its ends to a strong contrast at its middle: its long
 // edges are traced as open strokes.  Measured on the paint itself, not on the weights: the
@@ -212,11 +223,7 @@ TEST(Paint, ATraceLineSwellsWithItsEdgeAndComesToAPointAtItsEnds) {
     for (int y = 110; y < 130; ++y) img(y, x) = cv::Vec3b::all(static_cast<unsigned char>(200 - dark));
   }
   const seg::WorkingCopy wc = seg::make_working_copy(cv::Mat(img), W);
-  seg::WindowPlan plan;
-  plan.width = W, plan.height = H, plan.scale = 1, plan.lead_width = 6;
-  plan.labels = cv::Mat1i(H, W, 1);
-  plan.boundary = cv::Mat1f(H, W, 1000.0f);
-  plan.pieces.resize(2);
+  const seg::WindowPlan plan = one_plain_piece(W, H);
   const seg::Grisaille g = seg::design_grisaille(plan, wc, {}, 1.0);
   ASSERT_TRUE(g.on);
   auto paint = [&](int x, int y) {
@@ -267,11 +274,7 @@ TEST(Paint, ATraceLineIsAsSmoothAsTheFormItFollows) {
     }
   cv::GaussianBlur(img, img, cv::Size(0, 0), 1.0);
   const seg::WorkingCopy wc = seg::make_working_copy(cv::Mat(img), W);
-  seg::WindowPlan plan;
-  plan.width = W, plan.height = H, plan.scale = 1, plan.lead_width = 6;
-  plan.labels = cv::Mat1i(H, W, 1);
-  plan.boundary = cv::Mat1f(H, W, 1000.0f);
-  plan.pieces.resize(2);
+  const seg::WindowPlan plan = one_plain_piece(W, H);
   seg::Grisaille g = seg::design_grisaille(plan, wc, {}, 1.0);
   ASSERT_TRUE(g.on);
   g.matting.setTo(0.0f);

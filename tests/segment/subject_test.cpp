@@ -127,23 +127,36 @@ TEST(BoldGlass, ASaturatedFishKeepsItsChromaAndItsHue) {
   EXPECT_GE(kept, 0.9 * saturated) << kept << " of " << saturated << " saturated blocks keep their chroma and hue";
 }
 
+// The magenta fish on purple water (synthetic_photos) rendered at the defaults, and the fish
+// told from its water in the photo by its colour (a* over 55; the water's is under 45),
+// opened by a 5 x 5 disc against the noise: nothing the segmenter made.
+test::DefaultWindow fish_at_defaults(const test::TempDir& dir) {
+  test::write_photo_png(test::fish_photo(1200, 800), dir.file("fish.png"));
+  return test::render_at_defaults(dir.file("fish.png"), dir);
+}
+
+cv::Mat1b fish_of(const test::RgbImage& photo) {
+  const int W = photo.width, H = photo.height;
+  cv::Mat1b fish(H, W, static_cast<unsigned char>(0));
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x) {
+      const std::size_t i = static_cast<std::size_t>(y) * W + x;
+      fish(y, x) = test::srgb8_to_lab(photo.rgb[3 * i], photo.rgb[3 * i + 1], photo.rgb[3 * i + 2])[1] > 55 ? 255 : 0;
+    }
+  cv::morphologyEx(fish, fish, cv::MORPH_OPEN, cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(5, 5)));
+  return fish;
+}
+
 // Item 2: the silhouette is drawn by lead.  Along the fish's outline in the photo (body, fin
 // and tail, told from the water by a* over 55), the glass a came's width or two inside it and
 // the glass as far outside it are different pieces: a lead runs between them, along the
 // outline.  (Lead merely near the outline, as in a ring of crumbs, does not pass.)
 TEST(SubjectFirst, TheFishsSilhouetteIsLead) {
   test::TempDir dir;
-  test::write_photo_png(test::fish_photo(1200, 800), dir.file("fish.png"));
-  const test::DefaultWindow w = test::render_at_defaults(dir.file("fish.png"), dir);
+  const test::DefaultWindow w = fish_at_defaults(dir);
   ASSERT_TRUE(w.ok) << w.error;
   const int W = w.photo.width, H = w.photo.height;
-  cv::Mat1b fish(H, W, static_cast<unsigned char>(0));
-  for (int y = 0; y < H; ++y)
-    for (int x = 0; x < W; ++x) {
-      const std::size_t i = static_cast<std::size_t>(y) * W + x;
-      fish(y, x) = test::srgb8_to_lab(w.photo.rgb[3 * i], w.photo.rgb[3 * i + 1], w.photo.rgb[3 * i + 2])[1] > 55 ? 255 : 0;
-    }
-  cv::morphologyEx(fish, fish, cv::MORPH_OPEN, cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(5, 5))); // noise
+  cv::Mat1b fish = fish_of(w.photo);
   // The outline's inward normal, from the smoothed mask.
   cv::Mat1f soft, gx, gy;
   fish.convertTo(soft, CV_32F, 1.0 / 255.0);
@@ -185,18 +198,11 @@ TEST(SubjectFirst, TheFishsSilhouetteIsLead) {
 // is under 45), not by anything the segmenter made.
 TEST(SubjectFirst, NoRingOfCrumbsRoundAPlainSubject) {
   test::TempDir dir;
-  test::write_photo_png(test::fish_photo(1200, 800), dir.file("fish.png"));
-  const test::DefaultWindow w = test::render_at_defaults(dir.file("fish.png"), dir);
+  const test::DefaultWindow w = fish_at_defaults(dir);
   ASSERT_TRUE(w.ok) << w.error;
   const int W = w.photo.width, H = w.photo.height;
-  cv::Mat1b fish(H, W, static_cast<unsigned char>(0));
-  for (int y = 0; y < H; ++y)
-    for (int x = 0; x < W; ++x) {
-      const std::size_t i = static_cast<std::size_t>(y) * W + x;
-      fish(y, x) = test::srgb8_to_lab(w.photo.rgb[3 * i], w.photo.rgb[3 * i + 1], w.photo.rgb[3 * i + 2])[1] > 55 ? 255 : 0;
-    }
+  cv::Mat1b fish = fish_of(w.photo);
   cv::Mat1f away; // distance from the fish, pixels
-  cv::morphologyEx(fish, fish, cv::MORPH_OPEN, cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(5, 5))); // noise
   cv::Mat1b water;
   cv::bitwise_not(fish, water);
   cv::distanceTransform(water, away, cv::DIST_L2, 3);
