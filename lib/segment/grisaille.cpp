@@ -186,8 +186,8 @@ cv::Mat1f trace_lines(const cv::Mat1f& L, double scale, const std::vector<cv::Re
 // one pixel wide passes along it and back), the chain is smoothed by a Gaussian of
 // stroke_sigma working pixels along it (a painter's hand: the stroke holds its course over a
 // few pixels), and the distance to the nearest stroke, with that stroke's opacity and weight
-// there, is measured exactly within `reach` (the widest stroke's half width) and three
-// pixels more; farther, there is no line.
+// there, is measured exactly within half the `widest` stroke's width (working pixels) and
+// three pixels more; farther, there is no line.
 constexpr double stroke_sigma = 2.0;
 
 void draw_strokes(const cv::Mat1f& opacity, const cv::Mat1f& weight, double widest, Grisaille& g) {
@@ -242,8 +242,10 @@ void draw_strokes(const cv::Mat1f& opacity, const cv::Mat1f& weight, double wide
       o[static_cast<std::size_t>(i)] = opacity(at);
       w[static_cast<std::size_t>(i)] = weight(at);
     }
-    if (n == 1) segment(p[0], p[0], o[0], o[0], w[0], w[0]);
-    for (int i = 0; i + 1 < n || (n > 2 && i + 1 == n); ++i) {
+    // A walk of three points or more closes on itself; one of two is a single segment, one
+    // of a point a dot.
+    const int segments = n > 2 ? n : std::max(1, n - 1);
+    for (int i = 0; i < segments; ++i) {
       const auto a = static_cast<std::size_t>(i), b = static_cast<std::size_t>((i + 1) % n);
       segment(p[a], p[b], o[a], o[b], w[a], w[b]);
     }
@@ -259,19 +261,18 @@ void draw_strokes(const cv::Mat1f& opacity, const cv::Mat1f& weight, double wide
 // unit of strength, at most 0.95), anti-aliased by a Gaussian of 0.7 working pixels.
 constexpr double fill_dark = 30.0, fill_contrast = 30.0;
 
+// `reference` and `piece_area` are per piece (by label): the lit part's L* and the pixels.
 void fill_small_dark_forms(const WindowPlan& plan, const cv::Mat1f& L, const std::vector<float>& reference,
-                           double strength, cv::Mat1f& matting) {
+                           const std::vector<std::size_t>& piece_area, double strength, cv::Mat1f& matting) {
   const int n = static_cast<int>(plan.pieces.size());
   if (n <= 1) return;
   cv::Mat1f soft;
   cv::GaussianBlur(L, soft, cv::Size(), 1.0, 1.0, cv::BORDER_REPLICATE);
   cv::Mat1b dark(L.size(), static_cast<unsigned char>(0));
-  std::vector<double> piece_area(static_cast<std::size_t>(n), 0.0);
   for (int y = 0; y < L.rows; ++y)
     for (int x = 0; x < L.cols; ++x) {
       const int l = plan.labels(y, x);
       if (l <= 0 || l >= n) continue;
-      piece_area[static_cast<std::size_t>(l)] += 1;
       dark(y, x) = soft(y, x) < fill_dark && reference[static_cast<std::size_t>(l)] - soft(y, x) >= fill_contrast ? 255 : 0;
     }
   const double mean_piece = static_cast<double>(L.total()) / (n - 1);
@@ -287,19 +288,20 @@ void fill_small_dark_forms(const WindowPlan& plan, const cv::Mat1f& L, const std
       const int l = plan.labels(y, x);
       p = p == -1 || p == l ? l : 0;
     }
-  cv::Mat1f fill(L.size(), 0.0f);
-  const auto opacity = static_cast<float>(std::min(0.95, 0.9 * strength));
+  std::vector<char> filled(piece_of.size(), 0); // filled[0], the background, stays 0
   bool any = false;
-  std::vector<char> filled(piece_of.size(), 0);
   for (int k = 1; k < count; ++k) {
     const int area = stats.at<int>(k, cv::CC_STAT_AREA), l = piece_of[static_cast<std::size_t>(k)];
     filled[static_cast<std::size_t>(k)] = l > 0 && area >= min_feature && area <= 0.2 * mean_piece &&
-                                          area <= piece_area[static_cast<std::size_t>(l)] / 3;
+                                          3.0 * area <= static_cast<double>(piece_area[static_cast<std::size_t>(l)]);
+    any = any || filled[static_cast<std::size_t>(k)];
   }
+  if (!any) return;
+  cv::Mat1f fill(L.size(), 0.0f);
+  const auto opacity = static_cast<float>(std::min(0.95, 0.9 * strength));
   for (int y = 0; y < L.rows; ++y)
     for (int x = 0; x < L.cols; ++x)
-      if (filled[static_cast<std::size_t>(parts(y, x))] && parts(y, x) > 0) fill(y, x) = opacity, any = true;
-  if (!any) return;
+      if (filled[static_cast<std::size_t>(parts(y, x))]) fill(y, x) = opacity;
   cv::GaussianBlur(fill, fill, cv::Size(), 0.7, 0.7, cv::BORDER_REPLICATE);
   matting = cv::max(matting, fill);
 }
@@ -335,8 +337,10 @@ Grisaille design_grisaille(const WindowPlan& plan, const WorkingCopy& wc, const 
       if (l > 0 && l < n) values[l].push_back(soft(y, x));
     }
   std::vector<float> reference(values.size(), 100.0f);
+  std::vector<std::size_t> piece_area(values.size(), 0);
   for (std::size_t l = 1; l < values.size(); ++l) {
     auto& v = values[l];
+    piece_area[l] = v.size();
     if (v.empty()) continue;
     auto at = v.begin() + static_cast<std::ptrdiff_t>(0.8 * static_cast<double>(v.size() - 1));
     std::nth_element(v.begin(), at, v.end());
@@ -354,7 +358,7 @@ Grisaille design_grisaille(const WindowPlan& plan, const WorkingCopy& wc, const 
     }
   // The wash is brushed on: soft at its edges, never a hard step at a piece's boundary.
   cv::GaussianBlur(g.matting, g.matting, cv::Size(), sigma, sigma, cv::BORDER_REPLICATE);
-  fill_small_dark_forms(plan, L, reference, strength, g.matting);
+  fill_small_dark_forms(plan, L, reference, piece_area, strength, g.matting);
   return g;
 }
 

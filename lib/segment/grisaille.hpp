@@ -30,7 +30,7 @@ constexpr double max_line_weight = 1.3;
 struct Grisaille {
   bool on = false;          // --paint > 0
   double line_width = 1.5;  // trace line width, full pixels
-  cv::Mat1f line_distance;  // working size: distance (working px) to the nearest trace line
+  cv::Mat1f line_distance;  // working size: distance (working px) to the nearest trace line (1e6 where none is near)
   cv::Mat1f line_opacity;   // working size: opacity of that nearest line, in [0, 1]
   cv::Mat1f line_weight;    // working size: that line's width there, as a multiple of line_width
   cv::Mat1f matting;        // working size: the wash's opacity, in [0, 1]
