@@ -109,10 +109,16 @@ std::unique_ptr<OIIO::ImageInput> open_image_input(const std::string& path, cons
   // headers made it allocate 1.7 GB; found by tests/fuzz): such a file is not offered to it.
   const std::string dpx_fault = dpx_header_fault(head, n, file_size);
   std::vector<std::string> order, named; // `named`: the readers the content or the name chose
-  if (const SniffedFormat* format = sniff_image_format(head, n)) named.push_back(format->oiio_name);
+  const SniffedFormat* sniffed = sniff_image_format(head, n);
+  if (sniffed) named.push_back(sniffed->oiio_name);
   if (std::string by_name = reader_for_extension(path); !by_name.empty()) named.push_back(by_name);
   order = named;
-  for (std::string& r : split_commas(OIIO::get_string_attribute("input_format_list"))) order.push_back(std::move(r));
+  // Bytes that say what they are (a PNG's signature) are not offered to every other reader
+  // when their own refuses them: a damaged PNG handed on made OpenImageIO's RLA reader abort
+  // the process (tests/fuzz, 2026-12-22).  Bytes that say nothing are, as OpenImageIO's own
+  // search does.
+  if (!sniffed)
+    for (std::string& r : split_commas(OIIO::get_string_attribute("input_format_list"))) order.push_back(std::move(r));
 
   // As OpenImageIO's own search does: a reader that could wait (for a socket, say) must not.
   OIIO::ImageSpec wait_not = config;
